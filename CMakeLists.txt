@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.20)
+project(twinalign VERSION 0.1.0 LANGUAGES C)
+
+# The core (src/core) is portable C99: no OS calls, no heap. It is compiled once per scalar
+# type so that every test runs in float and in double; TA_SCALAR picks the one the programs use.
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(TA_SCALAR "double" CACHE STRING "Scalar type of the core used by the programs: float or double")
+set_property(CACHE TA_SCALAR PROPERTY STRINGS float double)
+option(TA_BUILD_TESTS "Build the CMocka unit tests" ON)
+
+set(TA_WARNINGS -Wall -Wextra -Wpedantic -Werror -Wshadow -Wstrict-prototypes
+    -Wmissing-prototypes -Wdouble-promotion -Wfloat-conversion -Wcast-qual -Wvla)
+
+add_subdirectory(src/core)
+
+if(TA_BUILD_TESTS)
+  enable_testing()
+  # Debian's libcmocka-dev ships a CMake config; fall back to pkg-config elsewhere.
+  find_package(cmocka CONFIG QUIET)
+  if(NOT cmocka_FOUND)
+    find_package(PkgConfig REQUIRED)
+    pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+    add_library(cmocka::cmocka ALIAS PkgConfig::CMOCKA)
+  endif()
+  if(NOT TARGET cmocka::cmocka)
+    if(TARGET cmocka)
+      add_library(cmocka::cmocka ALIAS cmocka)
+    else()
+      add_library(cmocka_imported INTERFACE)
+      target_include_directories(cmocka_imported INTERFACE ${CMOCKA_INCLUDE_DIR})
+      target_link_libraries(cmocka_imported INTERFACE ${CMOCKA_LIBRARIES})
+      add_library(cmocka::cmocka ALIAS cmocka_imported)
+    endif()
+  endif()
+  add_subdirectory(tests/core)
+endif()

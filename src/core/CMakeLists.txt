@@ -1,0 +1,25 @@
+# The portable core: compiled once per scalar type (tests run both), plus the alias
+# twinalign::core for the type the programs use (TA_SCALAR).
+set(TA_CORE_SOURCES
+  rotation.c
+)
+
+foreach(scalar float double)
+  add_library(twinalign_core_${scalar} STATIC ${TA_CORE_SOURCES})
+  target_include_directories(twinalign_core_${scalar}
+    PUBLIC ${PROJECT_SOURCE_DIR}/include
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(twinalign_core_${scalar} PRIVATE ${TA_WARNINGS})
+  if(scalar STREQUAL "float")
+    target_compile_definitions(twinalign_core_${scalar} PUBLIC TA_USE_FLOAT=1)
+  endif()
+  find_library(TA_LIBM m)
+  if(TA_LIBM)
+    target_link_libraries(twinalign_core_${scalar} PUBLIC ${TA_LIBM})
+  endif()
+endforeach()
+
+if(NOT TA_SCALAR MATCHES "^(float|double)$")
+  message(FATAL_ERROR "TA_SCALAR must be float or double, got '${TA_SCALAR}'")
+endif()
+add_library(twinalign::core ALIAS twinalign_core_${TA_SCALAR})

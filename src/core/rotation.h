@@ -1,0 +1,47 @@
+/*
+ * Rotations in the project's conventions (docs/conventions.md), internal to the core.
+ *
+ * Frames: n = East-North-Up, b = Right-Forward-Up. Matrices are ta_mat3 (row-major m[row][col]).
+ *   C_b^n   = Rz(psi) Rx(theta) Ry(gamma),  psi = -heading (right-handed about Up)
+ *   C_b2^b1 = Rz(dpsi) Rx(dtheta) Ry(dgamma)
+ * All functions are pure, O(1), and allocate nothing.
+ */
+#ifndef TWINALIGN_ROTATION_H
+#define TWINALIGN_ROTATION_H
+
+#include "twinalign/scalar.h"
+
+/** A 3x3 matrix, m[row][col]; a struct so that const-correct passing is legal C99. */
+typedef struct {
+    ta_real m[3][3];
+} ta_mat3;
+
+/** C = Rz(psi) Rx(theta) Ry(gamma); angles in radians, any range. */
+void ta_euler_to_dcm(ta_real psi, ta_real theta, ta_real gamma, ta_mat3 *c);
+
+/**
+ * Inverse of ta_euler_to_dcm for a proper rotation: theta in [-pi/2, pi/2], psi and gamma
+ * in (-pi, pi]. At theta = +-pi/2 psi and gamma are not separable; the split returned
+ * is then arbitrary but their combination reproduces c.
+ */
+void ta_dcm_to_euler(const ta_mat3 *c, ta_real *psi, ta_real *theta, ta_real *gamma);
+
+/** C = A B. c may not alias a or b. */
+void ta_mat3_mul(const ta_mat3 *a, const ta_mat3 *b, ta_mat3 *c);
+
+/** C = A^T B. c may not alias a or b. */
+void ta_mat3_tmul(const ta_mat3 *a, const ta_mat3 *b, ta_mat3 *c);
+
+/** C = A B^T. c may not alias a or b. */
+void ta_mat3_mult(const ta_mat3 *a, const ta_mat3 *b, ta_mat3 *c);
+
+/** C = exp([phi x]) exactly (Rodrigues); phi in radians. */
+void ta_rotvec_to_dcm(const ta_real phi[3], ta_mat3 *c);
+
+/** phi with exp([phi x]) = c, for rotation angles below pi. */
+void ta_dcm_to_rotvec(const ta_mat3 *c, ta_real phi[3]);
+
+/** Wrap an angle to (-pi, pi]. */
+ta_real ta_wrap_pi(ta_real a);
+
+#endif /* TWINALIGN_ROTATION_H */

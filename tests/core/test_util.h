@@ -1,0 +1,27 @@
+/* Shared helpers for the CMocka tests: tolerances that follow the scalar type. */
+#ifndef TA_TEST_UTIL_H
+#define TA_TEST_UTIL_H
+
+#include <math.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <stdio.h>
+#include <cmocka.h>
+
+#include "twinalign/scalar.h"
+
+/* Round-off scale of the build's scalar type, for tolerances of O(1) quantities. */
+#define TA_TEST_TOL ((double)TA_REAL_EPS * 64.0)
+
+#define assert_close(a, b, tol)                                                             \
+    do {                                                                                    \
+        const double a_ = (double)(a), b_ = (double)(b), t_ = (double)(tol);                \
+        if (!(fabs(a_ - b_) <= t_)) {                                                       \
+            print_error("%s = %.17g, %s = %.17g, |diff| %.3g > %.3g\n", #a, a_, #b, b_,     \
+                        fabs(a_ - b_), t_);                                                 \
+            fail();                                                                         \
+        }                                                                                   \
+    } while (0)
+
+#endif
