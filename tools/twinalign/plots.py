@@ -47,6 +47,8 @@ def simulation_figures(res, out_dir):
     _save(fig, paths[-1])
 
     roll, pitch, heading = dcm_to_attitude(run.true_C_bn)
+    heading = heading.copy()
+    heading[1:][np.abs(np.diff(heading)) > 180.0] = np.nan   # no vertical line at 0/360
     fig, axs = plt.subplots(3, 1, figsize=(9, 7), sharex=True)
     for ax, y, name in zip(axs, (pitch, roll, heading), ("pitch [deg]", "roll [deg]", "heading [deg]")):
         ax.plot(t, y, lw=1.2)
