@@ -18,6 +18,7 @@ set(TA_WARNINGS -Wall -Wextra -Wpedantic -Werror -Wshadow -Wstrict-prototypes
     -Wmissing-prototypes -Wdouble-promotion -Wfloat-conversion -Wcast-qual -Wvla)
 
 add_subdirectory(src/core)
+add_subdirectory(src/host)
 
 if(TA_BUILD_TESTS)
   enable_testing()

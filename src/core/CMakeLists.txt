@@ -2,6 +2,12 @@
 # twinalign::core for the type the programs use (TA_SCALAR).
 set(TA_CORE_SOURCES
   rotation.c
+  earth.c
+  model.c
+  filter.c
+  blob.c
+  interp.c
+  ud.c
 )
 
 foreach(scalar float double)

@@ -104,3 +104,80 @@ ta_real ta_wrap_pi(ta_real a)
     a -= two_pi * ta_floor((a + TA_PI) / two_pi);
     return (a <= -TA_PI) ? a + two_pi : a;
 }
+
+void ta_quat_to_dcm(const ta_real q[4], ta_mat3 *c)
+{
+    const ta_real w = q[0], x = q[1], y = q[2], z = q[3];
+    c->m[0][0] = 1 - 2 * (y * y + z * z);
+    c->m[0][1] = 2 * (x * y - w * z);
+    c->m[0][2] = 2 * (x * z + w * y);
+    c->m[1][0] = 2 * (x * y + w * z);
+    c->m[1][1] = 1 - 2 * (x * x + z * z);
+    c->m[1][2] = 2 * (y * z - w * x);
+    c->m[2][0] = 2 * (x * z - w * y);
+    c->m[2][1] = 2 * (y * z + w * x);
+    c->m[2][2] = 1 - 2 * (x * x + y * y);
+}
+
+void ta_dcm_to_quat(const ta_mat3 *c, ta_real q[4])
+{
+    const ta_real tr = c->m[0][0] + c->m[1][1] + c->m[2][2];
+    ta_real s;
+    int i;
+    if (tr >= c->m[0][0] && tr >= c->m[1][1] && tr >= c->m[2][2]) {
+        s = 2 * ta_sqrt(1 + tr);
+        q[0] = s / 4;
+        q[1] = (c->m[2][1] - c->m[1][2]) / s;
+        q[2] = (c->m[0][2] - c->m[2][0]) / s;
+        q[3] = (c->m[1][0] - c->m[0][1]) / s;
+    } else if (c->m[0][0] >= c->m[1][1] && c->m[0][0] >= c->m[2][2]) {
+        s = 2 * ta_sqrt(1 + c->m[0][0] - c->m[1][1] - c->m[2][2]);
+        q[0] = (c->m[2][1] - c->m[1][2]) / s;
+        q[1] = s / 4;
+        q[2] = (c->m[0][1] + c->m[1][0]) / s;
+        q[3] = (c->m[0][2] + c->m[2][0]) / s;
+    } else if (c->m[1][1] >= c->m[2][2]) {
+        s = 2 * ta_sqrt(1 - c->m[0][0] + c->m[1][1] - c->m[2][2]);
+        q[0] = (c->m[0][2] - c->m[2][0]) / s;
+        q[1] = (c->m[0][1] + c->m[1][0]) / s;
+        q[2] = s / 4;
+        q[3] = (c->m[1][2] + c->m[2][1]) / s;
+    } else {
+        s = 2 * ta_sqrt(1 - c->m[0][0] - c->m[1][1] + c->m[2][2]);
+        q[0] = (c->m[1][0] - c->m[0][1]) / s;
+        q[1] = (c->m[0][2] + c->m[2][0]) / s;
+        q[2] = (c->m[1][2] + c->m[2][1]) / s;
+        q[3] = s / 4;
+    }
+    if (q[0] < 0) {
+        for (i = 0; i < 4; ++i) {
+            q[i] = -q[i];
+        }
+    }
+}
+
+void ta_quat_rotate_left(ta_real q[4], const ta_real phi[3])
+{
+    const ta_real a2 = phi[0] * phi[0] + phi[1] * phi[1] + phi[2] * phi[2];
+    ta_real p[4], r[4], hs, n;
+    int i;
+    if (a2 < TA_R(1e-8)) {      /* cos(a/2) and sin(a/2)/a by series */
+        p[0] = 1 - a2 / 8;
+        hs = TA_R(0.5) - a2 / 48;
+    } else {
+        const ta_real a = ta_sqrt(a2);
+        p[0] = ta_cos(a / 2);
+        hs = ta_sin(a / 2) / a;
+    }
+    p[1] = phi[0] * hs;
+    p[2] = phi[1] * hs;
+    p[3] = phi[2] * hs;
+    r[0] = p[0] * q[0] - p[1] * q[1] - p[2] * q[2] - p[3] * q[3];
+    r[1] = p[0] * q[1] + p[1] * q[0] + p[2] * q[3] - p[3] * q[2];
+    r[2] = p[0] * q[2] - p[1] * q[3] + p[2] * q[0] + p[3] * q[1];
+    r[3] = p[0] * q[3] + p[1] * q[2] - p[2] * q[1] + p[3] * q[0];
+    n = 1 / ta_sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3]);
+    for (i = 0; i < 4; ++i) {
+        q[i] = r[i] * n;
+    }
+}

@@ -41,6 +41,15 @@ void ta_rotvec_to_dcm(const ta_real phi[3], ta_mat3 *c);
 /** phi with exp([phi x]) = c, for rotation angles below pi. */
 void ta_dcm_to_rotvec(const ta_mat3 *c, ta_real phi[3]);
 
+/** C of the unit quaternion q = (w, x, y, z) (scalar first). */
+void ta_quat_to_dcm(const ta_real q[4], ta_mat3 *c);
+
+/** Unit quaternion (w >= 0) of the rotation matrix c (Shepperd's method). */
+void ta_dcm_to_quat(const ta_mat3 *c, ta_real q[4]);
+
+/** q <- q(phi) * q, renormalised: the rotation exp([phi x]) applied on the left. */
+void ta_quat_rotate_left(ta_real q[4], const ta_real phi[3]);
+
 /** Wrap an angle to (-pi, pi]. */
 ta_real ta_wrap_pi(ta_real a);
 

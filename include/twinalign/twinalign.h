@@ -1,0 +1,244 @@
+/*
+ * twinalign: dynamic calibration of the installation misalignment between two INSs.
+ *
+ * The portable core. C99, no heap, no OS calls, no global mutable state: the caller owns one
+ * ta_filter and passes it to every call. Deterministic: the same inputs give the same bits.
+ * Stack: bounded and small (no recursion, no VLAs). Not thread-safe per instance (one
+ * instance per thread); separate instances are independent.
+ *
+ * Method (Hua et al., Sensors 2018, with the fixes of docs/conventions.md): an error-state
+ * Kalman filter whose 15 states are INS2's errors relative to INS1 and the misalignment,
+ *
+ *   x = [dV_E dV_N | phi_E phi_N phi_U | dlon dlat | eps_x eps_y eps_z | nab_x nab_y |
+ *        mu_theta mu_gamma mu_psi]
+ *
+ * dV: velocity difference INS2 - INS1 [m/s] in n; phi: INS2's platform angles relative to
+ * INS1 [rad], C_b2^n' = exp(-[phi x]) C_b1^n C_b2^b1; dlon, dlat: position difference [rad];
+ * eps: relative gyro drift in b1 [rad/s]; nab: relative accelerometer bias, b1 x and y [m/s^2];
+ * mu: misalignment error [rad], a rotation vector in b1 about the current estimate
+ * (C_b2^b1 = exp([mu x]) C_hat), folded into C_hat after every update. The measurements are
+ * the horizontal velocity difference and the attitude difference, fused as sequential scalar
+ * updates. The covariance is kept factorised, P = U D U^T (Bierman's scalar update, Thornton's
+ * weighted Gram-Schmidt time update), so float32 keeps the 1e-9 spread of variances that the
+ * tilt/bias and platform/misalignment couplings produce. docs/filter.md derives every entry.
+ *
+ * Frames and angles (docs/conventions.md): n = East-North-Up, b = Right-Forward-Up,
+ * C_b^n = Rz(-heading) Rx(pitch) Ry(roll), C_b2^b1 = Rz(dpsi) Rx(dtheta) Ry(dgamma).
+ *
+ * Scalar type: ta_real is float or double (twinalign/scalar.h), chosen at build time.
+ */
+#ifndef TWINALIGN_H
+#define TWINALIGN_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "twinalign/scalar.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define TA_NX 15 /**< number of filter states */
+
+/** State indices (see the header comment for units). */
+enum {
+    TA_X_VE = 0, TA_X_VN,
+    TA_X_PHI_E, TA_X_PHI_N, TA_X_PHI_U,
+    TA_X_DLON, TA_X_DLAT,
+    TA_X_EPS_X, TA_X_EPS_Y, TA_X_EPS_Z,
+    TA_X_NAB_X, TA_X_NAB_Y,
+    TA_X_MU_THETA, TA_X_MU_GAMMA, TA_X_MU_PSI
+};
+
+/** Result of every call. Negative values are errors; the filter state is then untouched. */
+typedef enum {
+    TA_OK = 0,
+    TA_GAP = 1,              /**< epoch after a gap > max_gap_s: estimate held, time re-anchored,
+                                  covariance grown for the gap; the next epoch resumes */
+    TA_ERR_ARG = -1,         /**< NULL pointer or invalid configuration value */
+    TA_ERR_NOT_FINITE = -2,  /**< a NaN or Inf in the epoch */
+    TA_ERR_RANGE = -3,       /**< latitude, attitude or velocity outside its valid range */
+    TA_ERR_TIME_ORDER = -4,  /**< time tag not after the last accepted epoch */
+    TA_ERR_TIME_STEP = -5,   /**< time step below half the nominal period */
+    TA_ERR_BLOB_SIZE = -6,   /**< state blob buffer too small, or blob truncated */
+    TA_ERR_BLOB_FORMAT = -7, /**< not a twinalign blob, other version or other scalar type */
+    TA_ERR_BLOB_CRC = -8,    /**< blob corrupt (CRC-32 mismatch) */
+    TA_ERR_NOT_READY = -9    /**< call needs an initialised filter */
+} ta_status;
+
+/** Attitude measurement model. */
+typedef enum {
+    TA_MODEL_DCM = 0,  /**< rotation-vector residual of C_b2^n (C_b1^n C_hat)^T: any attitude */
+    TA_MODEL_PAPER = 1 /**< Euler-angle differences, the paper's Eqs. 17-19 (corrected);
+                            degrades near pitch +-90 deg, where it skips the update */
+} ta_model;
+
+/** Converged, health and stream bits of ta_estimate.flags. */
+enum {
+    TA_FLAG_CONV_THETA = 1u << 0, /**< sigma(dtheta) below converged_sigma */
+    TA_FLAG_CONV_GAMMA = 1u << 1,
+    TA_FLAG_CONV_PSI = 1u << 2,
+    TA_FLAG_HEALTHY = 1u << 3,    /**< state and covariance finite, variances positive */
+    TA_FLAG_INITIALISED = 1u << 4 /**< at least one epoch accepted */
+};
+
+/**
+ * Configuration. Fill with ta_config_default(), then change what differs.
+ * Sensor grades are per INS (index 0 = INS1, 1 = INS2) and set the process noise and the
+ * initial covariance of the relative drift and bias states.
+ */
+typedef struct {
+    ta_model model;               /**< default TA_MODEL_DCM */
+    ta_real rate_hz;              /**< nominal epoch rate, (0, 10000]; default 200 */
+    ta_real max_gap_s;            /**< longer steps re-anchor (TA_GAP); default 0.1 s */
+    ta_real gyro_bias_dph[2];     /**< constant drift, 1 sigma [deg/h]; default 0.01 */
+    ta_real gyro_arw_dpsh[2];     /**< angle random walk [deg/sqrt(h)]; default 0.001 */
+    ta_real gyro_bias_rw_dph_sqrth; /**< drift random walk [deg/h/sqrt(h)]; default 0.001 */
+    ta_real accel_bias_ug[2];     /**< constant bias, 1 sigma [micro-g]; default 50 */
+    ta_real accel_vrw_ugpshz[2];  /**< velocity random walk [micro-g/sqrt(Hz)]; default 0.2 */
+    ta_real accel_bias_rw_ug_sqrts; /**< bias random walk [micro-g/sqrt(s)]; default 0.01 */
+    ta_real vel_noise_mps;        /**< velocity-difference noise, per axis [m/s]; default 1e-3 */
+    ta_real att_noise_arcsec;     /**< attitude-difference noise, per axis [arcsec]; default 1 */
+    ta_real init_vel_sigma_mps;   /**< initial sigma of dV [m/s]; default 0.1 */
+    ta_real init_att_sigma_arcsec;/**< initial sigma of phi [arcsec]; default 600 */
+    ta_real init_mis_sigma_deg;   /**< initial sigma of mu about the first epoch's attitude
+                                       difference [deg]; default 1 */
+    ta_real converged_sigma_arcsec; /**< converged flag threshold; default 2 */
+    ta_real gate_sigma;           /**< reject a scalar update whose innovation exceeds this many
+                                       sigmas; 0 disables; default 6 */
+    ta_real max_speed_mps;        /**< input validation; default 300 */
+} ta_config;
+
+/** One INS output epoch (the INS output CSV of docs/conventions.md, in SI). */
+typedef struct {
+    ta_real lat;      /**< geodetic latitude [rad], [-pi/2, pi/2] */
+    ta_real lon;      /**< longitude [rad], any finite value (not used by the filter) */
+    ta_real alt;      /**< height above the ellipsoid [m], [-1e4, 1e5] */
+    ta_real vel[3];   /**< velocity E, N, U [m/s], each |v| <= max_speed_mps */
+    ta_real roll;     /**< [rad], [-pi, pi] */
+    ta_real pitch;    /**< [rad], [-pi/2, pi/2] */
+    ta_real heading;  /**< [rad], clockwise from North, [-2 pi, 2 pi] */
+} ta_ins_sample;
+
+/** A paired epoch: both INSs at the same time tag. */
+typedef struct {
+    int64_t t_us;           /**< time tag [microseconds], strictly increasing */
+    ta_ins_sample ins1;     /**< the reference INS */
+    ta_ins_sample ins2;     /**< INS2, at the same time tag (interpolated if need be) */
+    int has_specific_force; /**< nonzero: f_b1 below is INS1's specific force over the step */
+    ta_real f_b1[3];        /**< [m/s^2] in b1; without it the filter uses INS1's velocity rate
+                                 with gravity and Coriolis removed */
+} ta_epoch;
+
+/** Counters; they only grow (until ta_init). */
+typedef struct {
+    uint32_t epochs;          /**< epochs offered to ta_step */
+    uint32_t used;            /**< epochs that updated the filter */
+    uint32_t rejected_input;  /**< TA_ERR_NOT_FINITE + TA_ERR_RANGE + time errors */
+    uint32_t rejected_time;   /**< TA_ERR_TIME_ORDER + TA_ERR_TIME_STEP */
+    uint32_t gaps;            /**< TA_GAP epochs */
+    uint32_t gated;           /**< scalar updates rejected by the innovation gate */
+    uint32_t att_skipped;     /**< attitude updates skipped at a singular attitude (paper model) */
+    uint32_t bounded;         /**< variances clamped to their bounds */
+} ta_counters;
+
+/** The calibration result. */
+typedef struct {
+    int64_t t_us;        /**< time tag of the last accepted epoch */
+    ta_real angle[3];    /**< dtheta, dgamma, dpsi [rad]: the Euler angles of C_hat */
+    ta_real sigma[3];    /**< their 1-sigma [rad] */
+    uint32_t flags;      /**< TA_FLAG_* */
+    ta_counters count;
+} ta_estimate;
+
+/** Covariance factors P = U D U^T, U unit upper triangular (entries below it zero). */
+typedef struct {
+    ta_real u[TA_NX][TA_NX];
+    ta_real d[TA_NX];
+} ta_ud;
+
+/**
+ * The filter. Treat as opaque: its layout may change between versions; persist it only
+ * through ta_save / ta_restore. About 2.6 KB in double, 1.3 KB in float.
+ */
+typedef struct {
+    ta_config cfg;
+    ta_real x[TA_NX];
+    ta_ud cov;                /* covariance of x, factorised */
+    ta_real q_hat[4];         /* C_b2^b1 estimate as a unit quaternion, scalar first */
+    ta_real q_diag[TA_NX];    /* continuous process noise spectral densities */
+    ta_real var_min[TA_NX], var_max[TA_NX];
+    int64_t t_last_us;
+    ta_real vel1_last[3];
+    ta_real r_e[2];           /* measurement variances: velocity, attitude */
+    int initialised;
+    ta_counters count;
+} ta_filter;
+
+/** Fill cfg with the defaults above (the paper's Table 1 sensors on both INSs). O(1). */
+void ta_config_default(ta_config *cfg);
+
+/**
+ * Validate cfg and start a fresh filter: no epoch accepted yet. O(n^2).
+ * Returns TA_OK, or TA_ERR_ARG for a NULL pointer or an out-of-range value (f untouched).
+ */
+ta_status ta_init(ta_filter *f, const ta_config *cfg);
+
+/**
+ * Feed one paired epoch: propagate from the last accepted epoch and fuse its measurements.
+ * The first accepted epoch initialises C_hat from the attitude difference.
+ * O(n^2) with n = TA_NX; about 10^4 instructions in double on x86-64 (bench/).
+ * Returns TA_OK, TA_GAP (accepted, see above), or an error with the state untouched:
+ * TA_ERR_ARG (NULL), TA_ERR_NOT_FINITE, TA_ERR_RANGE, TA_ERR_TIME_ORDER, TA_ERR_TIME_STEP.
+ * Every call counts in f->count.
+ */
+ta_status ta_step(ta_filter *f, const ta_epoch *e);
+
+/** The current estimate. O(1). Before the first epoch: angles 0, flags without INITIALISED. */
+void ta_get_estimate(const ta_filter *f, ta_estimate *out);
+
+/**
+ * Compensate INS2's attitude into INS1's body frame with the current estimate:
+ * C = C_b2^n C_hat^T, returned as roll, pitch, heading [rad] (heading in [0, 2 pi)).
+ * With a perfect estimate and no platform error it equals INS1's attitude (the paper's
+ * Fig. 14). O(1). Returns TA_ERR_ARG on NULL.
+ */
+ta_status ta_compensate(const ta_filter *f, const ta_ins_sample *ins2, ta_real *roll,
+                        ta_real *pitch, ta_real *heading);
+
+/** Size in bytes of the state blob of ta_save (fixed for a build). */
+size_t ta_blob_size(void);
+
+/**
+ * Serialise the whole filter (configuration, state, covariance, estimate, counters) into buf:
+ * little-endian, versioned, ending in a CRC-32 (zlib's). O(n^2).
+ * Returns the number of bytes written, or 0 if buf is NULL or cap < ta_blob_size().
+ */
+size_t ta_save(const ta_filter *f, uint8_t *buf, size_t cap);
+
+/**
+ * Restore a filter saved by ta_save in a build with the same scalar type and version.
+ * The blob is checked whole before f is touched. O(n^2).
+ * Returns TA_OK, TA_ERR_ARG (NULL), TA_ERR_BLOB_SIZE (len too short), TA_ERR_BLOB_FORMAT
+ * (magic, version, scalar type, or invalid content) or TA_ERR_BLOB_CRC.
+ */
+ta_status ta_restore(ta_filter *f, const uint8_t *buf, size_t len);
+
+/**
+ * INS sample between a and b at weight w in [0, 1] (0 gives a, 1 gives b): linear in
+ * position and velocity, along the rotation for attitude (C_a exp(w log(C_a^T C_b))), so
+ * an INS2 epoch can be brought to INS1's time tag. Rotation between a and b below pi.
+ * O(1). Returns TA_OK, or TA_ERR_ARG on NULL or w outside [0, 1].
+ */
+ta_status ta_sample_interpolate(const ta_ins_sample *a, const ta_ins_sample *b, ta_real w,
+                                ta_ins_sample *out);
+
+/** A short English name of a status code, for logs. Never NULL. */
+const char *ta_status_str(ta_status s);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* TWINALIGN_H */

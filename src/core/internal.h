@@ -1,0 +1,19 @@
+/* Functions shared between the core's files; not part of the public API. */
+#ifndef TWINALIGN_INTERNAL_H
+#define TWINALIGN_INTERNAL_H
+
+#include "twinalign/twinalign.h"
+
+/** Nonzero if v is neither NaN nor infinite (no isfinite(): freestanding builds). */
+int ta_finite(ta_real v);
+
+/** Nonzero if every configuration value is within its documented range. */
+int ta_config_valid(const ta_config *c);
+
+/** Initial covariance, process noise, variance bounds and measurement noise from f->cfg. */
+void ta_set_noise(ta_filter *f);
+
+/** CRC-32 (zlib's polynomial, reflected, init and final xor 0xFFFFFFFF) of n bytes. */
+uint32_t ta_crc32(const uint8_t *p, size_t n);
+
+#endif

@@ -1,0 +1,175 @@
+#include "config_file.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct {
+    const char *name;
+    size_t offset;     /* of the ta_real (or the first of a per-INS pair) */
+    int per_ins;
+    const char *help;
+} key_def;
+
+#define K(field, per, help) {#field, offsetof(ta_config, field), per, help}
+static const key_def KEYS[] = {
+    K(rate_hz, 0, "nominal epoch rate [Hz]"),
+    K(max_gap_s, 0, "longer steps are gaps [s]"),
+    K(gyro_bias_dph, 1, "gyro constant drift, 1 sigma [deg/h]"),
+    K(gyro_arw_dpsh, 1, "gyro angle random walk [deg/sqrt(h)]"),
+    K(gyro_bias_rw_dph_sqrth, 0, "relative drift random walk [deg/h/sqrt(h)]"),
+    K(accel_bias_ug, 1, "accelerometer constant bias, 1 sigma [ug]"),
+    K(accel_vrw_ugpshz, 1, "accelerometer velocity random walk [ug/sqrt(Hz)]"),
+    K(accel_bias_rw_ug_sqrts, 0, "relative bias random walk [ug/sqrt(s)]"),
+    K(vel_noise_mps, 0, "velocity-difference noise [m/s]"),
+    K(att_noise_arcsec, 0, "attitude-difference noise [arcsec]"),
+    K(init_vel_sigma_mps, 0, "initial velocity-difference sigma [m/s]"),
+    K(init_att_sigma_arcsec, 0, "initial platform-angle sigma [arcsec]"),
+    K(init_mis_sigma_deg, 0, "initial misalignment sigma [deg]"),
+    K(converged_sigma_arcsec, 0, "converged below this sigma [arcsec]"),
+    K(gate_sigma, 0, "innovation gate [sigmas], 0 = off"),
+    K(max_speed_mps, 0, "input validation: largest velocity component [m/s]"),
+};
+#undef K
+#define NKEYS (sizeof KEYS / sizeof KEYS[0])
+
+static const key_def *find(const char *key, int *ins)
+{
+    size_t i;
+    *ins = -1;
+    if (strncmp(key, "ins1.", 5) == 0 || strncmp(key, "ins2.", 5) == 0) {
+        *ins = key[3] - '1';
+        key += 5;
+    }
+    for (i = 0; i < NKEYS; ++i) {
+        if (strcmp(KEYS[i].name, key) == 0) {
+            if (*ins >= 0 && !KEYS[i].per_ins) {
+                return NULL;
+            }
+            return &KEYS[i];
+        }
+    }
+    return NULL;
+}
+
+int ta_config_has_key(const char *key)
+{
+    int ins;
+    return strcmp(key, "model") == 0 || find(key, &ins) != NULL;
+}
+
+int ta_config_set(ta_config *cfg, const char *key, const char *value, char *err, size_t errlen)
+{
+    const key_def *k;
+    int ins;
+    double v;
+    char *end;
+    ta_real *field;
+    ta_config trial = *cfg;
+    if (strcmp(key, "model") == 0) {
+        if (strcmp(value, "dcm") == 0) {
+            cfg->model = TA_MODEL_DCM;
+        } else if (strcmp(value, "paper") == 0) {
+            cfg->model = TA_MODEL_PAPER;
+        } else {
+            snprintf(err, errlen, "model: expected dcm or paper, got '%s'", value);
+            return -1;
+        }
+        return 0;
+    }
+    k = find(key, &ins);
+    if (k == NULL) {
+        snprintf(err, errlen, "%s: unknown key", key);
+        return -1;
+    }
+    errno = 0;
+    v = strtod(value, &end);
+    if (end == value || *end != '\0' || errno == ERANGE || !isfinite(v)) {
+        snprintf(err, errlen, "%s: expected a number, got '%s'", key, value);
+        return -1;
+    }
+    field = (ta_real *)(void *)((char *)&trial + k->offset);
+    if (k->per_ins && ins < 0) {
+        field[0] = field[1] = (ta_real)v;
+    } else {
+        field[ins > 0 ? 1 : 0] = (ta_real)v;
+    }
+    {
+        ta_filter probe;
+        if (ta_init(&probe, &trial) != TA_OK) {
+            snprintf(err, errlen, "%s: value %s out of range (%s)", key, value, k->help);
+            return -1;
+        }
+    }
+    *cfg = trial;
+    return 0;
+}
+
+int ta_config_load(ta_config *cfg, const char *path, char *err, size_t errlen)
+{
+    FILE *fp = fopen(path, "r");
+    char line[512], msg[256];
+    long n = 0;
+    if (fp == NULL) {
+        snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+        return -1;
+    }
+    while (fgets(line, sizeof line, fp) != NULL) {
+        char *p = line, *eq, *key, *val, *e;
+        ++n;
+        if ((e = strchr(p, '#')) != NULL) {
+            *e = '\0';
+        }
+        while (*p == ' ' || *p == '\t') {
+            ++p;
+        }
+        e = p + strlen(p);
+        while (e > p && (e[-1] == '\n' || e[-1] == '\r' || e[-1] == ' ' || e[-1] == '\t')) {
+            *--e = '\0';
+        }
+        if (*p == '\0') {
+            continue;
+        }
+        eq = strchr(p, '=');
+        if (eq == NULL) {
+            snprintf(err, errlen, "%s:%ld: expected 'key = value'", path, n);
+            fclose(fp);
+            return -1;
+        }
+        *eq = '\0';
+        key = p;
+        val = eq + 1;
+        e = eq;
+        while (e > key && (e[-1] == ' ' || e[-1] == '\t')) {
+            *--e = '\0';
+        }
+        while (*val == ' ' || *val == '\t') {
+            ++val;
+        }
+        if (ta_config_set(cfg, key, val, msg, sizeof msg) != 0) {
+            snprintf(err, errlen, "%s:%ld: %s", path, n, msg);
+            fclose(fp);
+            return -1;
+        }
+    }
+    fclose(fp);
+    return 0;
+}
+
+void ta_config_print(const ta_config *cfg, void *stdio_file)
+{
+    FILE *fp = (FILE *)stdio_file;
+    size_t i;
+    fprintf(fp, "model = %s\n", cfg->model == TA_MODEL_PAPER ? "paper" : "dcm");
+    for (i = 0; i < NKEYS; ++i) {
+        const ta_real *v = (const ta_real *)(const void *)((const char *)cfg + KEYS[i].offset);
+        if (KEYS[i].per_ins) {
+            fprintf(fp, "ins1.%s = %.9g    # %s\n", KEYS[i].name, (double)v[0], KEYS[i].help);
+            fprintf(fp, "ins2.%s = %.9g\n", KEYS[i].name, (double)v[1]);
+        } else {
+            fprintf(fp, "%s = %.9g    # %s\n", KEYS[i].name, (double)v[0], KEYS[i].help);
+        }
+    }
+}

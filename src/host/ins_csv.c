@@ -1,0 +1,112 @@
+#include "ins_csv.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define NCOL 10
+static const char *const COLS[NCOL] = {"t", "lat_deg", "lon_deg", "alt_m", "vel_e", "vel_n",
+                                       "vel_u", "roll_deg", "pitch_deg", "heading_deg"};
+
+static void strip(char *s)
+{
+    size_t n = strlen(s);
+    while (n > 0 && (s[n - 1] == '\n' || s[n - 1] == '\r' || s[n - 1] == ' ')) {
+        s[--n] = '\0';
+    }
+}
+
+int ta_csv_open(ta_csv_reader *r, const char *path)
+{
+    char buf[512];
+    memset(r, 0, sizeof *r);
+    r->path = path;
+    r->fp = fopen(path, "r");
+    if (r->fp == NULL) {
+        snprintf(r->err, sizeof r->err, "%s: cannot open: %s", path, strerror(errno));
+        return -1;
+    }
+    r->line = 1;
+    if (fgets(buf, sizeof buf, r->fp) == NULL) {
+        snprintf(r->err, sizeof r->err, "%s:1: empty file (expected the header '%s')", path,
+                 TA_INS_CSV_HEADER);
+        return -1;
+    }
+    strip(buf);
+    if (strcmp(buf, TA_INS_CSV_HEADER) != 0) {
+        snprintf(r->err, sizeof r->err, "%s:1: header must be '%s'", path, TA_INS_CSV_HEADER);
+        return -1;
+    }
+    return 0;
+}
+
+int ta_csv_next(ta_csv_reader *r, int64_t *t_us, ta_ins_sample *s)
+{
+    char buf[1024];
+    double v[NCOL];
+    char *p, *end;
+    int col;
+    const double deg = 3.14159265358979323846 / 180.0;
+    for (;;) {
+        if (fgets(buf, sizeof buf, r->fp) == NULL) {
+            return 0;
+        }
+        r->line++;
+        if (strchr(buf, '\n') == NULL && !feof(r->fp)) {
+            snprintf(r->err, sizeof r->err, "%s:%ld: line too long", r->path, r->line);
+            return -1;
+        }
+        strip(buf);
+        if (buf[0] != '\0') {
+            break;
+        }
+    }
+    p = buf;
+    for (col = 0; col < NCOL; ++col) {
+        errno = 0;
+        v[col] = strtod(p, &end);
+        if (end == p || errno == ERANGE || !isfinite(v[col]) ||
+            (*end != ',' && *end != '\0') || (col < NCOL - 1 && *end == '\0') ||
+            (col == NCOL - 1 && *end != '\0')) {
+            if (end != p && col < NCOL - 1 && *end == '\0') {
+                snprintf(r->err, sizeof r->err, "%s:%ld:%d: expected %d columns, got %d", r->path,
+                         r->line, col + 1, NCOL, col + 1);
+            } else if (end != p && col == NCOL - 1 && *end == ',') {
+                snprintf(r->err, sizeof r->err, "%s:%ld:%d: more than %d columns", r->path,
+                         r->line, col + 2, NCOL);
+            } else {
+                snprintf(r->err, sizeof r->err, "%s:%ld:%d: %s: not a finite number", r->path,
+                         r->line, col + 1, COLS[col]);
+            }
+            return -1;
+        }
+        p = end + 1;
+    }
+    *t_us = llround(v[0] * 1e6);
+    if (r->have_last && *t_us <= r->last_t_us) {
+        snprintf(r->err, sizeof r->err, "%s:%ld:1: t: time %.6f is not after the previous row's %.6f",
+                 r->path, r->line, v[0], (double)r->last_t_us * 1e-6);
+        return -1;
+    }
+    r->last_t_us = *t_us;
+    r->have_last = 1;
+    s->lat = (ta_real)(v[1] * deg);
+    s->lon = (ta_real)(v[2] * deg);
+    s->alt = (ta_real)v[3];
+    s->vel[0] = (ta_real)v[4];
+    s->vel[1] = (ta_real)v[5];
+    s->vel[2] = (ta_real)v[6];
+    s->roll = (ta_real)(v[7] * deg);
+    s->pitch = (ta_real)(v[8] * deg);
+    s->heading = (ta_real)(v[9] * deg);
+    return 1;
+}
+
+void ta_csv_close(ta_csv_reader *r)
+{
+    if (r->fp != NULL) {
+        fclose(r->fp);
+        r->fp = NULL;
+    }
+}

@@ -1,0 +1,33 @@
+/* Streaming reader of the INS output CSV of docs/conventions.md (host side, stdio). */
+#ifndef TWINALIGN_INS_CSV_H
+#define TWINALIGN_INS_CSV_H
+
+#include <stdint.h>
+#include <stdio.h>
+
+#include "twinalign/twinalign.h"
+
+#define TA_INS_CSV_HEADER "t,lat_deg,lon_deg,alt_m,vel_e,vel_n,vel_u,roll_deg,pitch_deg,heading_deg"
+
+typedef struct {
+    FILE *fp;
+    const char *path;
+    long line;          /* line number of the last row read (1 = header) */
+    int64_t last_t_us;
+    int have_last;
+    char err[320];      /* "path:line:col: message" after an error */
+} ta_csv_reader;
+
+/** Open path and check its header. Returns 0, or -1 with r->err set. */
+int ta_csv_open(ta_csv_reader *r, const char *path);
+
+/**
+ * Read the next row: time tag (rounded to microseconds) and the sample in SI units.
+ * Returns 1 for a row, 0 at end of file, -1 on a malformed row or a time tag not after the
+ * previous one (r->err names file, line and column).
+ */
+int ta_csv_next(ta_csv_reader *r, int64_t *t_us, ta_ins_sample *s);
+
+void ta_csv_close(ta_csv_reader *r);
+
+#endif
