@@ -40,6 +40,9 @@ extern "C" {
 #endif
 
 #define TA_NX 15 /**< number of filter states */
+/** States from TA_NY on are static (x' = noise only: drifts, biases, misalignment). The
+ * time update relies on it; states added later (time offset, lever arm) go there too. */
+#define TA_NY 7
 
 /** State indices (see the header comment for units). */
 enum {
@@ -152,9 +155,10 @@ typedef struct {
     ta_counters count;
 } ta_estimate;
 
-/** Covariance factors P = U D U^T, U unit upper triangular (entries below it zero). */
+/** Covariance factors P = U D U^T, U unit upper triangular, stored by columns:
+ * ut[j][i] = U_ij for i <= j (ut[j][j] = 1; entries with i > j are zero). */
 typedef struct {
-    ta_real u[TA_NX][TA_NX];
+    ta_real ut[TA_NX][TA_NX];
     ta_real d[TA_NX];
 } ta_ud;
 
@@ -168,6 +172,8 @@ typedef struct {
     ta_ud cov;                /* covariance of x, factorised */
     ta_real q_hat[4];         /* C_b2^b1 estimate as a unit quaternion, scalar first */
     ta_real q_diag[TA_NX];    /* continuous process noise spectral densities */
+    ta_real q_pending[TA_NX]; /* static-state process noise not yet added to the factors */
+    uint32_t since_noise;     /* epochs since the pending noise was last added */
     ta_real var_min[TA_NX], var_max[TA_NX];
     int64_t t_last_us;
     ta_real vel1_last[3];

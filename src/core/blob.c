@@ -156,7 +156,7 @@ size_t ta_save(const ta_filter *f, uint8_t *buf, size_t cap)
     }
     for (i = 0; i < TA_NX; ++i) {
         for (j = i + 1; j < TA_NX; ++j) {
-            put_real(&w, f->cov.u[i][j]);
+            put_real(&w, f->cov.ut[j][i]);
         }
     }
     for (i = 0; i < TA_NX; ++i) {
@@ -265,7 +265,7 @@ ta_status ta_restore(ta_filter *f, const uint8_t *buf, size_t len)
             if (!ta_finite(uu[k])) {
                 return TA_ERR_BLOB_FORMAT;
             }
-            tmp.cov.u[i][j] = uu[k];
+            tmp.cov.ut[j][i] = uu[k];
         }
     }
     memcpy(tmp.x, x, sizeof x);

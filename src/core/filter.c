@@ -122,7 +122,7 @@ void ta_set_noise(ta_filter *f)
             lo = sq(TA_R(1e-4) * TA_ARCSEC);
             hi = sq(TA_R(30.0) * DEG);
         }
-        f->cov.u[i][i] = 1;
+        f->cov.ut[i][i] = 1;
         f->cov.d[i] = p0;
         f->q_diag[i] = q;
         f->var_min[i] = lo;
@@ -170,19 +170,40 @@ static void attitude_dcm(const ta_ins_sample *s, ta_mat3 *c)
     ta_euler_to_dcm(-s->heading, s->pitch, s->roll, c);
 }
 
+/* Epochs between additions of the static states' (tiny) process noise; adding it as a
+ * batch costs the same as adding it once, and a drift random walk does not care. */
+#define NOISE_BATCH 16u
+
 /* x <- x + dt F x;  P <- Phi P Phi^T + Q dt with Phi = I + dt F. */
 static void propagate(ta_filter *f, const ta_sparse *F, ta_real dt)
 {
-    ta_real dx[TA_NX] = {0}, qdt[TA_NX];
+    ta_real dx[TA_NX] = {0}, qdt[TA_NY];
     int k, i;
     for (k = 0; k < F->n; ++k) {
         dx[F->row[k]] += F->val[k] * f->x[F->col[k]];
     }
     for (i = 0; i < TA_NX; ++i) {
         f->x[i] += dt * dx[i];
-        qdt[i] = f->q_diag[i] * dt;
+        if (i < TA_NY) {
+            qdt[i] = f->q_diag[i] * dt;
+        } else {
+            f->q_pending[i] += f->q_diag[i] * dt;
+        }
     }
     ta_ud_time_update(&f->cov, F, dt, qdt);
+}
+
+/* Add the pending static-state noise to the factors. */
+static void add_pending_noise(ta_filter *f)
+{
+    int i;
+    for (i = TA_NY; i < TA_NX; ++i) {
+        if (f->q_pending[i] > 0) {
+            ta_ud_add_variance(&f->cov, i, f->q_pending[i]);
+            f->q_pending[i] = 0;
+        }
+    }
+    f->since_noise = 0;
 }
 
 /*
@@ -194,18 +215,17 @@ static int scalar_update(ta_filter *f, const int *idx, const ta_real *val, int m
                          ta_real r, ta_real dx[TA_NX])
 {
     ta_real kg[TA_NX];
+    ta_ud_meas z;
     int i, k;
     for (k = 0; k < m; ++k) {
         innov -= val[k] * dx[idx[k]];
     }
-    if (f->cfg.gate_sigma > 0) {
-        const ta_real s = ta_ud_innovation_variance(&f->cov, idx, val, m, r);
-        if (innov * innov > sq(f->cfg.gate_sigma) * s) {
-            f->count.gated++;
-            return 1;
-        }
+    ta_ud_prepare(&f->cov, idx, val, m, r, &z);
+    if (f->cfg.gate_sigma > 0 && innov * innov > sq(f->cfg.gate_sigma) * z.s) {
+        f->count.gated++;
+        return 1;
     }
-    ta_ud_update(&f->cov, idx, val, m, r, kg);
+    ta_ud_update(&f->cov, &z, kg);
     for (i = 0; i < TA_NX; ++i) {
         dx[i] += kg[i] * innov;
     }
@@ -265,9 +285,9 @@ static void bound_covariance(ta_filter *f)
             f->count.bounded++;
             for (j = 0; j < TA_NX; ++j) {
                 if (j > i) {
-                    f->cov.u[i][j] = 0;
+                    f->cov.ut[j][i] = 0;
                 } else if (j < i) {
-                    f->cov.u[j][i] = 0;
+                    f->cov.ut[i][j] = 0;
                 }
             }
             f->cov.d[i] = f->var_min[i];
@@ -364,7 +384,10 @@ ta_status ta_step(ta_filter *f, const ta_epoch *e)
         }
     }
     measurement_update(f, e, &c1, &c2);
-    bound_covariance(f);
+    if (++f->since_noise >= NOISE_BATCH || result == TA_GAP) {
+        add_pending_noise(f);
+        bound_covariance(f);
+    }
     f->t_last_us = e->t_us;
     for (i = 0; i < 3; ++i) {
         f->vel1_last[i] = e->ins1.vel[i];
@@ -381,7 +404,7 @@ static int covariance_healthy(const ta_filter *f)
             return 0;
         }
         for (j = i + 1; j < TA_NX; ++j) {
-            if (!ta_finite(f->cov.u[i][j])) {
+            if (!ta_finite(f->cov.ut[j][i])) {
                 return 0;
             }
         }

@@ -2,72 +2,102 @@
 
 #include "earth.h"
 
-static void put(ta_sparse *f, int r, int c, ta_real v)
-{
-    f->row[f->n] = (uint8_t)r;
-    f->col[f->n] = (uint8_t)c;
-    f->val[f->n] = v;
-    f->n++;
-}
-
 void ta_error_dynamics(const ta_nav *nav, ta_sparse *F)
 {
-    ta_real rm, rn;
+    /* Derivation: docs/filter.md. The rows are built densely (only the TA_NY dynamic rows
+     * exist), then emitted as the nonzero list. */
+    ta_real fy[TA_NY][TA_NX];
+    ta_real rm, rn, rmh, rnh, drm, drn;
     const ta_real sl = ta_sin(nav->lat), cl = ta_cos(nav->lat);
     const ta_real tl = sl / cl, sec2 = 1 / (cl * cl);
     const ta_real ve = nav->vel[0], vn = nav->vel[1], vu = nav->vel[2];
-    const ta_real fe = nav->f_n[0], fn = nav->f_n[1], fu = nav->f_n[2];
+    const ta_real *fnav = nav->f_n;
     const ta_mat3 *c = &nav->c_b1n;
-    ta_real rmh, rnh, w_e, w_n, w_u, a_u;
-    int i;
+    ta_real w_in[3], a[3];
+    /* partial derivatives of w_en^n and w_ie^n by the states dV_E, dV_N, dlat */
+    ta_real den[3][3], die[3];
+    static const int src[3] = {TA_X_VE, TA_X_VN, TA_X_DLAT};
+    int i, j, k;
 
     ta_earth_radii(nav->lat, &rm, &rn);
     rmh = rm + nav->alt;
     rnh = rn + nav->alt;
-    /* w_in^n = w_ie^n + w_en^n, and a = 2 w_ie^n + w_en^n (Coriolis + transport) */
-    w_e = -vn / rmh;
-    w_n = TA_OMEGA_IE * cl + ve / rnh;
-    w_u = TA_OMEGA_IE * sl + ve * tl / rnh;
-    a_u = 2 * TA_OMEGA_IE * sl + ve * tl / rnh;
+    {
+        const ta_real w = 1 - TA_WGS84_E2 * sl * sl;
+        drm = 3 * rm * TA_WGS84_E2 * sl * cl / w;   /* dR_M / dlat */
+        drn = rn * TA_WGS84_E2 * sl * cl / w;       /* dR_N / dlat */
+    }
+    w_in[0] = -vn / rmh;
+    w_in[1] = TA_OMEGA_IE * cl + ve / rnh;
+    w_in[2] = TA_OMEGA_IE * sl + ve * tl / rnh;
+    a[0] = w_in[0];                                  /* a = 2 w_ie + w_en */
+    a[1] = w_in[1] + TA_OMEGA_IE * cl;
+    a[2] = w_in[2] + TA_OMEGA_IE * sl;
+    den[0][0] = 0;              den[0][1] = 1 / rnh;  den[0][2] = tl / rnh;       /* d/dV_E */
+    den[1][0] = -1 / rmh;       den[1][1] = 0;        den[1][2] = 0;              /* d/dV_N */
+    den[2][0] = vn * drm / (rmh * rmh);                                           /* d/dlat */
+    den[2][1] = -ve * drn / (rnh * rnh);
+    den[2][2] = ve * sec2 / rnh - ve * tl * drn / (rnh * rnh);
+    die[0] = 0;
+    die[1] = -TA_OMEGA_IE * sl;
+    die[2] = TA_OMEGA_IE * cl;
+
+    for (i = 0; i < TA_NY; ++i) {
+        for (j = 0; j < TA_NX; ++j) {
+            fy[i][j] = 0;
+        }
+    }
+    /* dV' = f x phi + dv x a - (2 dw_ie + dw_en) x v + C_b1^n nab   (dV_U held at 0) */
+    fy[TA_X_VE][TA_X_PHI_N] = -fnav[2];
+    fy[TA_X_VE][TA_X_PHI_U] = fnav[1];
+    fy[TA_X_VN][TA_X_PHI_E] = fnav[2];
+    fy[TA_X_VN][TA_X_PHI_U] = -fnav[0];
+    fy[TA_X_VE][TA_X_VN] += a[2];
+    fy[TA_X_VN][TA_X_VE] -= a[2];
+    /* phi' = phi x w_in + dw_in - C_b1^n eps */
+    fy[TA_X_PHI_E][TA_X_PHI_N] = w_in[2];
+    fy[TA_X_PHI_E][TA_X_PHI_U] = -w_in[1];
+    fy[TA_X_PHI_N][TA_X_PHI_E] = -w_in[2];
+    fy[TA_X_PHI_N][TA_X_PHI_U] = w_in[0];
+    fy[TA_X_PHI_U][TA_X_PHI_E] = w_in[1];
+    fy[TA_X_PHI_U][TA_X_PHI_N] = -w_in[0];
+    for (k = 0; k < 3; ++k) {
+        const int col = src[k];
+        const ta_real m = (k == 2) ? 1 : 0;       /* only dlat moves w_ie */
+        const ta_real b[3] = {den[k][0] + 2 * m * die[0], den[k][1] + 2 * m * die[1],
+                              den[k][2] + 2 * m * die[2]};
+        fy[TA_X_VE][col] -= b[1] * vu - b[2] * vn;       /* -(b x v)_E */
+        fy[TA_X_VN][col] -= b[2] * ve - b[0] * vu;       /* -(b x v)_N */
+        for (i = 0; i < 3; ++i) {
+            fy[TA_X_PHI_E + i][col] += den[k][i] + m * die[i];
+        }
+    }
+    for (i = 0; i < 3; ++i) {
+        for (j = 0; j < 3; ++j) {
+            fy[TA_X_PHI_E + i][TA_X_EPS_X + j] = -c->m[i][j];
+        }
+    }
+    for (i = 0; i < 2; ++i) {
+        fy[TA_X_VE + i][TA_X_NAB_X] = c->m[i][0];
+        fy[TA_X_VE + i][TA_X_NAB_Y] = c->m[i][1];
+    }
+    /* position: dlon' = d/dx [V_E / ((R_N + h) cos L)], dlat' = d/dx [V_N / (R_M + h)] */
+    fy[TA_X_DLON][TA_X_VE] = 1 / (rnh * cl);
+    fy[TA_X_DLON][TA_X_DLAT] = ve * (tl / (rnh * cl) - drn / (rnh * rnh * cl));
+    fy[TA_X_DLAT][TA_X_VN] = 1 / rmh;
+    fy[TA_X_DLAT][TA_X_DLAT] = -vn * drm / (rmh * rmh);
 
     F->n = 0;
-    /* dV' = f x phi + dv x (2 w_ie + w_en) - (2 dw_ie + dw_en) x v + C nab  (dV_U = 0) */
-    put(F, TA_X_VE, TA_X_VE, (vn * tl - vu) / rnh);
-    put(F, TA_X_VE, TA_X_VN, a_u);
-    put(F, TA_X_VE, TA_X_PHI_N, -fu);
-    put(F, TA_X_VE, TA_X_PHI_U, fn);
-    put(F, TA_X_VE, TA_X_DLAT,
-        2 * TA_OMEGA_IE * (cl * vn + sl * vu) + ve * vn * sec2 / rnh);
-    put(F, TA_X_VN, TA_X_VE, -(a_u + ve * tl / rnh));
-    put(F, TA_X_VN, TA_X_VN, -vu / rmh);
-    put(F, TA_X_VN, TA_X_PHI_E, fu);
-    put(F, TA_X_VN, TA_X_PHI_U, -fe);
-    put(F, TA_X_VN, TA_X_DLAT, -(2 * TA_OMEGA_IE * cl * ve + ve * ve * sec2 / rnh));
-    for (i = 0; i < 2; ++i) {
-        put(F, TA_X_VE + i, TA_X_NAB_X, c->m[i][0]);
-        put(F, TA_X_VE + i, TA_X_NAB_Y, c->m[i][1]);
+    for (i = 0; i < TA_NY; ++i) {
+        for (j = 0; j < TA_NX; ++j) {
+            if (fy[i][j] != 0 && F->n < TA_F_MAX) {
+                F->row[F->n] = (uint8_t)i;
+                F->col[F->n] = (uint8_t)j;
+                F->val[F->n] = fy[i][j];
+                F->n++;
+            }
+        }
     }
-    /* phi' = phi x w_in + dw_in - C eps */
-    put(F, TA_X_PHI_E, TA_X_VN, -1 / rmh);
-    put(F, TA_X_PHI_E, TA_X_PHI_N, w_u);
-    put(F, TA_X_PHI_E, TA_X_PHI_U, -w_n);
-    put(F, TA_X_PHI_N, TA_X_VE, 1 / rnh);
-    put(F, TA_X_PHI_N, TA_X_PHI_E, -w_u);
-    put(F, TA_X_PHI_N, TA_X_PHI_U, w_e);
-    put(F, TA_X_PHI_N, TA_X_DLAT, -TA_OMEGA_IE * sl);
-    put(F, TA_X_PHI_U, TA_X_VE, tl / rnh);
-    put(F, TA_X_PHI_U, TA_X_PHI_E, w_n);
-    put(F, TA_X_PHI_U, TA_X_PHI_N, -w_e);
-    put(F, TA_X_PHI_U, TA_X_DLAT, TA_OMEGA_IE * cl + ve * sec2 / rnh);
-    for (i = 0; i < 3; ++i) {
-        put(F, TA_X_PHI_E + i, TA_X_EPS_X, -c->m[i][0]);
-        put(F, TA_X_PHI_E + i, TA_X_EPS_Y, -c->m[i][1]);
-        put(F, TA_X_PHI_E + i, TA_X_EPS_Z, -c->m[i][2]);
-    }
-    /* position: dlat' = dV_N / (R_M + h), dlon' = (dV_E + V_E tan L dlat) / ((R_N + h) cos L) */
-    put(F, TA_X_DLON, TA_X_VE, 1 / (rnh * cl));
-    put(F, TA_X_DLON, TA_X_DLAT, ve * tl / (rnh * cl));
-    put(F, TA_X_DLAT, TA_X_VN, 1 / rmh);
 }
 
 void ta_sparse_to_dense(const ta_sparse *s, ta_real out[TA_NX][TA_NX])

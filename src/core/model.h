@@ -27,7 +27,7 @@ typedef struct {
     ta_real val[TA_F_MAX];
 } ta_sparse;
 
-/** F of the 15-state error model at nav. O(1); 41 entries at most. */
+/** F of the 15-state error model at nav. O(TA_NY TA_NX); at most TA_F_MAX entries. */
 void ta_error_dynamics(const ta_nav *nav, ta_sparse *F);
 
 /** Dense copy of a sparse matrix (for tests and analysis tools). O(n^2). */

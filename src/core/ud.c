@@ -1,48 +1,66 @@
+/*
+ * UD factor algorithms. U is stored by columns (ut[j][i] = U_ij) so that the inner loops of
+ * Bierman's update and of the Gram-Schmidt sweep run over contiguous memory.
+ */
 #include "ud.h"
 
 #include <string.h>
 
-#define NW (2 * TA_NX) /* columns of W: Phi U, then one noise column per state */
-
-void ta_ud_time_update(ta_ud *p, const ta_sparse *F, ta_real dt, const ta_real qdt[TA_NX])
+void ta_ud_time_update(ta_ud *p, const ta_sparse *F, ta_real dt, const ta_real qdt[TA_NY])
 {
-    ta_real (*u)[TA_NX] = p->u;
+    /* W = [Phi_yy U_yy | G], weights [D_y | qdt of the noisy states]: W Dw W^T is the new
+     * P_yy - P_yz P_zz^-1 P_zy. G has a unit column per noisy state in state order, so row i
+     * only ever holds noise columns of states >= i (it receives rows j > i only), from gcol[i];
+     * lo[i] is the first possibly nonzero column of row i in the Phi U part. */
+    enum { NW = 2 * TA_NY, NZ = TA_NX - TA_NY };
+    ta_real (*ut)[TA_NX] = p->ut;
     ta_real *d = p->d;
-    /* W = [Phi U | diag(1 if noisy)], weights Dw = [d | qdt]; W Dw W^T = Phi P Phi^T + Q.
-     * lo[i]: first possibly nonzero column of row i in the Phi U part. The noise column of
-     * state i is TA_NX + i and row i only ever receives rows j > i, so its noise part stays
-     * within columns TA_NX + i and up. */
-    ta_real w[TA_NX][NW], dw[NW], t[NW];
-    int lo[TA_NX];
-    int i, j, k;
+    ta_real w[TA_NY][NW], dw[NW], t[NW], uyz[NZ][TA_NY];
+    int lo[TA_NY], gcol[TA_NY];
+    int i, j, k, nw = TA_NY;
     memset(w, 0, sizeof w);
-    for (i = 0; i < TA_NX; ++i) {
-        for (k = i; k < TA_NX; ++k) {
-            w[i][k] = u[i][k];
+    for (i = 0; i < TA_NY; ++i) {
+        for (k = i; k < TA_NY; ++k) {
+            w[i][k] = ut[k][i];
         }
         lo[i] = i;
         dw[i] = d[i];
-        dw[TA_NX + i] = qdt[i];
-        w[i][TA_NX + i] = qdt[i] > 0 ? 1 : 0;
+        gcol[i] = nw;
+        if (qdt[i] > 0) {
+            w[i][nw] = 1;
+            dw[nw++] = qdt[i];
+        }
     }
-    for (k = 0; k < F->n; ++k) {                 /* Phi U = U + dt F U */
+    for (k = 0; k < NZ; ++k) {
+        memcpy(uyz[k], ut[TA_NY + k], sizeof uyz[k]);   /* old U_yz, column by column */
+    }
+    for (k = 0; k < F->n; ++k) {
         const int r = F->row[k], c = F->col[k];
         const ta_real v = dt * F->val[k];
-        for (j = c; j < TA_NX; ++j) {
-            w[r][j] += v * u[c][j];
-        }
-        if (c < lo[r]) {
-            lo[r] = c;
+        if (c < TA_NY) {                         /* Phi_yy U_yy and Phi_yy U_yz */
+            for (j = c; j < TA_NY; ++j) {
+                w[r][j] += v * ut[j][c];
+            }
+            for (j = 0; j < NZ; ++j) {
+                ut[TA_NY + j][r] += v * uyz[j][c];
+            }
+            if (c < lo[r]) {
+                lo[r] = c;
+            }
+        } else {                                 /* + Phi_yz U_zz */
+            for (j = c; j < TA_NX; ++j) {
+                ut[j][r] += v * ut[j][c];
+            }
         }
     }
-    for (j = TA_NX - 1; j >= 0; --j) {
-        const int a = lo[j], g = TA_NX + j;
+    for (j = TA_NY - 1; j >= 0; --j) {
+        const int a = lo[j], g = gcol[j];
         ta_real s = 0, inv;
-        for (k = a; k < TA_NX; ++k) {
+        for (k = a; k < TA_NY; ++k) {
             t[k] = w[j][k] * dw[k];
             s += t[k] * w[j][k];
         }
-        for (k = g; k < NW; ++k) {
+        for (k = g; k < nw; ++k) {
             t[k] = w[j][k] * dw[k];
             s += t[k] * w[j][k];
         }
@@ -50,81 +68,70 @@ void ta_ud_time_update(ta_ud *p, const ta_sparse *F, ta_real dt, const ta_real q
         inv = s > 0 ? 1 / s : 0;
         for (i = 0; i < j; ++i) {
             ta_real c = 0;
-            for (k = a; k < TA_NX; ++k) {
+            for (k = a; k < TA_NY; ++k) {
                 c += w[i][k] * t[k];
             }
-            for (k = g; k < NW; ++k) {
+            for (k = g; k < nw; ++k) {
                 c += w[i][k] * t[k];
             }
             c *= inv;
-            u[i][j] = c;
-            if (c != 0) {
-                for (k = a; k < TA_NX; ++k) {
-                    w[i][k] -= c * w[j][k];
-                }
-                for (k = g; k < NW; ++k) {
-                    w[i][k] -= c * w[j][k];
-                }
-                if (a < lo[i]) {
-                    lo[i] = a;
-                }
+            ut[j][i] = c;
+            for (k = a; k < TA_NY; ++k) {
+                w[i][k] -= c * w[j][k];
+            }
+            for (k = g; k < nw; ++k) {
+                w[i][k] -= c * w[j][k];
+            }
+            if (a < lo[i]) {
+                lo[i] = a;
             }
         }
-        u[j][j] = 1;
+        ut[j][j] = 1;
     }
 }
 
-/* f = U^T h (h sparse), v = D f. Returns h P h^T. */
-static ta_real project(const ta_ud *p, const int *idx, const ta_real *val, int m, ta_real f[TA_NX],
-                       ta_real v[TA_NX])
+ta_real ta_ud_prepare(const ta_ud *p, const int *idx, const ta_real *val, int m, ta_real r,
+                      ta_ud_meas *z)
 {
-    ta_real s = 0;
+    /* f = U^T h: f_j = sum_i U_ij h_i over the nonzeros i <= j; v = D f */
+    ta_real s = r;
     int j, k;
     for (j = 0; j < TA_NX; ++j) {
-        f[j] = 0;
-    }
-    for (k = 0; k < m; ++k) {
-        const int i = idx[k];
-        for (j = i; j < TA_NX; ++j) {
-            f[j] += p->u[i][j] * val[k];
+        ta_real fj = 0;
+        for (k = 0; k < m; ++k) {
+            fj += p->ut[j][idx[k]] * val[k];   /* zero where idx[k] > j */
         }
+        z->f[j] = fj;
+        z->v[j] = p->d[j] * fj;
+        s += fj * z->v[j];
     }
-    for (j = 0; j < TA_NX; ++j) {
-        v[j] = p->d[j] * f[j];
-        s += f[j] * v[j];
-    }
+    z->r = r;
+    z->s = s;
     return s;
 }
 
-ta_real ta_ud_innovation_variance(const ta_ud *p, const int *idx, const ta_real *val, int m,
-                                  ta_real r)
+ta_real ta_ud_update(ta_ud *p, const ta_ud_meas *z, ta_real k[TA_NX])
 {
-    ta_real f[TA_NX], v[TA_NX];
-    return project(p, idx, val, m, f, v) + r;
-}
-
-ta_real ta_ud_update(ta_ud *p, const int *idx, const ta_real *val, int m, ta_real r,
-                     ta_real k[TA_NX])
-{
-    ta_real (*u)[TA_NX] = p->u;
+    ta_real (*ut)[TA_NX] = p->ut;
     ta_real *d = p->d;
-    ta_real f[TA_NX], v[TA_NX], alpha = r;
+    const ta_real *f = z->f, *v = z->v;
+    ta_real alpha = z->r;
     int i, j;
-    project(p, idx, val, m, f, v);
     for (j = 0; j < TA_NX; ++j) {
         const ta_real prev = alpha;
-        if (f[j] == 0 && v[j] == 0) {    /* state untouched by h: nothing to do in column j */
+        if (f[j] == 0) {    /* column j untouched by h: nothing to do */
             k[j] = 0;
             continue;
         }
         alpha = prev + f[j] * v[j];
         {
-            const ta_real lambda = -f[j] / prev;
+            const ta_real lambda = -f[j] / prev, vj = v[j];
+            ta_real *col = ut[j];
             d[j] *= prev / alpha;
             for (i = 0; i < j; ++i) {
-                const ta_real uij = u[i][j];
-                u[i][j] = uij + lambda * k[i];
-                k[i] += uij * v[j];
+                const ta_real uij = col[i];
+                col[i] = uij + lambda * k[i];
+                k[i] += uij * vj;
             }
         }
         k[j] = v[j];
@@ -137,8 +144,6 @@ ta_real ta_ud_update(ta_ud *p, const int *idx, const ta_real *val, int m, ta_rea
 
 void ta_ud_add_variance(ta_ud *p, int i, ta_real c)
 {
-    ta_real (*u)[TA_NX] = p->u;
-    ta_real *d = p->d;
     ta_real a[TA_NX];
     int j, k;
     for (j = 0; j < TA_NX; ++j) {
@@ -146,32 +151,34 @@ void ta_ud_add_variance(ta_ud *p, int i, ta_real c)
     }
     for (j = i; j >= 0; --j) {            /* a_j = 0 for j > i: those columns are unchanged */
         const ta_real aj = a[j];
-        const ta_real dn = d[j] + c * aj * aj;
+        const ta_real dn = p->d[j] + c * aj * aj;
         const ta_real b = (dn > 0) ? aj * c / dn : 0;
+        ta_real *col = p->ut[j];
         if (dn > 0) {
-            c = c * d[j] / dn;
+            c = c * p->d[j] / dn;
         }
-        d[j] = dn;
+        p->d[j] = dn;
+        if (aj == 0) {
+            continue;
+        }
         for (k = 0; k < j; ++k) {
-            a[k] -= aj * u[k][j];
-            u[k][j] += b * a[k];
+            a[k] -= aj * col[k];
+            col[k] += b * a[k];
         }
     }
 }
 
 void ta_ud_scale_state(ta_ud *p, int i, ta_real s)
 {
-    ta_real (*u)[TA_NX] = p->u;
-    ta_real *d = p->d;
-    /* S U D U^T S = (S U S^-1)(S D S)(S U S^-1)^T */
+    /* S U D U^T S = (S U S^-1)(S D S)(S U S^-1)^T: row i of U times s, column i over s */
     int j;
     for (j = i + 1; j < TA_NX; ++j) {
-        u[i][j] *= s;
+        p->ut[j][i] *= s;
     }
     for (j = 0; j < i; ++j) {
-        u[j][i] /= s;
+        p->ut[i][j] /= s;
     }
-    d[i] *= s * s;
+    p->d[i] *= s * s;
 }
 
 ta_real ta_ud_element(const ta_ud *p, int i, int j)
@@ -180,7 +187,7 @@ ta_real ta_ud_element(const ta_ud *p, int i, int j)
     ta_real e = 0;
     int k;
     for (k = k0; k < TA_NX; ++k) {
-        e += p->u[i][k] * p->d[k] * p->u[j][k];
+        e += p->ut[k][i] * p->d[k] * p->ut[k][j];
     }
     return e;
 }

@@ -13,26 +13,34 @@
 #include "model.h"
 
 /**
- * Thornton's time update for Phi = I + dt F (F sparse) and diagonal process noise
- * qdt[i] = q_i dt (added to the states with qdt > 0):  U D U^T <- Phi U D U^T Phi^T + Q.
- * Modified weighted Gram-Schmidt; rows whose Phi row is the identity and carries no noise
- * (the static tail of the state) cost little because their rows stay sparse.
+ * Time update U D U^T <- Phi U D U^T Phi^T + Q for Phi = I + dt F (F sparse, nonzero only in
+ * rows < TA_NY) and diagonal noise qdt[i] = q_i dt on the dynamic states i < TA_NY.
+ *
+ * With the static states z = x[TA_NY..] last, P_zz (so U_zz, D_z) is unchanged, the coupling
+ * block follows U_yz <- Phi_yy U_yz + Phi_yz U_zz exactly, and only the dynamic block needs
+ * Thornton's modified weighted Gram-Schmidt on [Phi_yy U_yy | G_y]: O(TA_NY^2 (TA_NY + m))
+ * instead of O(TA_NX^3). Noise on static states is added with ta_ud_add_variance.
  */
-void ta_ud_time_update(ta_ud *p, const ta_sparse *F, ta_real dt, const ta_real qdt[TA_NX]);
+void ta_ud_time_update(ta_ud *p, const ta_sparse *F, ta_real dt, const ta_real qdt[TA_NY]);
+
+/** A scalar measurement projected on the factors: f = U^T h^T, v = D f, s = h P h^T + r. */
+typedef struct {
+    ta_real f[TA_NX], v[TA_NX];
+    ta_real r, s;
+} ta_ud_meas;
 
 /**
- * Innovation variance s = h P h^T + r of a measurement with sparse row h (idx, val, m
- * nonzeros), without changing anything.
+ * Project the measurement h x + v, var(v) = r, h sparse (idx, val, m nonzeros), onto the
+ * factors without changing them. Returns the innovation variance s (for gating).
  */
-ta_real ta_ud_innovation_variance(const ta_ud *p, const int *idx, const ta_real *val, int m,
-                                  ta_real r);
+ta_real ta_ud_prepare(const ta_ud *p, const int *idx, const ta_real *val, int m, ta_real r,
+                      ta_ud_meas *z);
 
 /**
- * Bierman's scalar update for the measurement h x + v, var(v) = r: factors updated in place,
- * gain k (TA_NX) written. Returns the innovation variance s.
+ * Bierman's scalar update with a prepared measurement (the factors must not have changed
+ * since ta_ud_prepare): factors updated in place, gain k (TA_NX) written. Returns s.
  */
-ta_real ta_ud_update(ta_ud *p, const int *idx, const ta_real *val, int m, ta_real r,
-                     ta_real k[TA_NX]);
+ta_real ta_ud_update(ta_ud *p, const ta_ud_meas *z, ta_real k[TA_NX]);
 
 /** Agee-Turner rank-one update U D U^T <- U D U^T + c e_i e_i^T, c > 0. */
 void ta_ud_add_variance(ta_ud *p, int i, ta_real c);
