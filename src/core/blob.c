@@ -12,10 +12,11 @@
 
 #define TA_BLOB_VERSION 1u
 #define N_CFG_REALS 19
-/* reals: configuration (+ max_speed), x, U above its diagonal, d, q_hat, INS1's last velocity */
-#define N_REALS (N_CFG_REALS + 1 + TA_NX + TA_NX * (TA_NX - 1) / 2 + TA_NX + 4 + 3)
-/* u32 words: model, time tag (2), initialised, 8 counters, CRC */
-#define N_U32 (1 + 2 + 1 + 8 + 1)
+/* reals: configuration (+ max_speed), x, U above its diagonal, d, q_hat, INS1's last velocity,
+ * pending static-state noise */
+#define N_REALS (N_CFG_REALS + 1 + TA_NX + TA_NX * (TA_NX - 1) / 2 + TA_NX + 4 + 3 + (TA_NX - TA_NY))
+/* u32 words: model, time tag (2), initialised, epochs since the noise batch, 8 counters, CRC */
+#define N_U32 (1 + 2 + 1 + 1 + 8 + 1)
 #define HEADER 8
 
 typedef struct {
@@ -168,9 +169,13 @@ size_t ta_save(const ta_filter *f, uint8_t *buf, size_t cap)
     for (i = 0; i < 3; ++i) {
         put_real(&w, f->vel1_last[i]);
     }
+    for (i = TA_NY; i < TA_NX; ++i) {
+        put_real(&w, f->q_pending[i]);
+    }
     put_u32(&w, (uint32_t)((uint64_t)f->t_last_us & 0xFFFFFFFFu));
     put_u32(&w, (uint32_t)((uint64_t)f->t_last_us >> 32));
     put_u32(&w, (uint32_t)(f->initialised != 0));
+    put_u32(&w, f->since_noise);
     cnt = f->count;
     counter_list(&cnt, cl);
     for (i = 0; i < 8; ++i) {
@@ -185,8 +190,8 @@ ta_status ta_restore(ta_filter *f, const uint8_t *buf, size_t len)
     reader r;
     ta_filter tmp;
     ta_real *cr[N_CFG_REALS];
-    uint32_t model, init, counters[8], lo, hi, *cl[8];
-    ta_real x[TA_NX], uu[TA_NX * (TA_NX - 1) / 2], dd[TA_NX], q[4], vel[3], qn = 0;
+    uint32_t model, init, since, counters[8], lo, hi, *cl[8];
+    ta_real x[TA_NX], uu[TA_NX * (TA_NX - 1) / 2], dd[TA_NX], q[4], vel[3], qp[TA_NX], qn = 0;
     const size_t size = ta_blob_size();
     int i, j, k;
     if (f == NULL || buf == NULL) {
@@ -231,9 +236,13 @@ ta_status ta_restore(ta_filter *f, const uint8_t *buf, size_t len)
     for (i = 0; i < 3; ++i) {
         vel[i] = get_real(&r);
     }
+    for (i = 0; i < TA_NX; ++i) {
+        qp[i] = i < TA_NY ? 0 : get_real(&r);
+    }
     lo = get_u32(&r);
     hi = get_u32(&r);
     init = get_u32(&r);
+    since = get_u32(&r);
     for (i = 0; i < 8; ++i) {
         counters[i] = get_u32(&r);
     }
@@ -242,7 +251,7 @@ ta_status ta_restore(ta_filter *f, const uint8_t *buf, size_t len)
         return TA_ERR_BLOB_FORMAT;
     }
     for (i = 0; i < TA_NX; ++i) {
-        if (!ta_finite(x[i])) {
+        if (!ta_finite(x[i]) || !ta_finite(qp[i]) || qp[i] < 0) {
             return TA_ERR_BLOB_FORMAT;
         }
     }
@@ -271,6 +280,8 @@ ta_status ta_restore(ta_filter *f, const uint8_t *buf, size_t len)
     memcpy(tmp.x, x, sizeof x);
     memcpy(tmp.q_hat, q, sizeof q);
     memcpy(tmp.vel1_last, vel, sizeof vel);
+    memcpy(tmp.q_pending, qp, sizeof qp);
+    tmp.since_noise = since;
     tmp.t_last_us = (int64_t)(((uint64_t)hi << 32) | lo);
     tmp.initialised = (int)init;
     counter_list(&tmp.count, cl);

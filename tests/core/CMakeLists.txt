@@ -2,6 +2,8 @@
 set(TA_CORE_TESTS
   test_rotation
   test_model
+  test_ud
+  test_filter
 )
 
 foreach(scalar float double)

@@ -1,0 +1,312 @@
+/*
+ * The filter's contract: configuration checks, every bad-input case (rejected with its status,
+ * state untouched, counted), gaps, the estimate, compensation, and the state blob.
+ */
+#include "test_util.h"
+
+#include <string.h>
+
+#include "internal.h"
+#include "rotation.h"
+#include "twinalign/twinalign.h"
+
+static const double DEG = 3.14159265358979323846 / 180.0;
+static const double MIS[3] = {0.1 * 3.14159265358979323846 / 180.0, -0.05 * 3.14159265358979323846 / 180.0,
+                              0.2 * 3.14159265358979323846 / 180.0};
+
+/* A synthetic drive: 10 m/s, turning at 3 deg/s; INS2 = INS1 rotated by MIS, no errors. */
+static void make_epoch(int k, ta_epoch *e)
+{
+    const double t = 0.005 * k, heading = fmod(0.3 + 3 * DEG * t, 2 * 3.14159265358979323846);
+    ta_mat3 c1, c21, c2;
+    ta_real psi, th, ga;
+    memset(e, 0, sizeof *e);
+    e->t_us = (int64_t)k * 5000;
+    e->ins1.lat = TA_R(0.7);
+    e->ins1.lon = TA_R(2.0);
+    e->ins1.alt = 100;
+    e->ins1.vel[0] = TA_R(10 * sin(heading));
+    e->ins1.vel[1] = TA_R(10 * cos(heading));
+    e->ins1.pitch = TA_R(0.02 * sin(0.1 * t));
+    e->ins1.roll = TA_R(0.01);
+    e->ins1.heading = TA_R(heading);
+    e->ins2 = e->ins1;
+    ta_euler_to_dcm(-e->ins1.heading, e->ins1.pitch, e->ins1.roll, &c1);
+    ta_euler_to_dcm(TA_R(MIS[2]), TA_R(MIS[0]), TA_R(MIS[1]), &c21);
+    ta_mat3_mul(&c1, &c21, &c2);
+    ta_dcm_to_euler(&c2, &psi, &th, &ga);
+    e->ins2.heading = psi > 0 ? 2 * TA_PI - psi : -psi;
+    e->ins2.pitch = th;
+    e->ins2.roll = ga;
+}
+
+static void run(ta_filter *f, int from, int to)
+{
+    ta_epoch e;
+    int k;
+    for (k = from; k < to; ++k) {
+        make_epoch(k, &e);
+        assert_true(ta_step(f, &e) >= 0);
+    }
+}
+
+static void test_config(void **state)
+{
+    ta_config c;
+    static ta_filter f;
+    (void)state;
+    ta_config_default(&c);
+    assert_int_equal(ta_init(&f, &c), TA_OK);
+    assert_int_equal(ta_init(NULL, &c), TA_ERR_ARG);
+    assert_int_equal(ta_init(&f, NULL), TA_ERR_ARG);
+    c.rate_hz = 0;
+    assert_int_equal(ta_init(&f, &c), TA_ERR_ARG);
+    ta_config_default(&c);
+    c.vel_noise_mps = -1;
+    assert_int_equal(ta_init(&f, &c), TA_ERR_ARG);
+    ta_config_default(&c);
+    c.att_noise_arcsec = TA_R(0.0) / TA_R(0.0) * 0;   /* NaN * 0 is NaN */
+    c.att_noise_arcsec = c.att_noise_arcsec != c.att_noise_arcsec ? c.att_noise_arcsec : (ta_real)NAN;
+    assert_int_equal(ta_init(&f, &c), TA_ERR_ARG);
+    ta_config_default(&c);
+    c.model = (ta_model)7;
+    assert_int_equal(ta_init(&f, &c), TA_ERR_ARG);
+    ta_config_default(&c);
+    c.max_gap_s = TA_R(0.001);   /* shorter than one nominal period */
+    assert_int_equal(ta_init(&f, &c), TA_ERR_ARG);
+}
+
+static void test_estimate_before_first_epoch(void **state)
+{
+    ta_config c;
+    static ta_filter f;
+    ta_estimate e;
+    (void)state;
+    ta_config_default(&c);
+    ta_init(&f, &c);
+    ta_get_estimate(&f, &e);
+    assert_int_equal(e.flags & TA_FLAG_INITIALISED, 0);
+    assert_true(e.angle[0] == 0 && e.sigma[0] == 0);
+}
+
+/* Every bad input: its status, the filter bytes untouched but for the counters. */
+static void test_bad_inputs(void **state)
+{
+    ta_config c;
+    static ta_filter f, before;
+    ta_epoch good, bad;
+    int k;
+    (void)state;
+    ta_config_default(&c);
+    ta_init(&f, &c);
+    run(&f, 0, 400);
+    make_epoch(400, &good);
+    for (k = 0; k < 24; ++k) {
+        ta_status want = TA_ERR_RANGE;
+        bad = good;
+        switch (k) {
+        case 0: bad.ins1.lat = (ta_real)NAN; want = TA_ERR_NOT_FINITE; break;
+        case 1: bad.ins2.vel[1] = (ta_real)INFINITY; want = TA_ERR_NOT_FINITE; break;
+        case 2: bad.ins1.heading = -(ta_real)INFINITY; want = TA_ERR_NOT_FINITE; break;
+        case 3: bad.ins2.roll = (ta_real)NAN; want = TA_ERR_NOT_FINITE; break;
+        case 4: bad.ins1.alt = (ta_real)NAN; want = TA_ERR_NOT_FINITE; break;
+        case 5: bad.ins2.lon = (ta_real)INFINITY; want = TA_ERR_NOT_FINITE; break;
+        case 6: bad.ins1.lat = TA_R(1.6); break;
+        case 7: bad.ins2.pitch = TA_R(-1.6); break;
+        case 8: bad.ins1.roll = TA_R(3.2); break;
+        case 9: bad.ins2.heading = TA_R(7.0); break;
+        case 10: bad.ins1.vel[0] = TA_R(301); break;
+        case 11: bad.ins2.vel[2] = TA_R(-400); break;
+        case 12: bad.ins1.alt = TA_R(-2e4); break;
+        case 13: bad.t_us = good.t_us - 5000; want = TA_ERR_TIME_ORDER; break;   /* = last */
+        case 14: bad.t_us = good.t_us - 10000; want = TA_ERR_TIME_ORDER; break;  /* backwards */
+        case 15: bad.t_us = good.t_us - 3000; want = TA_ERR_TIME_STEP; break;   /* 2 ms step */
+        case 16: bad.has_specific_force = 1; bad.f_b1[1] = (ta_real)NAN; want = TA_ERR_NOT_FINITE; break;
+        case 17: bad.has_specific_force = 1; bad.f_b1[2] = TA_R(5e3); break;
+        case 18: bad.ins2.lat = TA_R(-1.58); break;
+        case 19: bad.ins1.pitch = (ta_real)NAN; want = TA_ERR_NOT_FINITE; break;
+        case 20: bad.ins2.alt = TA_R(2e5); break;
+        case 21: bad.ins1.vel[1] = (ta_real)NAN; want = TA_ERR_NOT_FINITE; break;
+        case 22: bad.ins2.heading = TA_R(-6.5); break;
+        default: bad.ins2.roll = TA_R(-3.5); break;
+        }
+        before = f;
+        assert_int_equal(ta_step(&f, &bad), want);
+        assert_int_equal(f.count.epochs, before.count.epochs + 1);
+        assert_int_equal(f.count.rejected_input, before.count.rejected_input + 1);
+        f.count = before.count;
+        assert_memory_equal(&f, &before, sizeof f);
+    }
+    assert_int_equal(ta_step(NULL, &good), TA_ERR_ARG);
+    assert_int_equal(ta_step(&f, NULL), TA_ERR_ARG);
+    /* and the good epoch still goes in afterwards */
+    assert_int_equal(ta_step(&f, &good), TA_OK);
+}
+
+static void test_converges_on_turning_drive(void **state)
+{
+    ta_config c;
+    static ta_filter f;
+    ta_estimate e;
+    int i;
+    (void)state;
+    ta_config_default(&c);
+    ta_init(&f, &c);
+    run(&f, 0, 40000);   /* 200 s, 600 deg of turn */
+    ta_get_estimate(&f, &e);
+    assert_true(e.flags & TA_FLAG_HEALTHY);
+    for (i = 0; i < 3; ++i) {
+        assert_close((double)e.angle[i] / 4.84813681109536e-6, MIS[i] / 4.84813681109536e-6, 1.0);
+        assert_true(e.flags & (TA_FLAG_CONV_THETA << i));
+    }
+    assert_int_equal(e.count.used, 40000);
+}
+
+static void test_gap_resumes(void **state)
+{
+    ta_config c;
+    static ta_filter f;
+    ta_epoch e;
+    ta_estimate a, b;
+    (void)state;
+    ta_config_default(&c);
+    ta_init(&f, &c);
+    run(&f, 0, 2000);
+    ta_get_estimate(&f, &a);
+    make_epoch(3000, &e);      /* 5 s later */
+    assert_int_equal(ta_step(&f, &e), TA_GAP);
+    ta_get_estimate(&f, &b);
+    assert_int_equal(b.count.gaps, 1);
+    assert_true(b.flags & TA_FLAG_HEALTHY);
+    /* the estimate holds across the gap (a fused epoch, not a jump) */
+    assert_close((double)b.angle[2], (double)a.angle[2], 5 * 4.85e-6);
+    run(&f, 3001, 6000);
+    ta_get_estimate(&f, &b);
+    assert_true(b.flags & TA_FLAG_HEALTHY);
+    assert_close((double)b.angle[2] / 4.848e-6, MIS[2] / 4.848e-6, 2.0);
+}
+
+static void test_compensate(void **state)
+{
+    ta_config c;
+    static ta_filter f;
+    ta_epoch e;
+    ta_real roll, pitch, heading;
+    (void)state;
+    ta_config_default(&c);
+    ta_init(&f, &c);
+    run(&f, 0, 20000);
+    make_epoch(20000, &e);
+    assert_int_equal(ta_compensate(&f, &e.ins2, &roll, &pitch, &heading), TA_OK);
+    /* INS2 compensated into b1 is INS1, to the estimate's accuracy (arcsec) */
+    assert_close((double)pitch, (double)e.ins1.pitch, 3e-5);
+    assert_close((double)roll, (double)e.ins1.roll, 3e-5);
+    assert_close((double)ta_wrap_pi(heading - e.ins1.heading), 0.0, 3e-5);
+    assert_int_equal(ta_compensate(NULL, &e.ins2, &roll, &pitch, &heading), TA_ERR_ARG);
+}
+
+static void test_blob_round_trip(void **state)
+{
+    ta_config c;
+    static ta_filter f, g;
+    static uint8_t blob[8192];
+    ta_estimate ef, eg;
+    size_t n;
+    (void)state;
+    ta_config_default(&c);
+    c.model = TA_MODEL_PAPER;
+    ta_init(&f, &c);
+    run(&f, 0, 3000);
+    n = ta_save(&f, blob, sizeof blob);
+    assert_int_equal(n, ta_blob_size());
+    assert_true(n < sizeof blob);
+    assert_int_equal(ta_save(&f, blob, n - 1), 0);
+    assert_int_equal(ta_save(&f, NULL, n), 0);
+    ta_config_default(&c);
+    ta_init(&g, &c);
+    assert_int_equal(ta_restore(&g, blob, n), TA_OK);
+    assert_int_equal(g.cfg.model, TA_MODEL_PAPER);
+    /* continuing both gives the same bits */
+    run(&f, 3000, 5000);
+    run(&g, 3000, 5000);
+    ta_get_estimate(&f, &ef);
+    ta_get_estimate(&g, &eg);
+    assert_memory_equal(&ef, &eg, sizeof ef);
+    assert_memory_equal(&f, &g, sizeof f);
+}
+
+static void test_blob_rejects_damage(void **state)
+{
+    ta_config c;
+    static ta_filter f, g, keep;
+    static uint8_t blob[8192], bad[8192];
+    size_t n, i;
+    (void)state;
+    ta_config_default(&c);
+    ta_init(&f, &c);
+    run(&f, 0, 500);
+    n = ta_save(&f, blob, sizeof blob);
+    ta_init(&g, &c);
+    run(&g, 0, 10);
+    keep = g;
+    assert_int_equal(ta_restore(&g, blob, n - 1), TA_ERR_BLOB_SIZE);
+    assert_int_equal(ta_restore(&g, blob, 3), TA_ERR_BLOB_SIZE);
+    assert_int_equal(ta_restore(NULL, blob, n), TA_ERR_ARG);
+    for (i = 0; i < n; i += 37) {          /* any flipped bit: caught, g untouched */
+        memcpy(bad, blob, n);
+        bad[i] ^= 0x10;
+        assert_true(ta_restore(&g, bad, n) < 0);
+    }
+    memcpy(bad, blob, n);
+    bad[6] = (uint8_t)(sizeof(ta_real) == 4 ? 8 : 4);   /* the other scalar type */
+    assert_int_equal(ta_restore(&g, bad, n), TA_ERR_BLOB_FORMAT);
+    memcpy(bad, blob, n);
+    bad[0] = 'X';
+    assert_int_equal(ta_restore(&g, bad, n), TA_ERR_BLOB_FORMAT);
+    memcpy(bad, blob, n);
+    bad[4] = 99;                                        /* another version */
+    assert_int_equal(ta_restore(&g, bad, n), TA_ERR_BLOB_FORMAT);
+    /* CRC-valid but invalid content (a buggy writer): a NaN variance */
+    memcpy(bad, blob, n);
+    {
+        size_t off = 8 + 20 * sizeof(ta_real) + 4;   /* x[0], after the configuration */
+        const ta_real nan = (ta_real)NAN;
+        uint32_t crc;
+        memcpy(&bad[off], &nan, sizeof nan);
+        crc = ta_crc32(bad, n - 4);
+        bad[n - 4] = (uint8_t)crc;
+        bad[n - 3] = (uint8_t)(crc >> 8);
+        bad[n - 2] = (uint8_t)(crc >> 16);
+        bad[n - 1] = (uint8_t)(crc >> 24);
+        assert_int_equal(ta_restore(&g, bad, n), TA_ERR_BLOB_FORMAT);
+    }
+    assert_memory_equal(&g, &keep, sizeof g);
+    /* the CRC is zlib's */
+    assert_int_equal(ta_crc32((const uint8_t *)"123456789", 9), 0xCBF43926u);
+}
+
+static void test_status_strings(void **state)
+{
+    int s;
+    (void)state;
+    for (s = -10; s <= 1; ++s) {
+        assert_non_null(ta_status_str((ta_status)s));
+    }
+    assert_string_equal(ta_status_str(TA_ERR_TIME_ORDER), "time tag not after the last epoch");
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_config),
+        cmocka_unit_test(test_estimate_before_first_epoch),
+        cmocka_unit_test(test_bad_inputs),
+        cmocka_unit_test(test_converges_on_turning_drive),
+        cmocka_unit_test(test_gap_resumes),
+        cmocka_unit_test(test_compensate),
+        cmocka_unit_test(test_blob_round_trip),
+        cmocka_unit_test(test_blob_rejects_damage),
+        cmocka_unit_test(test_status_strings),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
