@@ -110,6 +110,10 @@ typedef struct {
     ta_real converged_sigma_arcsec; /**< converged flag threshold; default 2 */
     ta_real gate_sigma;           /**< reject a scalar update whose innovation exceeds this many
                                        sigmas; 0 disables; default 6 */
+    ta_real reset_after_s;        /**< a measurement gated this long without a break means the
+                                       INS outputs jumped (re-alignment, restart): the velocity or
+                                       platform-angle states get their initial variance back;
+                                       default 1 s */
     ta_real max_speed_mps;        /**< input validation; default 300 */
 } ta_config;
 
@@ -144,6 +148,7 @@ typedef struct {
     uint32_t gated;           /**< scalar updates rejected by the innovation gate */
     uint32_t att_skipped;     /**< attitude updates skipped at a singular attitude (paper model) */
     uint32_t bounded;         /**< variances clamped to their bounds */
+    uint32_t resets;          /**< velocity or platform-angle states re-opened after a jump */
 } ta_counters;
 
 /** The calibration result. */
@@ -174,6 +179,7 @@ typedef struct {
     ta_real q_diag[TA_NX];    /* continuous process noise spectral densities */
     ta_real q_pending[TA_NX]; /* static-state process noise not yet added to the factors */
     uint32_t since_noise;     /* epochs since the pending noise was last added */
+    uint32_t gated_run[2];    /* consecutive epochs with velocity / attitude updates gated */
     ta_real var_min[TA_NX], var_max[TA_NX];
     int64_t t_last_us;
     ta_real vel1_last[3];

@@ -11,12 +11,14 @@
 #include "internal.h"
 
 #define TA_BLOB_VERSION 1u
-#define N_CFG_REALS 19
+#define N_CFG_REALS 20
+#define N_COUNTERS 9
 /* reals: configuration (+ max_speed), x, U above its diagonal, d, q_hat, INS1's last velocity,
  * pending static-state noise */
 #define N_REALS (N_CFG_REALS + 1 + TA_NX + TA_NX * (TA_NX - 1) / 2 + TA_NX + 4 + 3 + (TA_NX - TA_NY))
-/* u32 words: model, time tag (2), initialised, epochs since the noise batch, 8 counters, CRC */
-#define N_U32 (1 + 2 + 1 + 1 + 8 + 1)
+/* u32 words: model, time tag (2), initialised, epochs since the noise batch, gated runs (2),
+ * counters, CRC */
+#define N_U32 (1 + 2 + 1 + 1 + 2 + N_COUNTERS + 1)
 #define HEADER 8
 
 typedef struct {
@@ -75,7 +77,7 @@ static ta_real get_real(reader *r)
 }
 
 /* The counters, in a fixed order shared by save and restore. */
-static void counter_list(ta_counters *c, uint32_t **out)
+static void counter_list(ta_counters *c, uint32_t *out[N_COUNTERS])
 {
     out[0] = &c->epochs;
     out[1] = &c->used;
@@ -85,6 +87,7 @@ static void counter_list(ta_counters *c, uint32_t **out)
     out[5] = &c->gated;
     out[6] = &c->att_skipped;
     out[7] = &c->bounded;
+    out[8] = &c->resets;
 }
 
 /* The configuration's reals, in a fixed order shared by save and restore. */
@@ -96,7 +99,7 @@ static int cfg_reals(ta_config *c, ta_real **out)
         &c->accel_bias_ug[0], &c->accel_bias_ug[1], &c->accel_vrw_ugpshz[0],
         &c->accel_vrw_ugpshz[1], &c->accel_bias_rw_ug_sqrts, &c->vel_noise_mps,
         &c->att_noise_arcsec, &c->init_vel_sigma_mps, &c->init_att_sigma_arcsec,
-        &c->init_mis_sigma_deg, &c->converged_sigma_arcsec, &c->gate_sigma};
+        &c->init_mis_sigma_deg, &c->converged_sigma_arcsec, &c->gate_sigma, &c->reset_after_s};
     int i;
     for (i = 0; i < N_CFG_REALS; ++i) {
         out[i] = list[i];
@@ -130,7 +133,7 @@ size_t ta_save(const ta_filter *f, uint8_t *buf, size_t cap)
     ta_real *cr[N_CFG_REALS];
     int i, j;
     ta_counters cnt;
-    uint32_t *cl[8];
+    uint32_t *cl[N_COUNTERS];
     if (f == NULL || buf == NULL || cap < ta_blob_size()) {
         return 0;
     }
@@ -176,9 +179,11 @@ size_t ta_save(const ta_filter *f, uint8_t *buf, size_t cap)
     put_u32(&w, (uint32_t)((uint64_t)f->t_last_us >> 32));
     put_u32(&w, (uint32_t)(f->initialised != 0));
     put_u32(&w, f->since_noise);
+    put_u32(&w, f->gated_run[0]);
+    put_u32(&w, f->gated_run[1]);
     cnt = f->count;
     counter_list(&cnt, cl);
-    for (i = 0; i < 8; ++i) {
+    for (i = 0; i < N_COUNTERS; ++i) {
         put_u32(&w, *cl[i]);
     }
     put_u32(&w, ta_crc32(buf, w.n));
@@ -190,7 +195,7 @@ ta_status ta_restore(ta_filter *f, const uint8_t *buf, size_t len)
     reader r;
     ta_filter tmp;
     ta_real *cr[N_CFG_REALS];
-    uint32_t model, init, since, counters[8], lo, hi, *cl[8];
+    uint32_t model, init, since, runs[2], counters[N_COUNTERS], lo, hi, *cl[N_COUNTERS];
     ta_real x[TA_NX], uu[TA_NX * (TA_NX - 1) / 2], dd[TA_NX], q[4], vel[3], qp[TA_NX], qn = 0;
     const size_t size = ta_blob_size();
     int i, j, k;
@@ -243,7 +248,9 @@ ta_status ta_restore(ta_filter *f, const uint8_t *buf, size_t len)
     hi = get_u32(&r);
     init = get_u32(&r);
     since = get_u32(&r);
-    for (i = 0; i < 8; ++i) {
+    runs[0] = get_u32(&r);
+    runs[1] = get_u32(&r);
+    for (i = 0; i < N_COUNTERS; ++i) {
         counters[i] = get_u32(&r);
     }
     /* content checks: a CRC-valid blob from a buggy writer is still not trusted */
@@ -285,9 +292,11 @@ ta_status ta_restore(ta_filter *f, const uint8_t *buf, size_t len)
     tmp.t_last_us = (int64_t)(((uint64_t)hi << 32) | lo);
     tmp.initialised = (int)init;
     counter_list(&tmp.count, cl);
-    for (i = 0; i < 8; ++i) {
+    for (i = 0; i < N_COUNTERS; ++i) {
         *cl[i] = counters[i];
     }
+    tmp.gated_run[0] = runs[0];
+    tmp.gated_run[1] = runs[1];
     *f = tmp;
     return TA_OK;
 }

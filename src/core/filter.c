@@ -41,6 +41,7 @@ void ta_config_default(ta_config *cfg)
     cfg->init_mis_sigma_deg = 1;
     cfg->converged_sigma_arcsec = 2;
     cfg->gate_sigma = 6;
+    cfg->reset_after_s = 1;
     cfg->max_speed_mps = 300;
 }
 
@@ -55,7 +56,8 @@ int ta_config_valid(const ta_config *c)
     int i, ok = 1;
     const ta_real *pos[] = {&c->rate_hz, &c->max_gap_s, &c->vel_noise_mps, &c->att_noise_arcsec,
                             &c->init_vel_sigma_mps, &c->init_att_sigma_arcsec,
-                            &c->init_mis_sigma_deg, &c->converged_sigma_arcsec, &c->max_speed_mps};
+                            &c->init_mis_sigma_deg, &c->converged_sigma_arcsec, &c->max_speed_mps,
+                            &c->reset_after_s};
     const ta_real *nonneg[] = {&c->gyro_bias_dph[0], &c->gyro_bias_dph[1], &c->gyro_arw_dpsh[0],
                                &c->gyro_arw_dpsh[1], &c->accel_bias_ug[0], &c->accel_bias_ug[1],
                                &c->accel_vrw_ugpshz[0], &c->accel_vrw_ugpshz[1],
@@ -232,12 +234,34 @@ static int scalar_update(ta_filter *f, const int *idx, const ta_real *val, int m
     return 0;
 }
 
+/* A measurement group gated for reset_after_s without a break: its INS error states jumped.
+ * They get their initial variance added (correlations kept, so it is exact in UD form). */
+static void track_gating(ta_filter *f, int group, int gated)
+{
+    const uint32_t limit = (uint32_t)(f->cfg.reset_after_s * f->cfg.rate_hz) + 1;
+    int i;
+    if (!gated) {
+        f->gated_run[group] = 0;
+        return;
+    }
+    if (++f->gated_run[group] < limit) {
+        return;
+    }
+    for (i = 0; i < (group == 0 ? 2 : 3); ++i) {
+        const int s = group == 0 ? TA_X_VE + i : TA_X_PHI_E + i;
+        ta_ud_add_variance(&f->cov, s, group == 0 ? sq(f->cfg.init_vel_sigma_mps)
+                                                  : sq(f->cfg.init_att_sigma_arcsec * TA_ARCSEC));
+    }
+    f->gated_run[group] = 0;
+    f->count.resets++;
+}
+
 static void measurement_update(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1,
                                const ta_mat3 *c2)
 {
     ta_real dx[TA_NX] = {0};
     ta_real r[3], jac[3][3];
-    int i, k;
+    int i, k, gated = 0;
     ta_mat3 chat;
 
     /* velocity difference INS2 - INS1, E and N */
@@ -245,8 +269,10 @@ static void measurement_update(ta_filter *f, const ta_epoch *e, const ta_mat3 *c
         const int idx = TA_X_VE + i;
         const ta_real one = 1;
         const ta_real innov = (e->ins2.vel[i] - e->ins1.vel[i]) - f->x[idx];
-        scalar_update(f, &idx, &one, 1, innov, f->r_e[0], dx);
+        gated |= scalar_update(f, &idx, &one, 1, innov, f->r_e[0], dx);
     }
+    track_gating(f, 0, gated);
+    gated = 0;
     /* attitude difference: r = J (C_b1^n mu - dphi) */
     ta_quat_to_dcm(f->q_hat, &chat);
     if (ta_attitude_residual(f->cfg.model, c1, c2, &chat, &f->x[TA_X_PHI_E], r, jac) != 0) {
@@ -262,8 +288,9 @@ static void measurement_update(ta_filter *f, const ta_epoch *e, const ta_mat3 *c
                 val[3 + k] = jac[i][0] * c1->m[0][k] + jac[i][1] * c1->m[1][k] +
                              jac[i][2] * c1->m[2][k];
             }
-            scalar_update(f, idx, val, 6, r[i], f->r_e[1], dx);
+            gated |= scalar_update(f, idx, val, 6, r[i], f->r_e[1], dx);
         }
+        track_gating(f, 1, gated);
     }
     for (i = 0; i < TA_NX; ++i) {
         f->x[i] += dx[i];

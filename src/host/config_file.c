@@ -30,6 +30,7 @@ static const key_def KEYS[] = {
     K(init_mis_sigma_deg, 0, "initial misalignment sigma [deg]"),
     K(converged_sigma_arcsec, 0, "converged below this sigma [arcsec]"),
     K(gate_sigma, 0, "innovation gate [sigmas], 0 = off"),
+    K(reset_after_s, 0, "re-open INS error states after this long gated [s]"),
     K(max_speed_mps, 0, "input validation: largest velocity component [m/s]"),
 };
 #undef K

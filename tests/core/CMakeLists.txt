@@ -15,3 +15,18 @@ foreach(scalar float double)
     add_test(NAME ${t}_${scalar} COMMAND ${t}_${scalar})
   endforeach()
 endforeach()
+
+# Tests on simulated data: a fixture runs the simulator (tools/setup made .venv) once.
+set(TA_SIM ${PROJECT_SOURCE_DIR}/.venv/bin/twinalign-sim)
+set(TA_PAPER_DATA ${PROJECT_BINARY_DIR}/testdata/paper-seed1)
+add_test(NAME sim_paper_data
+         COMMAND ${TA_SIM} --scenario paper --seed 1 --no-plots -q --out ${TA_PAPER_DATA})
+set_tests_properties(sim_paper_data PROPERTIES FIXTURES_SETUP paper_data)
+foreach(scalar float double)
+  add_executable(test_paper_long_${scalar} test_paper_long.c)
+  target_link_libraries(test_paper_long_${scalar} PRIVATE twinalign_host_${scalar} cmocka::cmocka)
+  target_include_directories(test_paper_long_${scalar} PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
+  target_compile_options(test_paper_long_${scalar} PRIVATE ${TA_WARNINGS} -Wno-missing-prototypes)
+  add_test(NAME test_paper_long_${scalar} COMMAND test_paper_long_${scalar} ${TA_PAPER_DATA})
+  set_tests_properties(test_paper_long_${scalar} PROPERTIES FIXTURES_REQUIRED paper_data)
+endforeach()
