@@ -7,16 +7,17 @@
  * instance per thread); separate instances are independent.
  *
  * Method (Hua et al., Sensors 2018, with the fixes of docs/conventions.md): an error-state
- * Kalman filter whose 15 states are INS2's errors relative to INS1 and the misalignment,
+ * Kalman filter whose 16 states are INS2's errors relative to INS1 and the misalignment,
  *
- *   x = [dV_E dV_N | phi_E phi_N phi_U | dlon dlat | eps_x eps_y eps_z | nab_x nab_y |
+ *   x = [dV_E dV_N | phi_E phi_N phi_U | dlon dlat | eps_x eps_y eps_z | nab_x nab_y nab_z |
  *        mu_theta mu_gamma mu_psi]
  *
  * dV: velocity difference INS2 - INS1 [m/s] in n; phi: INS2's platform angles relative to
  * INS1 [rad], C_b2^n' = exp(-[phi x]) C_b1^n C_b2^b1; dlon, dlat: position difference [rad];
- * eps: relative gyro drift in b1 [rad/s]; nab: relative accelerometer bias, b1 x and y [m/s^2];
+ * eps: relative gyro drift in b1 [rad/s]; nab: relative accelerometer bias in b1 [m/s^2] (all
+ * three axes: z reaches the horizontal channels on every hill, see docs/filter.md);
  * mu: misalignment error [rad], a rotation vector in b1 about the current estimate
- * (C_b2^b1 = exp([mu x]) C_hat), folded into C_hat after every update. The measurements are
+ * (C_b2^b1 = exp([mu x]) C_hat), folded into C_hat once it exceeds 2 arcsec. The measurements are
  * the horizontal velocity difference and the attitude difference, fused as sequential scalar
  * updates. The covariance is kept factorised, P = U D U^T (Bierman's scalar update, Thornton's
  * weighted Gram-Schmidt time update), so float32 keeps the 1e-9 spread of variances that the
@@ -39,7 +40,7 @@
 extern "C" {
 #endif
 
-#define TA_NX 15 /**< number of filter states */
+#define TA_NX 16 /**< number of filter states */
 /** States from TA_NY on are static (x' = noise only: drifts, biases, misalignment). The
  * time update relies on it; states added later (time offset, lever arm) go there too. */
 #define TA_NY 7
@@ -50,7 +51,7 @@ enum {
     TA_X_PHI_E, TA_X_PHI_N, TA_X_PHI_U,
     TA_X_DLON, TA_X_DLAT,
     TA_X_EPS_X, TA_X_EPS_Y, TA_X_EPS_Z,
-    TA_X_NAB_X, TA_X_NAB_Y,
+    TA_X_NAB_X, TA_X_NAB_Y, TA_X_NAB_Z,
     TA_X_MU_THETA, TA_X_MU_GAMMA, TA_X_MU_PSI
 };
 

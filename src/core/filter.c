@@ -113,7 +113,7 @@ void ta_set_noise(ta_filter *f)
             q = sq(c->gyro_bias_rw_dph_sqrth * DPH / 60);
             lo = sq(TA_R(1e-6) * DPH);
             hi = sq(TA_R(10.0) * DPH);
-        } else if (i <= TA_X_NAB_Y) {
+        } else if (i <= TA_X_NAB_Z) {
             p0 = nab0 > 0 ? nab0 : sq(TA_R(0.1) * UG);
             q = sq(c->accel_bias_rw_ug_sqrts * UG);
             lo = sq(TA_R(1e-3) * UG);
@@ -234,6 +234,19 @@ static int scalar_update(ta_filter *f, const int *idx, const ta_real *val, int m
     return 0;
 }
 
+/* The misalignment estimate C_b2^b1 = exp([mu x]) C_hat. */
+static void estimate_dcm(const ta_filter *f, ta_mat3 *c)
+{
+    ta_mat3 e, q;
+    ta_quat_to_dcm(f->q_hat, &q);
+    ta_rotvec_to_dcm(&f->x[TA_X_MU_THETA], &e);
+    ta_mat3_mul(&e, &q, c);
+}
+
+/* mu is folded into C_hat once it exceeds this [rad]: in float, adding each epoch's 1e-9 rad
+ * correction to a quaternion of a 3 deg rotation would round it away; mu itself keeps it. */
+#define FOLD_RAD TA_R(1e-5)
+
 /* A measurement group gated for reset_after_s without a break: its INS error states jumped.
  * They get their initial variance added (correlations kept, so it is exact in UD form). */
 static void track_gating(ta_filter *f, int group, int gated)
@@ -274,7 +287,7 @@ static void measurement_update(ta_filter *f, const ta_epoch *e, const ta_mat3 *c
     track_gating(f, 0, gated);
     gated = 0;
     /* attitude difference: r = J (C_b1^n mu - dphi) */
-    ta_quat_to_dcm(f->q_hat, &chat);
+    estimate_dcm(f, &chat);
     if (ta_attitude_residual(f->cfg.model, c1, c2, &chat, &f->x[TA_X_PHI_E], r, jac) != 0) {
         f->count.att_skipped++;
     } else {
@@ -295,9 +308,12 @@ static void measurement_update(ta_filter *f, const ta_epoch *e, const ta_mat3 *c
     for (i = 0; i < TA_NX; ++i) {
         f->x[i] += dx[i];
     }
-    /* fold the misalignment correction into C_hat: C_hat <- exp([mu x]) C_hat, mu <- 0 */
-    ta_quat_rotate_left(f->q_hat, &f->x[TA_X_MU_THETA]);
-    f->x[TA_X_MU_THETA] = f->x[TA_X_MU_GAMMA] = f->x[TA_X_MU_PSI] = 0;
+    /* fold a large misalignment correction into C_hat: C_hat <- exp([mu x]) C_hat, mu <- 0 */
+    if (ta_fabs(f->x[TA_X_MU_THETA]) > FOLD_RAD || ta_fabs(f->x[TA_X_MU_GAMMA]) > FOLD_RAD ||
+        ta_fabs(f->x[TA_X_MU_PSI]) > FOLD_RAD) {
+        ta_quat_rotate_left(f->q_hat, &f->x[TA_X_MU_THETA]);
+        f->x[TA_X_MU_THETA] = f->x[TA_X_MU_GAMMA] = f->x[TA_X_MU_PSI] = 0;
+    }
 }
 
 /* Keep every variance within its bounds: a shrunk state keeps its correlations; a variance
@@ -453,7 +469,7 @@ void ta_get_estimate(const ta_filter *f, ta_estimate *out)
         return;
     }
     out->t_us = f->t_last_us;
-    ta_quat_to_dcm(f->q_hat, &chat);
+    estimate_dcm(f, &chat);
     ta_dcm_to_euler(&chat, &psi, &theta, &gamma);
     out->angle[0] = theta;
     out->angle[1] = gamma;
@@ -495,7 +511,7 @@ ta_status ta_compensate(const ta_filter *f, const ta_ins_sample *ins2, ta_real *
         return TA_ERR_ARG;
     }
     attitude_dcm(ins2, &c2);
-    ta_quat_to_dcm(f->q_hat, &chat);
+    estimate_dcm(f, &chat);
     ta_mat3_mult(&c2, &chat, &c);   /* C_b2^n C_hat^T = estimated C_b1^n */
     ta_dcm_to_euler(&c, &psi, &theta, &gamma);
     *roll = gamma;

@@ -78,8 +78,9 @@ void ta_error_dynamics(const ta_nav *nav, ta_sparse *F)
         }
     }
     for (i = 0; i < 2; ++i) {
-        fy[TA_X_VE + i][TA_X_NAB_X] = c->m[i][0];
-        fy[TA_X_VE + i][TA_X_NAB_Y] = c->m[i][1];
+        for (j = 0; j < 3; ++j) {
+            fy[TA_X_VE + i][TA_X_NAB_X + j] = c->m[i][j];
+        }
     }
     /* position: dlon' = d/dx [V_E / ((R_N + h) cos L)], dlat' = d/dx [V_N / (R_M + h)] */
     fy[TA_X_DLON][TA_X_VE] = 1 / (rnh * cl);

@@ -47,7 +47,7 @@ int ta_euler_jacobian(const ta_mat3 *p, ta_real j[3][3]);
 
 /**
  * Attitude residual and its Jacobian for the model, about the prediction
- * P = exp(-[phi x]) C_b1^n C_hat:
+ * P = exp(-[phi x]) C_b1^n C_hat (c_hat: the whole misalignment estimate, mu included):
  *   dcm:   r = log(C_b2^n P^T) (rotation vector in n), J = I;
  *   paper: r = Euler(C_b2^n) - Euler(P) (theta, gamma, psi; gamma and psi wrapped), J as above.
  * The measurement is r = J (C_b1^n mu - dphi). Returns 0, or -1 if singular (paper model).

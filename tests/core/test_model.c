@@ -121,7 +121,7 @@ typedef struct {
 /*
  * Nonlinear rate of the error state x (INS2 relative to INS1): INS2's computed frame is
  * C2' = exp(-[phi x]) C1, its velocity v1 + dV (dV_U = 0), its position (lat + dlat,
- * lon + dlon), its gyro and accelerometer err by eps and (nab_x, nab_y, 0) in b1.
+ * lon + dlon), its gyro and accelerometer err by eps and nab in b1.
  */
 static void error_rate(nominal *n, const double x[TA_NX], double xdot[TA_NX])
 {
@@ -140,7 +140,7 @@ static void error_rate(nominal *n, const double x[TA_NX], double xdot[TA_NX])
     transpose(n->c1, c1t);
     for (i = 0; i < 3; ++i) {
         fb[i] = c1t[i][0] * n->f_n[0] + c1t[i][1] * n->f_n[1] + c1t[i][2] * n->f_n[2];
-        f2b[i] = fb[i] + (i == 0 ? x[TA_X_NAB_X] : i == 1 ? x[TA_X_NAB_Y] : 0.0);
+        f2b[i] = fb[i] + x[TA_X_NAB_X + i];
     }
     for (i = 0; i < 3; ++i) {
         f2n[i] = c2[i][0] * f2b[0] + c2[i][1] * f2b[1] + c2[i][2] * f2b[2];
@@ -198,7 +198,7 @@ static void check_F(nominal *n)
     double x[TA_NX], gp[TA_NX], gm[TA_NX];
     /* perturbation sizes: small against the nonlinearity, large against round-off */
     const double step[TA_NX] = {1e-3, 1e-3, 1e-6, 1e-6, 1e-6, 1e-8, 1e-8, 1e-7, 1e-7, 1e-7,
-                                1e-4, 1e-4, 1e-6, 1e-6, 1e-6};
+                                1e-4, 1e-4, 1e-4, 1e-6, 1e-6, 1e-6};
     int i, j;
     nav.lat = TA_R(n->lat);
     nav.alt = TA_R(n->h);

@@ -1,0 +1,160 @@
+"""twinalign-accuracy: Monte Carlo accuracy of the calibration on simulated drives.
+
+For each seed: simulate (twinalign-sim's engine), run the C runner (build/twinalign-float and
+build/twinalign-double) with each attitude model, and score the estimate CSV against the truth.
+Reports per-axis RMS error over the seeds at given times, the time after which the error stays
+within 5 and 1 arcsec, and the NEES (mean of (error / sigma)^2; 1 for a consistent filter).
+"""
+
+import argparse
+import json
+import math
+import subprocess
+import sys
+import tempfile
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+import numpy as np
+
+from . import estimate, scenario, sim
+
+ROOT = Path(__file__).resolve().parents[2]
+TIMES = (100.0, 200.0, 300.0, 600.0)
+
+
+def runner(scalar):
+    path = ROOT / "build" / f"twinalign-{scalar}"
+    if not path.is_file():
+        raise FileNotFoundError(f"{path} is missing: build first (tools/setup)")
+    return path
+
+
+def _simulate(job):
+    doc, seed, out = job
+    out = Path(out)
+    if not (out / "truth.json").is_file():
+        res = sim.simulate(scenario.parse(doc), seed=seed)
+        sim.write_outputs(res, out)
+    return str(out)
+
+
+def simulate_all(doc, seeds, work, jobs=2):
+    """Simulate every seed of the scenario document into work/seed-N (cached)."""
+    name = doc.get("name", "scenario")
+    todo = [(doc, s, str(Path(work) / f"{name}-seed{s}")) for s in seeds]
+    if jobs > 1 and len(todo) > 1:
+        with ProcessPoolExecutor(max_workers=jobs) as ex:
+            return [Path(p) for p in ex.map(_simulate, todo)]
+    return [Path(_simulate(j)) for j in todo]
+
+
+def run_one(data_dir, model, scalar, extra=()):
+    out = data_dir / f"est-{model}-{scalar}.csv"
+    cmd = [str(runner(scalar)), "--ins1", str(data_dir / "ins1.csv"), "--ins2",
+           str(data_dir / "ins2.csv"), "--out", str(out), "--model", model, "-q", *extra]
+    subprocess.run(cmd, check=True)
+    return estimate.read(out)
+
+
+def score(runs, truth_list, times=TIMES):
+    """Aggregate metrics over seeds for one (model, scalar)."""
+    errs, sigs, ts, flags = [], [], [], []
+    for est, truth in zip(runs, truth_list):
+        t, e, s = estimate.errors(est, truth)
+        ts.append(t)
+        errs.append(e)
+        sigs.append(s)
+        flags.append(int(est["converged"][-1]))
+    out = {"rms": {}, "nees": {}, "settle5": [], "settle1": [], "final_flags": flags}
+    for when in times:
+        e = np.array([estimate.at_time(t, e, when) for t, e in zip(ts, errs)])
+        s = np.array([estimate.at_time(t, s, when) for t, s in zip(ts, sigs)])
+        out["rms"][when] = np.sqrt(np.nanmean(e**2, axis=0)).tolist()
+        out["nees"][when] = np.nanmean((e / s) ** 2, axis=0).tolist()
+    late = [np.mean((e[t >= 100] / s[t >= 100]) ** 2, axis=0) for t, e, s in zip(ts, errs, sigs)]
+    out["nees_after_100s"] = np.mean(late, axis=0).tolist()
+    out["settle5"] = np.array([estimate.settle_time(t, e, 5.0) for t, e in zip(ts, errs)]).tolist()
+    out["settle1"] = np.array([estimate.settle_time(t, e, 1.0) for t, e in zip(ts, errs)]).tolist()
+    out["sigma_final"] = np.mean([s[-1] for s in sigs], axis=0).tolist()
+    return out
+
+
+def evaluate(doc, seeds, models=("dcm", "paper"), scalars=("double", "float"), work=None, jobs=2):
+    """Simulate and run everything; return {(model, scalar): metrics}."""
+    work = Path(work or tempfile.mkdtemp(prefix="twinalign-acc-"))
+    dirs = simulate_all(doc, seeds, work, jobs)
+    truths = [estimate.truth_angles(d / "truth.json") for d in dirs]
+    results = {}
+    for model in models:
+        for scalar in scalars:
+            runs = [run_one(d, model, scalar) for d in dirs]
+            results[(model, scalar)] = score(runs, truths)
+    return results
+
+
+def fmt_table(results, title):
+    lines = [title]
+    hdr = "model  scalar |" + "".join(f"  RMS@{int(t):3d}s (th ga ps)   " for t in TIMES)
+    lines.append(hdr)
+    for (model, scalar), m in results.items():
+        row = f"{model:6s} {scalar:6s} |"
+        for t in TIMES:
+            row += "  " + " ".join(f"{v:6.3f}" for v in m["rms"][t]) + "    "
+        lines.append(row)
+    lines.append("model  scalar | settle <5\" (worst seed, s)   settle <1\" (worst seed, s)   "
+                 "NEES after 100 s (th ga ps)   final sigma")
+    for (model, scalar), m in results.items():
+        s5 = np.max(m["settle5"], axis=0)
+        s1 = np.max(m["settle1"], axis=0)
+        lines.append(f"{model:6s} {scalar:6s} | " + " ".join(f"{v:7.1f}" for v in s5) + "    "
+                     + " ".join(f"{v:7.1f}" for v in s1) + "    "
+                     + " ".join(f"{v:6.2f}" for v in m["nees_after_100s"]) + "    "
+                     + " ".join(f"{v:6.3f}" for v in m["sigma_final"]))
+    return "\n".join(lines)
+
+
+def large_misalignment_doc(base="paper", angles=(1.2, -2.5, 3.0)):
+    doc = json.loads(scenario.preset_text(base))
+    doc["name"] = f"{base}-large"
+    doc["misalignment_deg"] = dict(zip(("dtheta", "dgamma", "dpsi"), angles))
+    return doc
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(prog="twinalign-accuracy", description=__doc__.split(":", 1)[1].strip(),
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--seeds", type=int, default=10, help="number of seeds (default 10)")
+    p.add_argument("--scenario", default="paper", help="preset or scenario file (default paper)")
+    p.add_argument("--large", action="store_true", help="also 1.2, -2.5, 3.0 deg misalignments")
+    p.add_argument("--work", type=Path, help="folder for the simulations (kept; default a temp dir)")
+    p.add_argument("--json", type=Path, help="write the metrics here")
+    p.add_argument("--jobs", type=int, default=2)
+    args = p.parse_args(argv)
+    try:
+        doc = (json.loads(scenario.preset_text(args.scenario)) if args.scenario in scenario.PRESETS
+               else scenario.load_document(args.scenario))
+        scenario.parse(doc)
+    except scenario.ScenarioError as e:
+        print(f"twinalign-accuracy: error: {args.scenario}: {e}", file=sys.stderr)
+        return 2
+    seeds = list(range(1, args.seeds + 1))
+    everything = {}
+    res = evaluate(doc, seeds, work=args.work, jobs=args.jobs)
+    print(fmt_table(res, f"{doc.get('name')}: {len(seeds)} seeds, misalignment "
+                         f"{doc['misalignment_deg']} deg (arcsec)"))
+    everything[doc.get("name", "scenario")] = res
+    if args.large:
+        big = large_misalignment_doc(args.scenario if args.scenario in scenario.PRESETS else "paper")
+        res = evaluate(big, seeds, work=args.work, jobs=args.jobs)
+        print()
+        print(fmt_table(res, f"{big['name']}: misalignment {big['misalignment_deg']} deg"))
+        everything[big["name"]] = res
+    if args.json:
+        flat = {name: {f"{m}-{s}": v for (m, s), v in r.items()} for name, r in everything.items()}
+        args.json.write_text(json.dumps(flat, indent=1, default=float))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
