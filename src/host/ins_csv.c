@@ -71,7 +71,7 @@ int ta_csv_next(ta_csv_reader *r, int64_t *t_us, ta_ins_sample *s)
             (col == NCOL - 1 && *end != '\0')) {
             if (end != p && col < NCOL - 1 && *end == '\0') {
                 snprintf(r->err, sizeof r->err, "%s:%ld:%d: expected %d columns, got %d", r->path,
-                         r->line, col + 1, NCOL, col + 1);
+                         r->line, col + 2, NCOL, col + 1);
             } else if (end != p && col == NCOL - 1 && *end == ',') {
                 snprintf(r->err, sizeof r->err, "%s:%ld:%d: more than %d columns", r->path,
                          r->line, col + 2, NCOL);
