@@ -116,6 +116,8 @@ typedef struct {
                                        platform-angle states get their initial variance back;
                                        default 1 s */
     ta_real max_speed_mps;        /**< input validation; default 300 */
+    uint32_t fuse_every;          /**< fuse the measurements averaged over this many epochs,
+                                       1..16 (1 = every epoch); default 4 (50 Hz at 200 Hz) */
 } ta_config;
 
 /** One INS output epoch (the INS output CSV of docs/conventions.md, in SI). */
@@ -182,8 +184,17 @@ typedef struct {
     uint32_t since_noise;     /* epochs since the pending noise was last added */
     uint32_t gated_run[2];    /* consecutive epochs with velocity / attitude updates gated */
     ta_real var_min[TA_NX], var_max[TA_NX];
-    int64_t t_last_us;
-    ta_real vel1_last[3];
+    int64_t t_last_us;        /* last accepted epoch */
+    int64_t t_fused_us;       /* time of the last fusion: the mean time of its epochs */
+    ta_real vel1_last[3];     /* INS1 velocity at the last fusion (mean of its epochs) */
+    int64_t acc_dt_us;        /* sums since the last fusion: time after t_fused_us, */
+    ta_real acc_r[5];         /* residuals (dV_E, dV_N, attitude x3), */
+    ta_real acc_f[3];         /* INS1's specific force in n (when epochs carry it), */
+    ta_real acc_v[3];         /* INS1's velocity, */
+    ta_real acc_c1[3][3];     /* INS1's attitude C_b1^n, */
+    ta_real acc_lat, acc_alt; /* INS1's latitude and height */
+    uint32_t n_vel, n_att, n_f; /* epochs in those sums (n_vel: all of them) */
+    ta_real jac[3][3];        /* attitude residual Jacobian of the last epoch */
     ta_real r_e[2];           /* measurement variances: velocity, attitude */
     int initialised;
     ta_counters count;
@@ -199,9 +210,10 @@ void ta_config_default(ta_config *cfg);
 ta_status ta_init(ta_filter *f, const ta_config *cfg);
 
 /**
- * Feed one paired epoch: propagate from the last accepted epoch and fuse its measurements.
- * The first accepted epoch initialises C_hat from the attitude difference.
- * O(n^2) with n = TA_NX; about 10^4 instructions in double on x86-64 (bench/).
+ * Feed one paired epoch. Its residuals are averaged with those of the epochs since the last
+ * fusion; every cfg.fuse_every-th epoch (and the first, and one after a gap) propagates the
+ * state and covariance from the last fusion and fuses the averages (bench/run: instructions).
+ * The first accepted epoch initialises C_hat from the attitude difference. O(n^2), n = TA_NX.
  * Returns TA_OK, TA_GAP (accepted, see above), or an error with the state untouched:
  * TA_ERR_ARG (NULL), TA_ERR_NOT_FINITE, TA_ERR_RANGE, TA_ERR_TIME_ORDER, TA_ERR_TIME_STEP.
  * Every call counts in f->count.

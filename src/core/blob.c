@@ -14,11 +14,13 @@
 #define N_CFG_REALS 20
 #define N_COUNTERS 9
 /* reals: configuration (+ max_speed), x, U above its diagonal, d, q_hat, INS1's last velocity,
- * pending static-state noise */
-#define N_REALS (N_CFG_REALS + 1 + TA_NX + TA_NX * (TA_NX - 1) / 2 + TA_NX + 4 + 3 + (TA_NX - TA_NY))
-/* u32 words: model, time tag (2), initialised, epochs since the noise batch, gated runs (2),
- * counters, CRC */
-#define N_U32 (1 + 2 + 1 + 1 + 2 + N_COUNTERS + 1)
+ * pending static-state noise, residual and specific-force sums, last Jacobian, velocity,
+ * attitude, latitude and height sums */
+#define N_REALS (N_CFG_REALS + 1 + TA_NX + TA_NX * (TA_NX - 1) / 2 + TA_NX + 4 + 3 + (TA_NX - TA_NY) \
+                 + 5 + 3 + 9 + 3 + 9 + 2)
+/* u32 words: model, fuse_every, time tags (2 + 2 + 2), initialised, fusions since the noise
+ * batch, gated runs (2), sum counts (3), counters, CRC */
+#define N_U32 (1 + 1 + 2 + 2 + 2 + 1 + 1 + 2 + 3 + N_COUNTERS + 1)
 #define HEADER 8
 
 typedef struct {
@@ -155,6 +157,7 @@ size_t ta_save(const ta_filter *f, uint8_t *buf, size_t cap)
     }
     put_real(&w, cfg.max_speed_mps);
     put_u32(&w, (uint32_t)cfg.model);
+    put_u32(&w, cfg.fuse_every);
     for (i = 0; i < TA_NX; ++i) {
         put_real(&w, f->x[i]);
     }
@@ -175,12 +178,32 @@ size_t ta_save(const ta_filter *f, uint8_t *buf, size_t cap)
     for (i = TA_NY; i < TA_NX; ++i) {
         put_real(&w, f->q_pending[i]);
     }
+    for (i = 0; i < 5; ++i) {
+        put_real(&w, f->acc_r[i]);
+    }
+    for (i = 0; i < 3; ++i) {
+        put_real(&w, f->acc_f[i]);
+        put_real(&w, f->acc_v[i]);
+        for (j = 0; j < 3; ++j) {
+            put_real(&w, f->jac[i][j]);
+            put_real(&w, f->acc_c1[i][j]);
+        }
+    }
+    put_real(&w, f->acc_lat);
+    put_real(&w, f->acc_alt);
     put_u32(&w, (uint32_t)((uint64_t)f->t_last_us & 0xFFFFFFFFu));
     put_u32(&w, (uint32_t)((uint64_t)f->t_last_us >> 32));
+    put_u32(&w, (uint32_t)((uint64_t)f->t_fused_us & 0xFFFFFFFFu));
+    put_u32(&w, (uint32_t)((uint64_t)f->t_fused_us >> 32));
+    put_u32(&w, (uint32_t)((uint64_t)f->acc_dt_us & 0xFFFFFFFFu));
+    put_u32(&w, (uint32_t)((uint64_t)f->acc_dt_us >> 32));
     put_u32(&w, (uint32_t)(f->initialised != 0));
     put_u32(&w, f->since_noise);
     put_u32(&w, f->gated_run[0]);
     put_u32(&w, f->gated_run[1]);
+    put_u32(&w, f->n_vel);
+    put_u32(&w, f->n_att);
+    put_u32(&w, f->n_f);
     cnt = f->count;
     counter_list(&cnt, cl);
     for (i = 0; i < N_COUNTERS; ++i) {
@@ -195,7 +218,10 @@ ta_status ta_restore(ta_filter *f, const uint8_t *buf, size_t len)
     reader r;
     ta_filter tmp;
     ta_real *cr[N_CFG_REALS];
-    uint32_t model, init, since, runs[2], counters[N_COUNTERS], lo, hi, *cl[N_COUNTERS];
+    uint32_t model, init, since, runs[2], nsum[3], counters[N_COUNTERS], lo, hi, flo, fhi;
+    uint32_t *cl[N_COUNTERS];
+    ta_real acc[5], accf[3], jac[9], accv[3], accc[9], alat, aalt;
+    uint32_t dlo, dhi;
     ta_real x[TA_NX], uu[TA_NX * (TA_NX - 1) / 2], dd[TA_NX], q[4], vel[3], qp[TA_NX], qn = 0;
     const size_t size = ta_blob_size();
     int i, j, k;
@@ -226,6 +252,7 @@ ta_status ta_restore(ta_filter *f, const uint8_t *buf, size_t len)
     tmp.cfg.max_speed_mps = get_real(&r);
     model = get_u32(&r);
     tmp.cfg.model = model == 1u ? TA_MODEL_PAPER : TA_MODEL_DCM;
+    tmp.cfg.fuse_every = get_u32(&r);
     for (i = 0; i < TA_NX; ++i) {
         x[i] = get_real(&r);
     }
@@ -244,12 +271,32 @@ ta_status ta_restore(ta_filter *f, const uint8_t *buf, size_t len)
     for (i = 0; i < TA_NX; ++i) {
         qp[i] = i < TA_NY ? 0 : get_real(&r);
     }
+    for (i = 0; i < 5; ++i) {
+        acc[i] = get_real(&r);
+    }
+    for (i = 0; i < 3; ++i) {
+        accf[i] = get_real(&r);
+        accv[i] = get_real(&r);
+        for (j = 0; j < 3; ++j) {
+            jac[3 * i + j] = get_real(&r);
+            accc[3 * i + j] = get_real(&r);
+        }
+    }
+    alat = get_real(&r);
+    aalt = get_real(&r);
     lo = get_u32(&r);
     hi = get_u32(&r);
+    flo = get_u32(&r);
+    fhi = get_u32(&r);
+    dlo = get_u32(&r);
+    dhi = get_u32(&r);
     init = get_u32(&r);
     since = get_u32(&r);
     runs[0] = get_u32(&r);
     runs[1] = get_u32(&r);
+    for (i = 0; i < 3; ++i) {
+        nsum[i] = get_u32(&r);
+    }
     for (i = 0; i < N_COUNTERS; ++i) {
         counters[i] = get_u32(&r);
     }
@@ -261,6 +308,18 @@ ta_status ta_restore(ta_filter *f, const uint8_t *buf, size_t len)
         if (!ta_finite(x[i]) || !ta_finite(qp[i]) || qp[i] < 0) {
             return TA_ERR_BLOB_FORMAT;
         }
+    }
+    for (i = 0; i < 9; ++i) {
+        if (!ta_finite(jac[i]) || !ta_finite(accc[i]) || (i < 5 && !ta_finite(acc[i])) ||
+            (i < 3 && (!ta_finite(accf[i]) || !ta_finite(accv[i])))) {
+            return TA_ERR_BLOB_FORMAT;
+        }
+    }
+    if (!ta_finite(alat) || !ta_finite(aalt)) {
+        return TA_ERR_BLOB_FORMAT;
+    }
+    if (nsum[0] > 16 || nsum[1] > 16 || nsum[2] > 16) {
+        return TA_ERR_BLOB_FORMAT;
     }
     for (i = 0; i < 4; ++i) {
         if (!ta_finite(q[i])) {
@@ -290,6 +349,22 @@ ta_status ta_restore(ta_filter *f, const uint8_t *buf, size_t len)
     memcpy(tmp.q_pending, qp, sizeof qp);
     tmp.since_noise = since;
     tmp.t_last_us = (int64_t)(((uint64_t)hi << 32) | lo);
+    tmp.t_fused_us = (int64_t)(((uint64_t)fhi << 32) | flo);
+    memcpy(tmp.acc_r, acc, sizeof acc);
+    memcpy(tmp.acc_f, accf, sizeof accf);
+    memcpy(tmp.acc_v, accv, sizeof accv);
+    for (i = 0; i < 3; ++i) {
+        for (j = 0; j < 3; ++j) {
+            tmp.jac[i][j] = jac[3 * i + j];
+            tmp.acc_c1[i][j] = accc[3 * i + j];
+        }
+    }
+    tmp.acc_lat = alat;
+    tmp.acc_alt = aalt;
+    tmp.acc_dt_us = (int64_t)(((uint64_t)dhi << 32) | dlo);
+    tmp.n_vel = nsum[0];
+    tmp.n_att = nsum[1];
+    tmp.n_f = nsum[2];
     tmp.initialised = (int)init;
     counter_list(&tmp.count, cl);
     for (i = 0; i < N_COUNTERS; ++i) {

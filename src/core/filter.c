@@ -42,6 +42,7 @@ void ta_config_default(ta_config *cfg)
     cfg->converged_sigma_arcsec = 2;
     cfg->gate_sigma = 6;
     cfg->reset_after_s = 1;
+    cfg->fuse_every = 4;
     cfg->max_speed_mps = 300;
 }
 
@@ -70,6 +71,7 @@ int ta_config_valid(const ta_config *c)
         ok &= ta_finite(*nonneg[i]) && *nonneg[i] >= 0;
     }
     ok &= c->model == TA_MODEL_DCM || c->model == TA_MODEL_PAPER;
+    ok &= c->fuse_every >= 1 && c->fuse_every <= 16;
     ok &= c->rate_hz <= 10000 && c->max_gap_s * c->rate_hz >= 1 && c->init_mis_sigma_deg <= 30;
     return ok;
 }
@@ -176,13 +178,20 @@ static void attitude_dcm(const ta_ins_sample *s, ta_mat3 *c)
  * batch costs the same as adding it once, and a drift random walk does not care. */
 #define NOISE_BATCH 16u
 
-/* x <- x + dt F x;  P <- Phi P Phi^T + Q dt with Phi = I + dt F. */
+/* x <- Phi x;  P <- Phi P Phi^T + Q dt with Phi = I + dt F (I + dt/2 F). */
 static void propagate(ta_filter *f, const ta_sparse *F, ta_real dt)
 {
-    ta_real dx[TA_NX] = {0}, qdt[TA_NY];
+    ta_real dx[TA_NX] = {0}, half[TA_NX], qdt[TA_NY];
     int k, i;
     for (k = 0; k < F->n; ++k) {
         dx[F->row[k]] += F->val[k] * f->x[F->col[k]];
+    }
+    for (i = 0; i < TA_NX; ++i) {
+        half[i] = f->x[i] + dt / 2 * dx[i];
+        dx[i] = 0;
+    }
+    for (k = 0; k < F->n; ++k) {
+        dx[F->row[k]] += F->val[k] * half[F->col[k]];
     }
     for (i = 0; i < TA_NX; ++i) {
         f->x[i] += dt * dx[i];
@@ -251,7 +260,7 @@ static void estimate_dcm(const ta_filter *f, ta_mat3 *c)
  * They get their initial variance added (correlations kept, so it is exact in UD form). */
 static void track_gating(ta_filter *f, int group, int gated)
 {
-    const uint32_t limit = (uint32_t)(f->cfg.reset_after_s * f->cfg.rate_hz) + 1;
+    const uint32_t limit = (uint32_t)(f->cfg.reset_after_s * f->cfg.rate_hz / (ta_real)f->cfg.fuse_every) + 1;
     int i;
     if (!gated) {
         f->gated_run[group] = 0;
@@ -269,40 +278,78 @@ static void track_gating(ta_filter *f, int group, int gated)
     f->count.resets++;
 }
 
-static void measurement_update(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1,
-                               const ta_mat3 *c2)
+/* This epoch's residuals against the estimate held since the last fusion, into the sums. */
+static void accumulate(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1, const ta_mat3 *c2)
 {
-    ta_real dx[TA_NX] = {0};
-    ta_real r[3], jac[3][3];
-    int i, k, gated = 0;
+    ta_real r[3];
     ta_mat3 chat;
-
-    /* velocity difference INS2 - INS1, E and N */
+    int i;
+    int k;
     for (i = 0; i < 2; ++i) {
-        const int idx = TA_X_VE + i;
-        const ta_real one = 1;
-        const ta_real innov = (e->ins2.vel[i] - e->ins1.vel[i]) - f->x[idx];
-        gated |= scalar_update(f, &idx, &one, 1, innov, f->r_e[0], dx);
+        f->acc_r[i] += (e->ins2.vel[i] - e->ins1.vel[i]) - f->x[TA_X_VE + i];
     }
-    track_gating(f, 0, gated);
-    gated = 0;
-    /* attitude difference: r = J (C_b1^n mu - dphi) */
+    f->acc_dt_us += e->t_us - f->t_fused_us;
+    for (i = 0; i < 3; ++i) {
+        f->acc_v[i] += e->ins1.vel[i];
+        for (k = 0; k < 3; ++k) {
+            f->acc_c1[i][k] += c1->m[i][k];
+        }
+    }
+    f->acc_lat += e->ins1.lat;
+    f->acc_alt += e->ins1.alt;
+    f->n_vel++;
     estimate_dcm(f, &chat);
-    if (ta_attitude_residual(f->cfg.model, c1, c2, &chat, &f->x[TA_X_PHI_E], r, jac) != 0) {
+    if (ta_attitude_residual(f->cfg.model, c1, c2, &chat, &f->x[TA_X_PHI_E], r, f->jac) != 0) {
         f->count.att_skipped++;
     } else {
         for (i = 0; i < 3; ++i) {
-            int idx[6];
-            ta_real val[6];
-            for (k = 0; k < 3; ++k) {
-                idx[k] = TA_X_PHI_E + k;
-                val[k] = -jac[i][k];
-                idx[3 + k] = TA_X_MU_THETA + k;
-                val[3 + k] = jac[i][0] * c1->m[0][k] + jac[i][1] * c1->m[1][k] +
-                             jac[i][2] * c1->m[2][k];
-            }
-            gated |= scalar_update(f, idx, val, 6, r[i], f->r_e[1], dx);
+            f->acc_r[2 + i] += r[i];
         }
+        f->n_att++;
+    }
+    if (e->has_specific_force) {
+        for (i = 0; i < 3; ++i) {
+            f->acc_f[i] += c1->m[i][0] * e->f_b1[0] + c1->m[i][1] * e->f_b1[1] + c1->m[i][2] * e->f_b1[2];
+        }
+        f->n_f++;
+    }
+}
+
+/*
+ * Fuse the averaged residuals (variance r / n). They were taken against the state held since
+ * the last fusion, x0; the state has since been propagated to x, so each innovation is
+ * corrected by h (x - x0), as it is for the part of this fusion already applied.
+ */
+static void fuse(ta_filter *f, const ta_real x0[TA_NX], const ta_mat3 *c1)
+{
+    ta_real dx[TA_NX];
+    int i, k, gated = 0;
+    for (i = 0; i < TA_NX; ++i) {
+        dx[i] = f->x[i] - x0[i];
+        f->x[i] = x0[i];
+    }
+    for (i = 0; i < 2 && f->n_vel > 0; ++i) {
+        const int idx = TA_X_VE + i;
+        const ta_real one = 1;
+        gated |= scalar_update(f, &idx, &one, 1, f->acc_r[i] / (ta_real)f->n_vel,
+                               f->r_e[0] / (ta_real)f->n_vel, dx);
+    }
+    track_gating(f, 0, gated);
+    gated = 0;
+    for (i = 0; i < 3 && f->n_att > 0; ++i) {
+        int idx[6];
+        ta_real val[6];
+        const ta_real (*jac)[3] = (const ta_real (*)[3])f->jac;
+        for (k = 0; k < 3; ++k) {       /* h = J [-I | C_b1^n] on (phi, mu) */
+            idx[k] = TA_X_PHI_E + k;
+            val[k] = -jac[i][k];
+            idx[3 + k] = TA_X_MU_THETA + k;
+            val[3 + k] = jac[i][0] * c1->m[0][k] + jac[i][1] * c1->m[1][k] + jac[i][2] * c1->m[2][k];
+        }
+        gated |= scalar_update(f, idx, val, 6, f->acc_r[2 + i] / (ta_real)f->n_att,
+                               f->r_e[1] / (ta_real)f->n_att, dx);
+    }
+    if (f->n_att > 0) {
         track_gating(f, 1, gated);
     }
     for (i = 0; i < TA_NX; ++i) {
@@ -314,6 +361,13 @@ static void measurement_update(ta_filter *f, const ta_epoch *e, const ta_mat3 *c
         ta_quat_rotate_left(f->q_hat, &f->x[TA_X_MU_THETA]);
         f->x[TA_X_MU_THETA] = f->x[TA_X_MU_GAMMA] = f->x[TA_X_MU_PSI] = 0;
     }
+    memset(f->acc_r, 0, sizeof f->acc_r);
+    memset(f->acc_f, 0, sizeof f->acc_f);
+    memset(f->acc_v, 0, sizeof f->acc_v);
+    memset(f->acc_c1, 0, sizeof f->acc_c1);
+    f->acc_lat = f->acc_alt = 0;
+    f->acc_dt_us = 0;
+    f->n_vel = f->n_att = f->n_f = 0;
 }
 
 /* Keep every variance within its bounds: a shrunk state keeps its correlations; a variance
@@ -344,7 +398,7 @@ static void bound_covariance(ta_filter *f)
     }
 }
 
-static void initialise(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1, const ta_mat3 *c2)
+static void initialise(ta_filter *f, const ta_mat3 *c1, const ta_mat3 *c2)
 {
     ta_mat3 chat;
     memset(f->x, 0, sizeof f->x);
@@ -352,14 +406,68 @@ static void initialise(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1, const
     ta_mat3_tmul(c1, c2, &chat);   /* C_b2^b1 = C_b1^n^T C_b2^n, taking phi = 0 */
     ta_dcm_to_quat(&chat, f->q_hat);
     f->initialised = 1;
-    (void)e;
+}
+
+/*
+ * Propagate from the last fusion to the mean time of the epochs summed since, and fuse there:
+ * averaged residuals describe the mean epoch, not the last one (taking them for the last
+ * would act as a lag of half a batch, 0.1 arcsec of dpsi per 50 ug of bias at 4 epochs).
+ */
+static void propagate_and_fuse(ta_filter *f, int gap)
+{
+    ta_real x0[TA_NX], vmean[3];
+    const ta_real n = (ta_real)f->n_vel;
+    const int64_t t_mean = f->t_fused_us + f->acc_dt_us / (int64_t)f->n_vel;
+    const ta_real dt = (ta_real)(t_mean - f->t_fused_us) * TA_R(1e-6);
+    ta_mat3 c1;
+    int i, k;
+    for (i = 0; i < 3; ++i) {
+        vmean[i] = f->acc_v[i] / n;
+        for (k = 0; k < 3; ++k) {
+            c1.m[i][k] = f->acc_c1[i][k] / n;
+        }
+    }
+    memcpy(x0, f->x, sizeof x0);
+    if (dt > 0) {
+        ta_nav nav;
+        ta_sparse F;
+        int steps = 1;
+        if (gap) {   /* the INS errors went on evolving: propagate in sub-steps */
+            steps = (int)(dt / f->cfg.max_gap_s) + 1;
+            steps = steps > 100 ? 100 : steps;
+        }
+        nav.lat = f->acc_lat / n;
+        nav.alt = f->acc_alt / n;
+        for (i = 0; i < 3; ++i) {
+            nav.vel[i] = TA_R(0.5) * (f->vel1_last[i] + vmean[i]);
+        }
+        if (f->n_f > 0) {
+            for (i = 0; i < 3; ++i) {
+                nav.f_n[i] = f->acc_f[i] / (ta_real)f->n_f;
+            }
+        } else {
+            ta_specific_force(nav.lat, nav.alt, f->vel1_last, vmean, dt, nav.f_n);
+        }
+        nav.c_b1n = c1;
+        ta_error_dynamics(&nav, &F);
+        for (i = 0; i < steps; ++i) {
+            propagate(f, &F, dt / (ta_real)steps);
+        }
+    }
+    fuse(f, x0, &c1);
+    if (++f->since_noise >= NOISE_BATCH / f->cfg.fuse_every || gap) {
+        add_pending_noise(f);
+        bound_covariance(f);
+    }
+    f->t_fused_us = t_mean;
+    memcpy(f->vel1_last, vmean, sizeof vmean);
 }
 
 ta_status ta_step(ta_filter *f, const ta_epoch *e)
 {
     ta_status why = TA_OK, result = TA_OK;
     ta_mat3 c1, c2;
-    int i;
+    int i, first = 0;
     if (f == NULL || e == NULL) {
         return TA_ERR_ARG;
     }
@@ -377,64 +485,30 @@ ta_status ta_step(ta_filter *f, const ta_epoch *e)
             }
         }
     }
+    if (f->initialised) {
+        const int64_t dt_us = e->t_us - f->t_last_us;
+        if (dt_us <= 0 || (ta_real)dt_us * TA_R(1e-6) * f->cfg.rate_hz < TA_R(0.5)) {
+            f->count.rejected_input++;
+            f->count.rejected_time++;
+            return dt_us <= 0 ? TA_ERR_TIME_ORDER : TA_ERR_TIME_STEP;
+        }
+        if ((ta_real)dt_us * TA_R(1e-6) > f->cfg.max_gap_s) {
+            f->count.gaps++;
+            result = TA_GAP;
+        }
+    }
     attitude_dcm(&e->ins1, &c1);
     attitude_dcm(&e->ins2, &c2);
     if (!f->initialised) {
-        initialise(f, e, &c1, &c2);
-    } else {
-        const int64_t dt_us = e->t_us - f->t_last_us;
-        ta_real dt;
-        ta_nav nav;
-        ta_sparse F;
-        int steps = 1;
-        if (dt_us <= 0) {
-            f->count.rejected_input++;
-            f->count.rejected_time++;
-            return TA_ERR_TIME_ORDER;
-        }
-        dt = (ta_real)dt_us * TA_R(1e-6);
-        if (dt * f->cfg.rate_hz < TA_R(0.5)) {
-            f->count.rejected_input++;
-            f->count.rejected_time++;
-            return TA_ERR_TIME_STEP;
-        }
-        if (dt > f->cfg.max_gap_s) {
-            /* a gap: the INS errors went on evolving; propagate in sub-steps, then fuse */
-            f->count.gaps++;
-            result = TA_GAP;
-            steps = (int)(dt / f->cfg.max_gap_s) + 1;
-            if (steps > 100) {
-                steps = 100;
-            }
-        }
-        nav.lat = e->ins1.lat;
-        nav.alt = e->ins1.alt;
-        for (i = 0; i < 3; ++i) {
-            nav.vel[i] = TA_R(0.5) * (f->vel1_last[i] + e->ins1.vel[i]);
-        }
-        if (e->has_specific_force) {
-            for (i = 0; i < 3; ++i) {
-                nav.f_n[i] = c1.m[i][0] * e->f_b1[0] + c1.m[i][1] * e->f_b1[1] +
-                             c1.m[i][2] * e->f_b1[2];
-            }
-        } else {
-            ta_specific_force(e->ins1.lat, e->ins1.alt, f->vel1_last, e->ins1.vel, dt, nav.f_n);
-        }
-        nav.c_b1n = c1;
-        ta_error_dynamics(&nav, &F);
-        for (i = 0; i < steps; ++i) {
-            propagate(f, &F, dt / (ta_real)steps);
-        }
+        initialise(f, &c1, &c2);
+        f->t_fused_us = e->t_us;
+        first = 1;
     }
-    measurement_update(f, e, &c1, &c2);
-    if (++f->since_noise >= NOISE_BATCH || result == TA_GAP) {
-        add_pending_noise(f);
-        bound_covariance(f);
+    accumulate(f, e, &c1, &c2);
+    if (first || result == TA_GAP || f->n_vel >= f->cfg.fuse_every) {
+        propagate_and_fuse(f, result == TA_GAP);
     }
     f->t_last_us = e->t_us;
-    for (i = 0; i < 3; ++i) {
-        f->vel1_last[i] = e->ins1.vel[i];
-    }
     f->count.used++;
     return result;
 }

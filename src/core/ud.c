@@ -6,23 +6,53 @@
 
 #include <string.h>
 
+/* rows[r] += c * (F x)[r] for the head rows r, x given by its rows (head: xh, tail: ut^T) */
+static void add_f_times(const ta_sparse *F, ta_real c, ta_real xh[TA_NY][TA_NX],
+                        ta_real (*ut)[TA_NX], ta_real rows[TA_NY][TA_NX])
+{
+    int k, j;
+    for (k = 0; k < F->n; ++k) {
+        const int r = F->row[k], col = F->col[k];
+        const ta_real v = c * F->val[k];
+        if (col < TA_NY) {
+            for (j = 0; j < TA_NX; ++j) {
+                rows[r][j] += v * xh[col][j];
+            }
+        } else {
+            for (j = col; j < TA_NX; ++j) {   /* row col of U: U_col,j = ut[j][col] */
+                rows[r][j] += v * ut[j][col];
+            }
+        }
+    }
+}
+
 void ta_ud_time_update(ta_ud *p, const ta_sparse *F, ta_real dt, const ta_real qdt[TA_NY])
 {
-    /* W = [Phi_yy U_yy | G], weights [D_y | qdt of the noisy states]: W Dw W^T is the new
-     * P_yy - P_yz P_zz^-1 P_zy. G has a unit column per noisy state in state order, so row i
-     * only ever holds noise columns of states >= i (it receives rows j > i only), from gcol[i];
-     * lo[i] is the first possibly nonzero column of row i in the Phi U part. */
-    enum { NW = 2 * TA_NY, NZ = TA_NX - TA_NY };
+    /* Phi = I + dt F + dt^2/2 F^2 = I + dt F (I + dt/2 F): second order, so that a batch of
+     * epochs (or a gap) costs no accuracy in the velocity-tilt-drift chain. F has no tail rows,
+     * so Phi U differs from U in the head rows only: a = U_head, b = (I + dt/2 F) U (head),
+     * Phi U (head) = a + dt F [b; U_tail].
+     * Then W = [Phi_yy U_yy | G], weights [D_y | qdt of the noisy states]: W Dw W^T is the new
+     * P_yy - P_yz P_zz^-1 P_zy, and Phi_yy U_yz + Phi_yz U_zz is the new U_yz. G has a unit
+     * column per noisy state in state order, so row i only ever holds noise columns of states
+     * >= i (it receives rows j > i only), from gcol[i]; lo[i] is the first possibly nonzero
+     * column of row i in the Phi U part. */
+    enum { NW = 2 * TA_NY };
     ta_real (*ut)[TA_NX] = p->ut;
     ta_real *d = p->d;
-    ta_real w[TA_NY][NW], dw[NW], t[NW], uyz[NZ][TA_NY];
+    ta_real a[TA_NY][TA_NX], b[TA_NY][TA_NX], w[TA_NY][NW], dw[NW], t[NW];
     int lo[TA_NY], gcol[TA_NY];
     int i, j, k, nw = TA_NY;
+    memset(a, 0, sizeof a);
     memset(w, 0, sizeof w);
     for (i = 0; i < TA_NY; ++i) {
-        for (k = i; k < TA_NY; ++k) {
-            w[i][k] = ut[k][i];
+        for (k = i; k < TA_NX; ++k) {
+            a[i][k] = ut[k][i];
         }
+    }
+    memcpy(b, a, sizeof b);
+    add_f_times(F, dt / 2, a, ut, b);
+    for (i = 0; i < TA_NY; ++i) {
         lo[i] = i;
         dw[i] = d[i];
         gcol[i] = nw;
@@ -31,32 +61,22 @@ void ta_ud_time_update(ta_ud *p, const ta_sparse *F, ta_real dt, const ta_real q
             dw[nw++] = qdt[i];
         }
     }
-    for (k = 0; k < NZ; ++k) {
-        memcpy(uyz[k], ut[TA_NY + k], sizeof uyz[k]);   /* old U_yz, column by column */
-    }
-    for (k = 0; k < F->n; ++k) {
-        const int r = F->row[k], c = F->col[k];
-        const ta_real v = dt * F->val[k];
-        if (c < TA_NY) {                         /* Phi_yy U_yy and Phi_yy U_yz */
-            for (j = c; j < TA_NY; ++j) {
-                w[r][j] += v * ut[j][c];
+    add_f_times(F, dt, b, ut, a);   /* a = Phi U, head rows */
+    for (i = 0; i < TA_NY; ++i) {
+        for (k = 0; k < TA_NY; ++k) {
+            w[i][k] = a[i][k];
+            if (k < lo[i] && a[i][k] != 0) {
+                lo[i] = k;
             }
-            for (j = 0; j < NZ; ++j) {
-                ut[TA_NY + j][r] += v * uyz[j][c];
-            }
-            if (c < lo[r]) {
-                lo[r] = c;
-            }
-        } else {                                 /* + Phi_yz U_zz */
-            for (j = c; j < TA_NX; ++j) {
-                ut[j][r] += v * ut[j][c];
-            }
+        }
+        for (k = TA_NY; k < TA_NX; ++k) {
+            ut[k][i] = a[i][k];
         }
     }
     for (j = TA_NY - 1; j >= 0; --j) {
-        const int a = lo[j], g = gcol[j];
+        const int lj = lo[j], g = gcol[j];
         ta_real s = 0, inv;
-        for (k = a; k < TA_NY; ++k) {
+        for (k = lj; k < TA_NY; ++k) {
             t[k] = w[j][k] * dw[k];
             s += t[k] * w[j][k];
         }
@@ -68,7 +88,7 @@ void ta_ud_time_update(ta_ud *p, const ta_sparse *F, ta_real dt, const ta_real q
         inv = s > 0 ? 1 / s : 0;
         for (i = 0; i < j; ++i) {
             ta_real c = 0;
-            for (k = a; k < TA_NY; ++k) {
+            for (k = lj; k < TA_NY; ++k) {
                 c += w[i][k] * t[k];
             }
             for (k = g; k < nw; ++k) {
@@ -76,14 +96,14 @@ void ta_ud_time_update(ta_ud *p, const ta_sparse *F, ta_real dt, const ta_real q
             }
             c *= inv;
             ut[j][i] = c;
-            for (k = a; k < TA_NY; ++k) {
+            for (k = lj; k < TA_NY; ++k) {
                 w[i][k] -= c * w[j][k];
             }
             for (k = g; k < nw; ++k) {
                 w[i][k] -= c * w[j][k];
             }
-            if (a < lo[i]) {
-                lo[i] = a;
+            if (lj < lo[i]) {
+                lo[i] = lj;
             }
         }
         ut[j][j] = 1;

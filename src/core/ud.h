@@ -13,8 +13,8 @@
 #include "model.h"
 
 /**
- * Time update U D U^T <- Phi U D U^T Phi^T + Q for Phi = I + dt F (F sparse, nonzero only in
- * rows < TA_NY) and diagonal noise qdt[i] = q_i dt on the dynamic states i < TA_NY.
+ * Time update U D U^T <- Phi U D U^T Phi^T + Q for Phi = I + dt F + dt^2/2 F^2 (F sparse,
+ * nonzero only in rows < TA_NY) and diagonal noise qdt[i] = q_i dt on the dynamic states.
  *
  * With the static states z = x[TA_NY..] last, P_zz (so U_zz, D_z) is unchanged, the coupling
  * block follows U_yz <- Phi_yy U_yz + Phi_yz U_zz exactly, and only the dynamic block needs

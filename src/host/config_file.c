@@ -58,7 +58,7 @@ static const key_def *find(const char *key, int *ins)
 int ta_config_has_key(const char *key)
 {
     int ins;
-    return strcmp(key, "model") == 0 || find(key, &ins) != NULL;
+    return strcmp(key, "model") == 0 || strcmp(key, "fuse_every") == 0 || find(key, &ins) != NULL;
 }
 
 int ta_config_set(ta_config *cfg, const char *key, const char *value, char *err, size_t errlen)
@@ -78,6 +78,17 @@ int ta_config_set(ta_config *cfg, const char *key, const char *value, char *err,
             snprintf(err, errlen, "model: expected dcm or paper, got '%s'", value);
             return -1;
         }
+        return 0;
+    }
+    if (strcmp(key, "fuse_every") == 0) {
+        long n;
+        errno = 0;
+        n = strtol(value, &end, 10);
+        if (end == value || *end != '\0' || errno != 0 || n < 1 || n > 16) {
+            snprintf(err, errlen, "fuse_every: expected a whole number 1..16, got '%s'", value);
+            return -1;
+        }
+        cfg->fuse_every = (uint32_t)n;
         return 0;
     }
     k = find(key, &ins);
@@ -164,6 +175,8 @@ void ta_config_print(const ta_config *cfg, void *stdio_file)
     FILE *fp = (FILE *)stdio_file;
     size_t i;
     fprintf(fp, "model = %s\n", cfg->model == TA_MODEL_PAPER ? "paper" : "dcm");
+    fprintf(fp, "fuse_every = %u    # fuse the measurements averaged over this many epochs\n",
+            (unsigned)cfg->fuse_every);
     for (i = 0; i < NKEYS; ++i) {
         const ta_real *v = (const ta_real *)(const void *)((const char *)cfg + KEYS[i].offset);
         if (KEYS[i].per_ins) {

@@ -30,4 +30,10 @@ int ta_csv_next(ta_csv_reader *r, int64_t *t_us, ta_ins_sample *s);
 
 void ta_csv_close(ta_csv_reader *r);
 
+/**
+ * strtod for CSV fields: the same value (correctly rounded), faster on plain decimals such as
+ * "-116.3400000000"; anything else goes to strtod. *end as strtod's.
+ */
+double ta_csv_parse_number(const char *p, char **end);
+
 #endif

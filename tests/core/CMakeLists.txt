@@ -30,3 +30,9 @@ foreach(scalar float double)
   add_test(NAME test_paper_long_${scalar} COMMAND test_paper_long_${scalar} ${TA_PAPER_DATA})
   set_tests_properties(test_paper_long_${scalar} PROPERTIES FIXTURES_REQUIRED paper_data)
 endforeach()
+
+# Host-side helpers (stdio, libc): the CSV number parser against strtod.
+add_executable(test_csv_number ${PROJECT_SOURCE_DIR}/tests/host/test_csv_number.c)
+target_link_libraries(test_csv_number PRIVATE twinalign_host_double cmocka::cmocka)
+target_compile_options(test_csv_number PRIVATE ${TA_WARNINGS} -Wno-missing-prototypes)
+add_test(NAME test_csv_number COMMAND test_csv_number)

@@ -145,21 +145,30 @@ static void test_bad_inputs(void **state)
 
 static void test_converges_on_turning_drive(void **state)
 {
+    static const uint32_t every[] = {1, 4, 16};
     ta_config c;
     static ta_filter f;
     ta_estimate e;
+    size_t k;
     int i;
     (void)state;
-    ta_config_default(&c);
-    ta_init(&f, &c);
-    run(&f, 0, 40000);   /* 200 s, 600 deg of turn */
-    ta_get_estimate(&f, &e);
-    assert_true(e.flags & TA_FLAG_HEALTHY);
-    for (i = 0; i < 3; ++i) {
-        assert_close((double)e.angle[i] / 4.84813681109536e-6, MIS[i] / 4.84813681109536e-6, 1.0);
-        assert_true(e.flags & (TA_FLAG_CONV_THETA << i));
+    for (k = 0; k < sizeof every / sizeof every[0]; ++k) {
+        ta_config_default(&c);
+        c.fuse_every = every[k];
+        assert_int_equal(ta_init(&f, &c), TA_OK);
+        run(&f, 0, 40000);   /* 200 s, 600 deg of turn */
+        ta_get_estimate(&f, &e);
+        assert_true(e.flags & TA_FLAG_HEALTHY);
+        for (i = 0; i < 3; ++i) {
+            assert_close((double)e.angle[i] / 4.84813681109536e-6, MIS[i] / 4.84813681109536e-6, 0.3);
+            assert_true(e.flags & (TA_FLAG_CONV_THETA << i));
+        }
+        assert_int_equal(e.count.used, 40000);
     }
-    assert_int_equal(e.count.used, 40000);
+    c.fuse_every = 0;
+    assert_int_equal(ta_init(&f, &c), TA_ERR_ARG);
+    c.fuse_every = 17;
+    assert_int_equal(ta_init(&f, &c), TA_ERR_ARG);
 }
 
 static void test_gap_resumes(void **state)

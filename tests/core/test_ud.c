@@ -76,8 +76,22 @@ static void test_time_update(void **state)
             Phi[i][j] = (i == j);
         }
     }
-    for (k = 0; k < F.n; ++k) {
-        Phi[F.row[k]][F.col[k]] += dt * (double)F.val[k];
+    {
+        double Fd[TA_NX][TA_NX];     /* Phi = I + dt F + dt^2/2 F^2 */
+        memset(Fd, 0, sizeof Fd);
+        for (k = 0; k < F.n; ++k) {
+            Fd[F.row[k]][F.col[k]] += (double)F.val[k];
+        }
+        for (i = 0; i < TA_NX; ++i) {
+            for (j = 0; j < TA_NX; ++j) {
+                double f2 = 0;
+                int m;
+                for (m = 0; m < TA_NX; ++m) {
+                    f2 += Fd[i][m] * Fd[m][j];
+                }
+                Phi[i][j] += dt * Fd[i][j] + 0.5 * dt * dt * f2;
+            }
+        }
     }
     for (i = 0; i < TA_NX; ++i) {
         for (j = 0; j < TA_NX; ++j) {
