@@ -195,6 +195,8 @@ typedef struct {
     ta_real acc_lat, acc_alt; /* INS1's latitude and height */
     uint32_t n_vel, n_att, n_f; /* epochs in those sums (n_vel: all of them) */
     ta_real jac[3][3];        /* attitude residual Jacobian of the last epoch */
+    ta_real e_phi[3][3];      /* derived at each fusion: exp(-[phi x]) */
+    ta_real c_est[3][3];      /* derived at each fusion: exp([mu x]) C_hat */
     ta_real r_e[2];           /* measurement variances: velocity, attitude */
     int initialised;
     ta_counters count;

@@ -370,6 +370,7 @@ ta_status ta_restore(ta_filter *f, const uint8_t *buf, size_t len)
     for (i = 0; i < N_COUNTERS; ++i) {
         *cl[i] = counters[i];
     }
+    ta_refresh_derived(&tmp);
     tmp.gated_run[0] = runs[0];
     tmp.gated_run[1] = runs[1];
     *f = tmp;

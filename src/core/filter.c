@@ -252,6 +252,17 @@ static void estimate_dcm(const ta_filter *f, ta_mat3 *c)
     ta_mat3_mul(&e, &q, c);
 }
 
+/* Refresh what every epoch's residual needs and only a fusion changes. */
+void ta_refresh_derived(ta_filter *f)
+{
+    ta_mat3 c, e;
+    const ta_real mphi[3] = {-f->x[TA_X_PHI_E], -f->x[TA_X_PHI_N], -f->x[TA_X_PHI_U]};
+    estimate_dcm(f, &c);
+    ta_rotvec_to_dcm(mphi, &e);
+    memcpy(f->c_est, c.m, sizeof c.m);
+    memcpy(f->e_phi, e.m, sizeof e.m);
+}
+
 /* mu is folded into C_hat once it exceeds this [rad]: in float, adding each epoch's 1e-9 rad
  * correction to a quaternion of a 3 deg rotation would round it away; mu itself keeps it. */
 #define FOLD_RAD TA_R(1e-5)
@@ -282,7 +293,7 @@ static void track_gating(ta_filter *f, int group, int gated)
 static void accumulate(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1, const ta_mat3 *c2)
 {
     ta_real r[3];
-    ta_mat3 chat;
+    ta_mat3 chat, ephi;
     int i;
     int k;
     for (i = 0; i < 2; ++i) {
@@ -298,8 +309,9 @@ static void accumulate(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1, const
     f->acc_lat += e->ins1.lat;
     f->acc_alt += e->ins1.alt;
     f->n_vel++;
-    estimate_dcm(f, &chat);
-    if (ta_attitude_residual(f->cfg.model, c1, c2, &chat, &f->x[TA_X_PHI_E], r, f->jac) != 0) {
+    memcpy(chat.m, f->c_est, sizeof chat.m);
+    memcpy(ephi.m, f->e_phi, sizeof ephi.m);
+    if (ta_attitude_residual(f->cfg.model, c1, c2, &ephi, &chat, r, f->jac) != 0) {
         f->count.att_skipped++;
     } else {
         for (i = 0; i < 3; ++i) {
@@ -368,6 +380,7 @@ static void fuse(ta_filter *f, const ta_real x0[TA_NX], const ta_mat3 *c1)
     f->acc_lat = f->acc_alt = 0;
     f->acc_dt_us = 0;
     f->n_vel = f->n_att = f->n_f = 0;
+    ta_refresh_derived(f);
 }
 
 /* Keep every variance within its bounds: a shrunk state keeps its correlations; a variance
@@ -406,6 +419,7 @@ static void initialise(ta_filter *f, const ta_mat3 *c1, const ta_mat3 *c2)
     ta_mat3_tmul(c1, c2, &chat);   /* C_b2^b1 = C_b1^n^T C_b2^n, taking phi = 0 */
     ta_dcm_to_quat(&chat, f->q_hat);
     f->initialised = 1;
+    ta_refresh_derived(f);
 }
 
 /*

@@ -13,6 +13,9 @@ int ta_config_valid(const ta_config *c);
 /** Initial covariance, process noise, variance bounds and measurement noise from f->cfg. */
 void ta_set_noise(ta_filter *f);
 
+/** Recompute the fields derived from the state once per fusion (e_phi, c_est). */
+void ta_refresh_derived(ta_filter *f);
+
 /** CRC-32 (zlib's polynomial, reflected, init and final xor 0xFFFFFFFF) of n bytes. */
 uint32_t ta_crc32(const uint8_t *p, size_t n);
 

@@ -159,14 +159,11 @@ int ta_euler_jacobian(const ta_mat3 *p, ta_real j[3][3])
 }
 
 int ta_attitude_residual(ta_model model, const ta_mat3 *c_b1n, const ta_mat3 *c_b2n,
-                         const ta_mat3 *c_hat, const ta_real phi[3], ta_real r[3],
-                         ta_real j[3][3])
+                         const ta_mat3 *e_phi, const ta_mat3 *c_hat, ta_real r[3], ta_real j[3][3])
 {
-    ta_mat3 a, p, e;
-    const ta_real mphi[3] = {-phi[0], -phi[1], -phi[2]};
+    ta_mat3 a, p;
     ta_mat3_mul(c_b1n, c_hat, &a);     /* C_b1^n C_hat */
-    ta_rotvec_to_dcm(mphi, &e);        /* exp(-[phi x]) */
-    ta_mat3_mul(&e, &a, &p);           /* predicted C_b2^n */
+    ta_mat3_mul(e_phi, &a, &p);        /* predicted C_b2^n */
     if (model == TA_MODEL_PAPER) {
         ta_real psi1, th1, ga1, psi2, th2, ga2;
         if (ta_euler_jacobian(&p, j) != 0) {

@@ -47,13 +47,13 @@ int ta_euler_jacobian(const ta_mat3 *p, ta_real j[3][3]);
 
 /**
  * Attitude residual and its Jacobian for the model, about the prediction
- * P = exp(-[phi x]) C_b1^n C_hat (c_hat: the whole misalignment estimate, mu included):
+ * P = E C_b1^n C_hat, with e_phi = E = exp(-[phi x]) and c_hat the whole misalignment estimate
+ * (mu included), both computed once per fusion by the caller:
  *   dcm:   r = log(C_b2^n P^T) (rotation vector in n), J = I;
  *   paper: r = Euler(C_b2^n) - Euler(P) (theta, gamma, psi; gamma and psi wrapped), J as above.
  * The measurement is r = J (C_b1^n mu - dphi). Returns 0, or -1 if singular (paper model).
  */
 int ta_attitude_residual(ta_model model, const ta_mat3 *c_b1n, const ta_mat3 *c_b2n,
-                         const ta_mat3 *c_hat, const ta_real phi[3], ta_real r[3],
-                         ta_real j[3][3]);
+                         const ta_mat3 *e_phi, const ta_mat3 *c_hat, ta_real r[3], ta_real j[3][3]);
 
 #endif

@@ -268,7 +268,7 @@ static void residual_at(ta_model model, m3 c1, m3 chat, const double dphi[3],
                         const double mu[3], double r_out[3], ta_real jac[3][3])
 {
     m3 e, m, c2, a;
-    ta_mat3 tc1, tc2, tch;
+    ta_mat3 tc1, tc2, tch, eye;
     ta_real r[3];
     const ta_real zero[3] = {0, 0, 0};
     double mphi[3];
@@ -288,7 +288,8 @@ static void residual_at(ta_model model, m3 c1, m3 chat, const double dphi[3],
             tch.m[i][j] = TA_R(chat[i][j]);
         }
     }
-    assert_int_equal(ta_attitude_residual(model, &tc1, &tc2, &tch, zero, r, jac), 0);
+    ta_rotvec_to_dcm(zero, &eye);      /* exp(-[phi_hat x]) with phi_hat = 0 */
+    assert_int_equal(ta_attitude_residual(model, &tc1, &tc2, &eye, &tch, r, jac), 0);
     for (i = 0; i < 3; ++i) {
         r_out[i] = (double)r[i];
     }
