@@ -19,3 +19,11 @@ add_executable(twinalign runner_main.c)
 target_link_libraries(twinalign PRIVATE twinalign_host_${TA_SCALAR})
 target_compile_options(twinalign PRIVATE ${TA_WARNINGS})
 set_target_properties(twinalign PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The model matrices for the Python analysis tools (ctypes), built on the double core.
+add_library(twinalign_model SHARED model_export.c)
+target_link_libraries(twinalign_model PRIVATE twinalign_core_double)
+target_include_directories(twinalign_model PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
+target_compile_options(twinalign_model PRIVATE ${TA_WARNINGS} -Wno-missing-prototypes)
+set_target_properties(twinalign_model PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+set_target_properties(twinalign_core_double PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,59 @@
+"""The C core's error model (F) and measurement matrix (H), through libtwinalign_model.so.
+
+The observability analysis must use exactly the matrices the filter uses; rather than a
+second implementation, this loads them from the core (built by tools/setup into build/).
+"""
+
+import ctypes
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[2]
+STATES = ("dV_E", "dV_N", "phi_E", "phi_N", "phi_U", "dlon", "dlat", "eps_x", "eps_y", "eps_z",
+          "nab_x", "nab_y", "nab_z", "mu_theta", "mu_gamma", "mu_psi")
+MU = (13, 14, 15)
+MODELS = {"dcm": 0, "paper": 1}
+
+
+@lru_cache(maxsize=1)
+def _lib():
+    path = ROOT / "build" / "libtwinalign_model.so"
+    if not path.is_file():
+        raise FileNotFoundError(f"{path} is missing: build first (tools/setup)")
+    lib = ctypes.CDLL(str(path))
+    dp = np.ctypeslib.ndpointer(dtype=np.float64, flags="C_CONTIGUOUS")
+    lib.ta_export_F.argtypes = [ctypes.c_double, ctypes.c_double, dp, dp, dp, dp]
+    lib.ta_export_H.argtypes = [ctypes.c_int, dp, dp, dp, dp]
+    lib.ta_export_H.restype = ctypes.c_int
+    lib.ta_export_prior.argtypes = [dp, dp]
+    if lib.ta_export_nx() != len(STATES):
+        raise RuntimeError("the core's state vector does not match model.STATES")
+    return lib
+
+
+def _c(a):
+    return np.ascontiguousarray(a, dtype=np.float64)
+
+
+def F(lat, alt, vel, f_n, c_b1n):
+    """Continuous-time error dynamics (16 x 16) at INS1's state (SI, rad)."""
+    out = np.zeros((len(STATES), len(STATES)))
+    _lib().ta_export_F(float(lat), float(alt), _c(vel), _c(f_n), _c(np.reshape(c_b1n, 9)), out)
+    return out
+
+
+def H(model, c_b1n, c_b2n, c_hat):
+    """Measurement matrix (5 x 16): dV_E, dV_N, attitude residual x3. None where singular."""
+    out = np.zeros((5, len(STATES)))
+    rc = _lib().ta_export_H(MODELS[model], _c(np.reshape(c_b1n, 9)), _c(np.reshape(c_b2n, 9)),
+                            _c(np.reshape(c_hat, 9)), out)
+    return None if rc != 0 else out
+
+
+def prior():
+    """(prior variances of the states, measurement variances) of the default configuration."""
+    p0, r = np.zeros(len(STATES)), np.zeros(5)
+    _lib().ta_export_prior(p0, r)
+    return p0, r

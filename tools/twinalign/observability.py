@@ -1,0 +1,247 @@
+"""twinalign-observability: is a drive good enough to calibrate on? (the paper's Section 4)
+
+Piece-wise constant system analysis: the drive is cut into intervals; on each, F and H of the
+filter (read from the C core) are taken constant and give the interval's observability matrix
+Q_i = [H; H F t; ...; H (F t)^(n-1) / (n-1)!] (the Taylor terms of H exp(F t) over the interval
+length t, so every block is dimensionless), with the states scaled by their prior sigma and the
+measurements by their noise. The stripped observability matrix stacks the Q_i from the start
+of the drive; its rank, its SVD, and per state:
+
+  - the paper's observable degree: the singular value whose right singular vector loads most
+    on the state (Eq. 30), relative to the largest;
+  - estimability: 1 / sqrt(e_j^T (SOM^T SOM)^+ e_j), zero when e_j leaves the row space (then
+    only a combination of the state with others is observable), relative to the prior.
+
+Rank and degree say whether a state can be separated at all; they do not say how well within
+the drive: through the earth-rate and Schuler couplings almost everything is observable in
+principle. The verdict is therefore a covariance analysis with the filter itself: the core runs
+on an error-free copy of the drive (its covariance depends on the trajectory only), and an axis
+is observable from the time its sigma stays below the filter's converged threshold (2 arcsec).
+tests/python/test_observability.py checks that the SVD estimability and this verdict agree.
+"""
+
+import argparse
+import json
+import math
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from . import earth, ins_csv, model, scenario, sim
+from .rotation import attitude_to_dcm, misalignment_to_dcm
+
+AXES = ("dtheta", "dgamma", "dpsi")
+HINT = {"dtheta": "a turn (a pitch change alone does not do it)",
+        "dgamma": "a turn or a hill", "dpsi": "a turn or an acceleration"}
+
+
+def _specific_force(t, lat, alt, v):
+    """INS1's specific force in n from its velocity, as the filter computes it."""
+    dv = np.gradient(v, t, axis=0)
+    rm, rn = earth.radii(lat)
+    w_ie = earth.omega_ie_n(lat)
+    w_en = earth.omega_en_n(lat, alt, v)
+    f = dv + np.cross(2 * w_ie + w_en, v)
+    f[:, 2] += earth.gravity(lat, alt)
+    return f
+
+
+def drive_from_scenario(spec, work):
+    """(t, lat, alt, v (N,3), C_b1n (N,3,3), C_b2n, c_hat, name, csv folder) of an error-free
+    simulation of the scenario, written to work/ for the covariance analysis."""
+    sc = scenario.load(spec) if isinstance(spec, (str, Path)) else spec
+    res = sim.simulate(sc, seed=0, ideal=True)
+    sim.write_outputs(res, Path(work))
+    c21 = misalignment_to_dcm(*np.radians(sc.misalignment_deg))
+    r1, r2 = res.ins1, res.ins2
+    return (res.t_true, r1.out.lat, r1.out.alt, r1.out.v_n, r1.out.C_bn, r2.out.C_bn, c21, sc.name,
+            Path(work))
+
+
+def drive_from_csv(path1, path2):
+    a, b = ins_csv.read(path1), ins_csv.read(path2)
+    n = min(len(a["t"]), len(b["t"]))
+    if n < 2 or not np.allclose(a["t"][:n], b["t"][:n], atol=1e-6):
+        raise ValueError("the two CSVs must share their time tags (pair them with twinalign first)")
+    c1 = attitude_to_dcm(a["roll_deg"][:n], a["pitch_deg"][:n], a["heading_deg"][:n])
+    c2 = attitude_to_dcm(b["roll_deg"][:n], b["pitch_deg"][:n], b["heading_deg"][:n])
+    v = np.column_stack([a["vel_e"], a["vel_n"], a["vel_u"]])[:n]
+    c_hat = c1[0].T @ c2[0]
+    return (a["t"][:n], np.radians(a["lat_deg"][:n]), a["alt_m"][:n], v, c1, c2, c_hat,
+            Path(path1).parent.name, (Path(path1), Path(path2)))
+
+
+def filter_sigma(inputs, model_name="dcm"):
+    """Run the C filter (build/twinalign-double) on the drive: (t, sigma (N, 3) arcsec, flags)."""
+    from . import accuracy, estimate
+    if isinstance(inputs, Path):
+        ins1, ins2 = inputs / "ins1.csv", inputs / "ins2.csv"
+        out = inputs / "sigma.csv"
+    else:
+        ins1, ins2 = inputs
+        out = Path(tempfile.mkdtemp(prefix="twinalign-obs-")) / "sigma.csv"
+    subprocess.run([str(accuracy.runner("double")), "--ins1", str(ins1), "--ins2", str(ins2),
+                    "--out", str(out), "--model", model_name, "--rate", "1", "-q"], check=True)
+    est = estimate.read(out)
+    sig = np.column_stack([est[f"sigma_{a}_arcsec"] for a in AXES])
+    return est["t"], sig, est["converged"].astype(int)
+
+
+def interval_blocks(drive, interval_s=2.0, model_name="dcm"):
+    """Yield (t_end, Q_i) for consecutive intervals of the drive."""
+    t, lat, alt, v, c1, c2, c_hat = drive[:7]
+    f_all = _specific_force(t, lat, alt, v)
+    p0, r = model.prior()
+    s = np.sqrt(p0)                       # states in units of their prior sigma
+    w = 1.0 / np.sqrt(r)                  # measurements in units of their noise
+    n = len(model.STATES)
+    edges = np.arange(t[0], t[-1] + 1e-9, interval_s)
+    for a, b in zip(edges[:-1], edges[1:]):
+        i = np.searchsorted(t, 0.5 * (a + b))
+        sel = (t >= a) & (t < b)
+        fn = f_all[sel].mean(axis=0)
+        Fm = model.F(lat[i], alt[i], v[sel].mean(axis=0), fn, c1[i])
+        Hm = model.H(model_name, c1[i], c2[i], c_hat)
+        if Hm is None:
+            continue
+        Fs = (Fm * s[None, :] / s[:, None]) * (b - a)
+        Hs = Hm * s[None, :] * w[:, None]
+        rows, term = [], Hs
+        for k in range(n):
+            rows.append(term)
+            term = term @ Fs / (k + 1)
+        yield b, np.vstack(rows)
+
+
+def analyse(drive, interval_s=2.0, model_name="dcm", threshold=2.0, every_s=10.0):
+    """Rank, degrees over time (SVD of the SOM), the filter's sigma and the verdicts."""
+    times, rank, degree, estim = [], [], [], []
+    som = None
+    last = -1e9
+    blocks = list(interval_blocks(drive, interval_s, model_name))
+    for k, (t_end, q) in enumerate(blocks):
+        # the information form keeps the cost fixed: SOM^T SOM accumulates block by block
+        som = q.T @ q if som is None else som + q.T @ q
+        if t_end - last < every_s and k != len(blocks) - 1:
+            continue
+        last = t_end
+        ev, vecs = np.linalg.eigh(som)
+        ev = np.clip(ev, 0.0, None)
+        sv = np.sqrt(ev)[::-1]                     # singular values of the SOM, descending
+        vecs = vecs[:, ::-1]
+        tol = sv[0] * 1e-9 if sv[0] > 0 else 1.0
+        r = int(np.sum(sv > tol))
+        keep = sv > tol
+        # paper's mapping: each state takes the singular value of the vector loading most on it
+        load = np.abs(vecs)
+        deg = sv[np.argmax(load, axis=1)] / sv[0]
+        # estimability: information along e_j within the observable subspace
+        inv = (vecs[:, keep] / sv[keep] ** 2) @ vecs[:, keep].T
+        null = 1.0 - np.sum(vecs[:, keep] ** 2, axis=1)
+        est = np.where(null < 1e-6, 1.0 / np.sqrt(np.maximum(np.diag(inv), 1e-300)), 0.0)
+        times.append(float(t_end))
+        rank.append(r)
+        degree.append(deg.tolist())
+        estim.append(est.tolist())
+    ts, sig, _ = filter_sigma(drive[8], model_name)
+    verdict = {}
+    for k, name in enumerate(AXES):
+        below = sig[:, k] < threshold
+        if below[-1]:
+            i = len(below) - 1
+            while i > 0 and below[i - 1]:
+                i -= 1
+            verdict[name] = {"observable": True, "from_s": float(ts[i]), "sigma_arcsec": float(sig[-1, k])}
+        else:
+            verdict[name] = {"observable": False, "from_s": None, "sigma_arcsec": float(sig[-1, k])}
+    return {"name": drive[7], "interval_s": interval_s, "model": model_name,
+            "threshold_arcsec": threshold, "states": list(model.STATES), "n_states": len(model.STATES),
+            "times_s": times, "rank": rank, "degree": degree, "estimability": estim,
+            "filter_t_s": ts.tolist(), "filter_sigma_arcsec": sig.tolist(), "verdict": verdict}
+
+
+def verdict_lines(result):
+    out = []
+    for name in AXES:
+        v = result["verdict"][name]
+        if v["observable"]:
+            out.append(f"{name} observable from t = {v['from_s']:.0f} s "
+                       f"(sigma {v['sigma_arcsec']:.2f} arcsec at the end)")
+        else:
+            out.append(f"{name} not observable: add {HINT[name]} "
+                       f"(sigma stays {v['sigma_arcsec']:.1f} arcsec)")
+    return out
+
+
+def figure(result, path):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    t = np.array(result["times_s"])
+    deg = np.array(result["degree"])
+    est = np.array(result["estimability"])
+    tf = np.array(result["filter_t_s"])
+    sig = np.array(result["filter_sigma_arcsec"])
+    fig, axs = plt.subplots(3, 1, figsize=(9, 8.5), sharex=True)
+    for k, (ax, name, j) in enumerate(zip(axs, AXES, model.MU)):
+        ax.semilogy(t, np.maximum(deg[:, j], 1e-12), "C0", lw=1.5, label="observable degree (SVD, Eq. 30)")
+        ax.semilogy(t, np.maximum(est[:, j], 1e-12), "C1", lw=1.5, label="estimability (SOM information)")
+        ax.set_ylabel(name)
+        ax.set_title(verdict_lines(result)[k], fontsize=9, loc="left")
+        ax.set_ylim(1e-4, 1e6)
+        ax.grid(True, alpha=0.3, which="both")
+        ax2 = ax.twinx()
+        ax2.semilogy(tf, sig[:, k], "C2", lw=1.2, label="filter sigma [arcsec]")
+        ax2.axhline(result["threshold_arcsec"], color="C2", ls="--", lw=0.8)
+        ax2.set_ylim(1e-2, 1e4)
+        ax2.set_ylabel("sigma [arcsec]", color="C2")
+    axs[0].legend(loc="upper left", fontsize=8)
+    fig.suptitle(f"Observability of the misalignment ({result['name']}): stripped observability "
+                 f"matrix rank {result['rank'][-1]} of {result['n_states']}", fontsize=11)
+    axs[-1].set_xlabel("time [s]")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110, metadata={"Software": None})
+    plt.close(fig)
+    return path
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(prog="twinalign-observability", description=__doc__.split(":", 1)[1].strip(),
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    src = p.add_mutually_exclusive_group(required=True)
+    src.add_argument("--scenario", metavar="NAME|FILE", help="a preset or scenario file")
+    src.add_argument("--ins", nargs=2, metavar=("INS1.csv", "INS2.csv"), help="two INS logs on one time base")
+    p.add_argument("--out", type=Path, help="folder for observability.png and observability.json")
+    p.add_argument("--interval", type=float, default=2.0, help="PWCS interval [s] (default 2)")
+    p.add_argument("--model", choices=("dcm", "paper"), default="dcm")
+    p.add_argument("--threshold", type=float, default=2.0,
+                   help="sigma below which an axis counts as calibrated [arcsec] (default 2)")
+    args = p.parse_args(argv)
+    if not (args.interval > 0 and math.isfinite(args.interval)):
+        p.error("--interval must be > 0")
+    work = args.out / "drive" if args.out else Path(tempfile.mkdtemp(prefix="twinalign-obs-"))
+    try:
+        drive = (drive_from_scenario(args.scenario, work) if args.scenario
+                 else drive_from_csv(*args.ins))
+    except (scenario.ScenarioError, ValueError, OSError) as e:
+        print(f"twinalign-observability: error: {e}", file=sys.stderr)
+        return 2
+    res = analyse(drive, args.interval, args.model, args.threshold)
+    print(f"{res['name']}: stripped observability matrix rank {res['rank'][-1]} of {res['n_states']} "
+          f"({len(res['times_s'])} checkpoints, {args.interval:g} s intervals)")
+    for line in verdict_lines(res):
+        print(line)
+    if args.out:
+        args.out.mkdir(parents=True, exist_ok=True)
+        (args.out / "observability.json").write_text(json.dumps(res, indent=1))
+        print(f"wrote {figure(res, args.out / 'observability.png')}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,161 @@
+"""twinalign-report: the evaluation report of a calibration run, as figures and one page.
+
+Takes an estimate CSV (twinalign --out) and, when there are, the simulator's truth.json and the
+two INS CSVs, and writes into --out: convergence.png (estimates with +-1 sigma; the paper's
+Fig. 9), residual.png (estimate - truth; Fig. 10), attitude_difference.png (INS2 against INS1
+before and after compensating the final estimate; Fig. 14), and index.md / index.html.
+"""
+
+import argparse
+import html
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from . import estimate, ins_csv
+from .rotation import attitude_to_dcm, dcm_to_euler, misalignment_to_dcm
+
+ARCSEC = 180.0 * 3600.0 / np.pi
+
+
+def attitude_differences(ins1, ins2, angles_arcsec, step=20):
+    """(t, before (N,3), after (N,3)): pitch, roll, heading of INS2 minus INS1 [arcsec], raw and
+    with INS2 compensated into b1 by the estimate (C_b2^n C_hat^T), every step-th epoch."""
+    a, b = ins_csv.read(ins1), ins_csv.read(ins2)
+    n = min(len(a["t"]), len(b["t"]))
+    if not np.allclose(a["t"][:n], b["t"][:n], atol=1e-6):
+        raise ValueError(f"{ins1} and {ins2} do not share their time tags")
+    sel = slice(0, n, step)
+    c1 = attitude_to_dcm(a["roll_deg"][sel], a["pitch_deg"][sel], a["heading_deg"][sel])
+    c2 = attitude_to_dcm(b["roll_deg"][sel], b["pitch_deg"][sel], b["heading_deg"][sel])
+    c_hat = misalignment_to_dcm(*(np.asarray(angles_arcsec) / ARCSEC))
+
+    def euler(c):
+        psi, th, ga = dcm_to_euler(c)
+        return np.column_stack([th, ga, -psi])        # pitch, roll, heading (rad)
+
+    e1 = euler(c1)
+
+    def diff(e):
+        d = e - e1
+        d[:, 1:] = (d[:, 1:] + np.pi) % (2 * np.pi) - np.pi
+        return d * ARCSEC
+
+    return a["t"][sel], diff(euler(c2)), diff(euler(c2 @ c_hat.T))
+
+
+def figure_attitude(t, before, after, path):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axs = plt.subplots(3, 2, figsize=(11, 7.5), sharex=True)
+    for k, name in enumerate(("pitch", "roll", "heading")):
+        axs[k, 0].plot(t, before[:, k], "C3", lw=1.0)
+        axs[k, 0].set_ylabel(f"{name} [arcsec]")
+        axs[k, 1].plot(t, after[:, k], "C2", lw=1.0)
+        for ax in axs[k]:
+            ax.grid(True, alpha=0.3)
+        axs[k, 1].set_title(f"after: peak-to-peak {np.ptp(after[:, k]):.2f} arcsec", fontsize=9)
+    axs[0, 0].set_title("INS2 - INS1 before compensation", fontsize=10)
+    fig.suptitle("Attitude difference before and after compensating the estimate (Fig. 14)")
+    axs[-1, 0].set_xlabel("time [s]")
+    axs[-1, 1].set_xlabel("time [s]")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110, metadata={"Software": None})
+    plt.close(fig)
+    return path
+
+
+def figure_estimate_only(est, path):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    t = est["t"]
+    fig, axs = plt.subplots(3, 1, figsize=(9, 8), sharex=True)
+    for ax, a in zip(axs, estimate.AXES):
+        v, s = est[f"{a}_arcsec"], est[f"sigma_{a}_arcsec"]
+        ax.fill_between(t, v - s, v + s, color="C0", alpha=0.25, label="+-1 sigma")
+        ax.plot(t, v, "C0", lw=1.2, label="estimate")
+        span = max(5.0, 3 * float(np.max(s[len(s) // 4:])))
+        ax.set_ylim(v[-1] - span, v[-1] + span)
+        ax.set_ylabel(f"{a} [arcsec]")
+        ax.grid(True, alpha=0.3)
+    axs[0].legend(fontsize=8)
+    axs[0].set_title("Misalignment estimates")
+    axs[-1].set_xlabel("time [s]")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110, metadata={"Software": None})
+    plt.close(fig)
+    return path
+
+
+def write_page(out, rows, figures, title):
+    md = [f"# {title}", "", "| axis | estimate [arcsec] | sigma [arcsec] | truth [arcsec] | error [arcsec] | converged |",
+          "|---|---|---|---|---|---|"]
+    for r in rows:
+        md.append("| " + " | ".join(r) + " |")
+    md.append("")
+    for f in figures:
+        md += [f"![{f.stem}]({f.name})", ""]
+    (out / "index.md").write_text("\n".join(md))
+    cells = "".join("<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in r) + "</tr>" for r in rows)
+    imgs = "".join(f'<p><img src="{html.escape(f.name)}" alt="{html.escape(f.stem)}"></p>' for f in figures)
+    (out / "index.html").write_text(
+        f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{html.escape(title)}</title>"
+        "<style>body{font-family:sans-serif;max-width:1150px;margin:auto}td,th{padding:4px 10px;"
+        "border-bottom:1px solid #ddd}img{max-width:100%}</style></head><body>"
+        f"<h1>{html.escape(title)}</h1><table><tr><th>axis</th><th>estimate [arcsec]</th>"
+        "<th>sigma [arcsec]</th><th>truth [arcsec]</th><th>error [arcsec]</th><th>converged</th></tr>"
+        f"{cells}</table>{imgs}</body></html>\n")
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(prog="twinalign-report", description=__doc__.split(":", 1)[1].strip(),
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--est", required=True, type=Path, help="estimate CSV")
+    p.add_argument("--truth", type=Path, help="truth.json of twinalign-sim")
+    p.add_argument("--ins1", type=Path, help="INS1 CSV (with --ins2: the Fig. 14 comparison)")
+    p.add_argument("--ins2", type=Path)
+    p.add_argument("--out", required=True, type=Path, help="report folder (created)")
+    p.add_argument("--title", default="twinalign calibration report")
+    args = p.parse_args(argv)
+    if (args.ins1 is None) != (args.ins2 is None):
+        p.error("--ins1 and --ins2 go together")
+    try:
+        est = estimate.read(args.est)
+        if len(est["t"]) == 0:
+            raise ValueError(f"{args.est}: no estimate rows")
+        truth = estimate.truth_angles(args.truth) if args.truth else None
+        args.out.mkdir(parents=True, exist_ok=True)
+        figures = []
+        if truth is not None:
+            figures += estimate.figures(est, truth, args.out)
+        else:
+            figures.append(figure_estimate_only(est, args.out / "convergence.png"))
+        final = np.array([est[f"{a}_arcsec"][-1] for a in estimate.AXES])
+        if args.ins1:
+            t, before, after = attitude_differences(args.ins1, args.ins2, final)
+            figures.append(figure_attitude(t, before, after, args.out / "attitude_difference.png"))
+    except (OSError, ValueError, KeyError) as e:
+        print(f"twinalign-report: error: {e}", file=sys.stderr)
+        return 1
+    conv = int(est["converged"][-1]) if "converged" in est else 0
+    rows = []
+    for k, a in enumerate(estimate.AXES):
+        rows.append([a, f"{final[k]:.3f}", f"{est[f'sigma_{a}_arcsec'][-1]:.3f}",
+                     f"{truth[k]:.3f}" if truth is not None else "-",
+                     f"{final[k] - truth[k]:+.3f}" if truth is not None else "-",
+                     "yes" if conv & (1 << k) else "no"])
+    write_page(args.out, rows, figures, args.title)
+    for f in figures + [args.out / "index.html"]:
+        print(f"wrote {f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
