@@ -234,6 +234,10 @@ def main(argv=None):
     res = analyse(drive, args.interval, args.model, args.threshold)
     print(f"{res['name']}: stripped observability matrix rank {res['rank'][-1]} of {res['n_states']} "
           f"({len(res['times_s'])} checkpoints, {args.interval:g} s intervals)")
+    deg, est = res["degree"][-1], res["estimability"][-1]
+    print("state      degree (SVD, rel.)  estimability (prior sigmas)")
+    for j, name in enumerate(res["states"]):
+        print(f"{name:10s} {deg[j]:18.3g}  {est[j]:12.3g}")
     for line in verdict_lines(res):
         print(line)
     if args.out:
