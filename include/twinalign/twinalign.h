@@ -172,7 +172,7 @@ typedef struct {
 
 /**
  * The filter. Treat as opaque: its layout may change between versions; persist it only
- * through ta_save / ta_restore. About 2.6 KB in double, 1.3 KB in float.
+ * through ta_save / ta_restore. 3560 bytes in double, 1824 in float (x86-64).
  */
 typedef struct {
     ta_config cfg;

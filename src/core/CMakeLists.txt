@@ -4,7 +4,9 @@ set(TA_CORE_SOURCES
   rotation.c
   earth.c
   model.c
+  config.c
   filter.c
+  estimate.c
   blob.c
   interp.c
   ud.c

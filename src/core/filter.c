@@ -1,6 +1,7 @@
 /*
- * The calibration filter: configuration, propagation, sequential Joseph-form updates.
- * docs/filter.md explains the choices; model.c holds the matrices.
+ * The calibration filter's step: input checks, residual sums, propagation and fusion of the
+ * UD-factorised error state. docs/filter.md explains the choices; model.c holds the matrices,
+ * ud.c the factor algorithms, config.c the configuration, estimate.c what is read back.
  */
 #include <string.h>
 
@@ -11,129 +12,9 @@
 #include "twinalign/twinalign.h"
 #include "ud.h"
 
-#define DEG (TA_PI / 180)
-#define DPH (DEG / 3600)                  /* deg/h -> rad/s */
-#define DPSH (DEG / 60)                   /* deg/sqrt(h) -> rad/sqrt(s) */
-#define UG (TA_R(9.80665e-6))             /* micro-g -> m/s^2 */
-
-void ta_config_default(ta_config *cfg)
-{
-    int i;
-    if (cfg == NULL) {
-        return;
-    }
-    memset(cfg, 0, sizeof *cfg);
-    cfg->model = TA_MODEL_DCM;
-    cfg->rate_hz = 200;
-    cfg->max_gap_s = TA_R(0.1);
-    for (i = 0; i < 2; ++i) {
-        cfg->gyro_bias_dph[i] = TA_R(0.01);
-        cfg->gyro_arw_dpsh[i] = TA_R(0.001);
-        cfg->accel_bias_ug[i] = 50;
-        cfg->accel_vrw_ugpshz[i] = TA_R(0.2);
-    }
-    cfg->gyro_bias_rw_dph_sqrth = TA_R(0.001);
-    cfg->accel_bias_rw_ug_sqrts = TA_R(0.01);
-    cfg->vel_noise_mps = TA_R(1e-3);
-    cfg->att_noise_arcsec = 1;
-    cfg->init_vel_sigma_mps = TA_R(0.1);
-    cfg->init_att_sigma_arcsec = 600;
-    cfg->init_mis_sigma_deg = 1;
-    cfg->converged_sigma_arcsec = 2;
-    cfg->gate_sigma = 6;
-    cfg->reset_after_s = 1;
-    cfg->fuse_every = 4;
-    cfg->max_speed_mps = 300;
-}
-
-int ta_finite(ta_real v)
-{
-    /* no isfinite(): freestanding builds may lack it; NaN fails v == v, Inf fails the bound */
-    return v == v && v <= TA_R(3.0e38) && v >= TA_R(-3.0e38);
-}
-
-int ta_config_valid(const ta_config *c)
-{
-    int i, ok = 1;
-    const ta_real *pos[] = {&c->rate_hz, &c->max_gap_s, &c->vel_noise_mps, &c->att_noise_arcsec,
-                            &c->init_vel_sigma_mps, &c->init_att_sigma_arcsec,
-                            &c->init_mis_sigma_deg, &c->converged_sigma_arcsec, &c->max_speed_mps,
-                            &c->reset_after_s};
-    const ta_real *nonneg[] = {&c->gyro_bias_dph[0], &c->gyro_bias_dph[1], &c->gyro_arw_dpsh[0],
-                               &c->gyro_arw_dpsh[1], &c->accel_bias_ug[0], &c->accel_bias_ug[1],
-                               &c->accel_vrw_ugpshz[0], &c->accel_vrw_ugpshz[1],
-                               &c->gyro_bias_rw_dph_sqrth, &c->accel_bias_rw_ug_sqrts,
-                               &c->gate_sigma};
-    for (i = 0; i < (int)(sizeof pos / sizeof pos[0]); ++i) {
-        ok &= ta_finite(*pos[i]) && *pos[i] > 0;
-    }
-    for (i = 0; i < (int)(sizeof nonneg / sizeof nonneg[0]); ++i) {
-        ok &= ta_finite(*nonneg[i]) && *nonneg[i] >= 0;
-    }
-    ok &= c->model == TA_MODEL_DCM || c->model == TA_MODEL_PAPER;
-    ok &= c->fuse_every >= 1 && c->fuse_every <= 16;
-    ok &= c->rate_hz <= 10000 && c->max_gap_s * c->rate_hz >= 1 && c->init_mis_sigma_deg <= 30;
-    return ok;
-}
-
 static ta_real sq(ta_real v)
 {
     return v * v;
-}
-
-/* Initial covariance, process noise and variance bounds from the sensor grades. */
-void ta_set_noise(ta_filter *f)
-{
-    const ta_config *c = &f->cfg;
-    const ta_real eps0 = (sq(c->gyro_bias_dph[0]) + sq(c->gyro_bias_dph[1])) * sq(DPH);
-    const ta_real nab0 = (sq(c->accel_bias_ug[0]) + sq(c->accel_bias_ug[1])) * sq(UG);
-    const ta_real att0 = sq(c->init_att_sigma_arcsec * TA_ARCSEC);
-    const ta_real mis0 = sq(c->init_mis_sigma_deg * DEG);
-    const ta_real vel0 = sq(c->init_vel_sigma_mps);
-    const ta_real pos0 = sq(TA_R(10.0) / TA_WGS84_A);   /* 10 m: the INSs start together */
-    int i;
-    memset(&f->cov, 0, sizeof f->cov);
-    for (i = 0; i < TA_NX; ++i) {
-        ta_real p0, q, lo, hi;
-        if (i <= TA_X_VN) {
-            p0 = vel0;
-            q = (sq(c->accel_vrw_ugpshz[0]) + sq(c->accel_vrw_ugpshz[1])) * sq(UG);
-            lo = TA_R(1e-14);
-            hi = TA_R(1e4);
-        } else if (i <= TA_X_PHI_U) {
-            p0 = att0;
-            q = (sq(c->gyro_arw_dpsh[0]) + sq(c->gyro_arw_dpsh[1])) * sq(DPSH);
-            lo = sq(TA_R(1e-4) * TA_ARCSEC);
-            hi = sq(TA_R(10.0) * DEG);
-        } else if (i <= TA_X_DLAT) {
-            p0 = pos0;
-            q = 0;
-            lo = TA_R(1e-24);
-            hi = sq(TA_R(1e4) / TA_WGS84_A);
-        } else if (i <= TA_X_EPS_Z) {
-            p0 = eps0 > 0 ? eps0 : sq(TA_R(1e-4) * DPH);
-            q = sq(c->gyro_bias_rw_dph_sqrth * DPH / 60);
-            lo = sq(TA_R(1e-6) * DPH);
-            hi = sq(TA_R(10.0) * DPH);
-        } else if (i <= TA_X_NAB_Z) {
-            p0 = nab0 > 0 ? nab0 : sq(TA_R(0.1) * UG);
-            q = sq(c->accel_bias_rw_ug_sqrts * UG);
-            lo = sq(TA_R(1e-3) * UG);
-            hi = sq(TA_R(1e4) * UG);
-        } else {
-            p0 = mis0;
-            q = 0;
-            lo = sq(TA_R(1e-4) * TA_ARCSEC);
-            hi = sq(TA_R(30.0) * DEG);
-        }
-        f->cov.ut[i][i] = 1;
-        f->cov.d[i] = p0;
-        f->q_diag[i] = q;
-        f->var_min[i] = lo;
-        f->var_max[i] = hi;
-    }
-    f->r_e[0] = sq(c->vel_noise_mps);
-    f->r_e[1] = sq(c->att_noise_arcsec * TA_ARCSEC);
 }
 
 ta_status ta_init(ta_filter *f, const ta_config *cfg)
@@ -169,7 +50,7 @@ static int sample_valid(const ta_ins_sample *s, ta_real vmax, ta_status *why)
     return 1;
 }
 
-static void attitude_dcm(const ta_ins_sample *s, ta_mat3 *c)
+void ta_attitude_dcm(const ta_ins_sample *s, ta_mat3 *c)
 {
     ta_euler_to_dcm(-s->heading, s->pitch, s->roll, c);
 }
@@ -243,8 +124,7 @@ static int scalar_update(ta_filter *f, const int *idx, const ta_real *val, int m
     return 0;
 }
 
-/* The misalignment estimate C_b2^b1 = exp([mu x]) C_hat. */
-static void estimate_dcm(const ta_filter *f, ta_mat3 *c)
+void ta_estimate_dcm(const ta_filter *f, ta_mat3 *c)
 {
     ta_mat3 e, q;
     ta_quat_to_dcm(f->q_hat, &q);
@@ -257,7 +137,7 @@ void ta_refresh_derived(ta_filter *f)
 {
     ta_mat3 c, e;
     const ta_real mphi[3] = {-f->x[TA_X_PHI_E], -f->x[TA_X_PHI_N], -f->x[TA_X_PHI_U]};
-    estimate_dcm(f, &c);
+    ta_estimate_dcm(f, &c);
     ta_rotvec_to_dcm(mphi, &e);
     memcpy(f->c_est, c.m, sizeof c.m);
     memcpy(f->e_phi, e.m, sizeof e.m);
@@ -511,8 +391,8 @@ ta_status ta_step(ta_filter *f, const ta_epoch *e)
             result = TA_GAP;
         }
     }
-    attitude_dcm(&e->ins1, &c1);
-    attitude_dcm(&e->ins2, &c2);
+    ta_attitude_dcm(&e->ins1, &c1);
+    ta_attitude_dcm(&e->ins2, &c2);
     if (!f->initialised) {
         initialise(f, &c1, &c2);
         f->t_fused_us = e->t_us;
@@ -527,104 +407,3 @@ ta_status ta_step(ta_filter *f, const ta_epoch *e)
     return result;
 }
 
-static int covariance_healthy(const ta_filter *f)
-{
-    int i, j;
-    for (i = 0; i < TA_NX; ++i) {
-        if (!ta_finite(f->x[i]) || !ta_finite(f->cov.d[i]) || !(f->cov.d[i] > 0)) {
-            return 0;
-        }
-        for (j = i + 1; j < TA_NX; ++j) {
-            if (!ta_finite(f->cov.ut[j][i])) {
-                return 0;
-            }
-        }
-    }
-    return 1;
-}
-
-void ta_get_estimate(const ta_filter *f, ta_estimate *out)
-{
-    ta_mat3 chat;
-    ta_real psi, theta, gamma, j[3][3];
-    int i, a, b;
-    if (f == NULL || out == NULL) {
-        return;
-    }
-    memset(out, 0, sizeof *out);
-    out->count = f->count;
-    if (!f->initialised) {
-        return;
-    }
-    out->t_us = f->t_last_us;
-    estimate_dcm(f, &chat);
-    ta_dcm_to_euler(&chat, &psi, &theta, &gamma);
-    out->angle[0] = theta;
-    out->angle[1] = gamma;
-    out->angle[2] = psi;
-    /* sigma of the Euler angles: J P_mu J^T with C_b2^b1 = exp([mu x]) C_hat */
-    if (ta_euler_jacobian(&chat, j) == 0) {
-        for (i = 0; i < 3; ++i) {
-            ta_real v = 0;
-            for (a = 0; a < 3; ++a) {
-                for (b = 0; b < 3; ++b) {
-                    v += j[i][a] * ta_ud_element(&f->cov, TA_X_MU_THETA + a, TA_X_MU_THETA + b) *
-                         j[i][b];
-                }
-            }
-            out->sigma[i] = ta_sqrt(v > 0 ? v : 0);
-        }
-    } else {
-        for (i = 0; i < 3; ++i) {
-            out->sigma[i] = ta_sqrt(ta_ud_element(&f->cov, TA_X_MU_THETA + i, TA_X_MU_THETA + i));
-        }
-    }
-    out->flags = TA_FLAG_INITIALISED;
-    for (i = 0; i < 3; ++i) {
-        if (out->sigma[i] < f->cfg.converged_sigma_arcsec * TA_ARCSEC) {
-            out->flags |= TA_FLAG_CONV_THETA << i;
-        }
-    }
-    if (covariance_healthy(f)) {
-        out->flags |= TA_FLAG_HEALTHY;
-    }
-}
-
-ta_status ta_compensate(const ta_filter *f, const ta_ins_sample *ins2, ta_real *roll,
-                        ta_real *pitch, ta_real *heading)
-{
-    ta_mat3 c2, chat, c;
-    ta_real psi, theta, gamma;
-    if (f == NULL || ins2 == NULL || roll == NULL || pitch == NULL || heading == NULL) {
-        return TA_ERR_ARG;
-    }
-    attitude_dcm(ins2, &c2);
-    estimate_dcm(f, &chat);
-    ta_mat3_mult(&c2, &chat, &c);   /* C_b2^n C_hat^T = estimated C_b1^n */
-    ta_dcm_to_euler(&c, &psi, &theta, &gamma);
-    *roll = gamma;
-    *pitch = theta;
-    *heading = -psi;
-    if (*heading < 0) {
-        *heading += 2 * TA_PI;
-    }
-    return TA_OK;
-}
-
-const char *ta_status_str(ta_status s)
-{
-    switch (s) {
-    case TA_OK: return "ok";
-    case TA_GAP: return "gap: resumed after a long time step";
-    case TA_ERR_ARG: return "invalid argument";
-    case TA_ERR_NOT_FINITE: return "input not finite (NaN or Inf)";
-    case TA_ERR_RANGE: return "input out of range";
-    case TA_ERR_TIME_ORDER: return "time tag not after the last epoch";
-    case TA_ERR_TIME_STEP: return "time step too short";
-    case TA_ERR_BLOB_SIZE: return "state blob too small or truncated";
-    case TA_ERR_BLOB_FORMAT: return "not a twinalign state blob of this version and type";
-    case TA_ERR_BLOB_CRC: return "state blob corrupt (CRC mismatch)";
-    case TA_ERR_NOT_READY: return "filter not initialised";
-    }
-    return "unknown status";
-}

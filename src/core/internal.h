@@ -2,6 +2,7 @@
 #ifndef TWINALIGN_INTERNAL_H
 #define TWINALIGN_INTERNAL_H
 
+#include "rotation.h"
 #include "twinalign/twinalign.h"
 
 /** Nonzero if v is neither NaN nor infinite (no isfinite(): freestanding builds). */
@@ -12,6 +13,12 @@ int ta_config_valid(const ta_config *c);
 
 /** Initial covariance, process noise, variance bounds and measurement noise from f->cfg. */
 void ta_set_noise(ta_filter *f);
+
+/** The misalignment estimate C_b2^b1 = exp([mu x]) C_hat. */
+void ta_estimate_dcm(const ta_filter *f, ta_mat3 *c);
+
+/** C_b^n of an INS sample (conventions: Rz(-heading) Rx(pitch) Ry(roll)). */
+void ta_attitude_dcm(const ta_ins_sample *s, ta_mat3 *c);
 
 /** Recompute the fields derived from the state once per fusion (e_phi, c_est). */
 void ta_refresh_derived(ta_filter *f);

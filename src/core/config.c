@@ -1,0 +1,131 @@
+/* Configuration: defaults, validation, and the noise model derived from it. */
+#include <string.h>
+
+#include "earth.h"
+#include "internal.h"
+
+#define DEG (TA_PI / 180)
+#define DPH (DEG / 3600)                  /* deg/h -> rad/s */
+#define DPSH (DEG / 60)                   /* deg/sqrt(h) -> rad/sqrt(s) */
+#define UG (TA_R(9.80665e-6))             /* micro-g -> m/s^2 */
+
+void ta_config_default(ta_config *cfg)
+{
+    int i;
+    if (cfg == NULL) {
+        return;
+    }
+    memset(cfg, 0, sizeof *cfg);
+    cfg->model = TA_MODEL_DCM;
+    cfg->rate_hz = 200;
+    cfg->max_gap_s = TA_R(0.1);
+    for (i = 0; i < 2; ++i) {
+        cfg->gyro_bias_dph[i] = TA_R(0.01);
+        cfg->gyro_arw_dpsh[i] = TA_R(0.001);
+        cfg->accel_bias_ug[i] = 50;
+        cfg->accel_vrw_ugpshz[i] = TA_R(0.2);
+    }
+    cfg->gyro_bias_rw_dph_sqrth = TA_R(0.001);
+    cfg->accel_bias_rw_ug_sqrts = TA_R(0.01);
+    cfg->vel_noise_mps = TA_R(1e-3);
+    cfg->att_noise_arcsec = 1;
+    cfg->init_vel_sigma_mps = TA_R(0.1);
+    cfg->init_att_sigma_arcsec = 600;
+    cfg->init_mis_sigma_deg = 1;
+    cfg->converged_sigma_arcsec = 2;
+    cfg->gate_sigma = 6;
+    cfg->reset_after_s = 1;
+    cfg->fuse_every = 4;
+    cfg->max_speed_mps = 300;
+}
+
+int ta_finite(ta_real v)
+{
+    /* no isfinite(): freestanding builds may lack it; NaN fails v == v, Inf fails the bound */
+    return v == v && v <= TA_R(3.0e38) && v >= TA_R(-3.0e38);
+}
+
+int ta_config_valid(const ta_config *c)
+{
+    int i, ok = 1;
+    const ta_real *pos[] = {&c->rate_hz, &c->max_gap_s, &c->vel_noise_mps, &c->att_noise_arcsec,
+                            &c->init_vel_sigma_mps, &c->init_att_sigma_arcsec,
+                            &c->init_mis_sigma_deg, &c->converged_sigma_arcsec, &c->max_speed_mps,
+                            &c->reset_after_s};
+    const ta_real *nonneg[] = {&c->gyro_bias_dph[0], &c->gyro_bias_dph[1], &c->gyro_arw_dpsh[0],
+                               &c->gyro_arw_dpsh[1], &c->accel_bias_ug[0], &c->accel_bias_ug[1],
+                               &c->accel_vrw_ugpshz[0], &c->accel_vrw_ugpshz[1],
+                               &c->gyro_bias_rw_dph_sqrth, &c->accel_bias_rw_ug_sqrts,
+                               &c->gate_sigma};
+    for (i = 0; i < (int)(sizeof pos / sizeof pos[0]); ++i) {
+        ok &= ta_finite(*pos[i]) && *pos[i] > 0;
+    }
+    for (i = 0; i < (int)(sizeof nonneg / sizeof nonneg[0]); ++i) {
+        ok &= ta_finite(*nonneg[i]) && *nonneg[i] >= 0;
+    }
+    ok &= c->model == TA_MODEL_DCM || c->model == TA_MODEL_PAPER;
+    ok &= c->fuse_every >= 1 && c->fuse_every <= 16;
+    ok &= c->rate_hz <= 10000 && c->max_gap_s * c->rate_hz >= 1 && c->init_mis_sigma_deg <= 30;
+    return ok;
+}
+
+static ta_real sq(ta_real v)
+{
+    return v * v;
+}
+
+/* Initial covariance, process noise and variance bounds from the sensor grades. */
+void ta_set_noise(ta_filter *f)
+{
+    const ta_config *c = &f->cfg;
+    const ta_real eps0 = (sq(c->gyro_bias_dph[0]) + sq(c->gyro_bias_dph[1])) * sq(DPH);
+    const ta_real nab0 = (sq(c->accel_bias_ug[0]) + sq(c->accel_bias_ug[1])) * sq(UG);
+    const ta_real att0 = sq(c->init_att_sigma_arcsec * TA_ARCSEC);
+    const ta_real mis0 = sq(c->init_mis_sigma_deg * DEG);
+    const ta_real vel0 = sq(c->init_vel_sigma_mps);
+    const ta_real pos0 = sq(TA_R(10.0) / TA_WGS84_A);   /* 10 m: the INSs start together */
+    int i;
+    memset(&f->cov, 0, sizeof f->cov);
+    for (i = 0; i < TA_NX; ++i) {
+        ta_real p0, q, lo, hi;
+        if (i <= TA_X_VN) {
+            p0 = vel0;
+            q = (sq(c->accel_vrw_ugpshz[0]) + sq(c->accel_vrw_ugpshz[1])) * sq(UG);
+            lo = TA_R(1e-14);
+            hi = TA_R(1e4);
+        } else if (i <= TA_X_PHI_U) {
+            p0 = att0;
+            q = (sq(c->gyro_arw_dpsh[0]) + sq(c->gyro_arw_dpsh[1])) * sq(DPSH);
+            lo = sq(TA_R(1e-4) * TA_ARCSEC);
+            hi = sq(TA_R(10.0) * DEG);
+        } else if (i <= TA_X_DLAT) {
+            p0 = pos0;
+            q = 0;
+            lo = TA_R(1e-24);
+            hi = sq(TA_R(1e4) / TA_WGS84_A);
+        } else if (i <= TA_X_EPS_Z) {
+            p0 = eps0 > 0 ? eps0 : sq(TA_R(1e-4) * DPH);
+            q = sq(c->gyro_bias_rw_dph_sqrth * DPH / 60);
+            lo = sq(TA_R(1e-6) * DPH);
+            hi = sq(TA_R(10.0) * DPH);
+        } else if (i <= TA_X_NAB_Z) {
+            p0 = nab0 > 0 ? nab0 : sq(TA_R(0.1) * UG);
+            q = sq(c->accel_bias_rw_ug_sqrts * UG);
+            lo = sq(TA_R(1e-3) * UG);
+            hi = sq(TA_R(1e4) * UG);
+        } else {
+            p0 = mis0;
+            q = 0;
+            lo = sq(TA_R(1e-4) * TA_ARCSEC);
+            hi = sq(TA_R(30.0) * DEG);
+        }
+        f->cov.ut[i][i] = 1;
+        f->cov.d[i] = p0;
+        f->q_diag[i] = q;
+        f->var_min[i] = lo;
+        f->var_max[i] = hi;
+    }
+    f->r_e[0] = sq(c->vel_noise_mps);
+    f->r_e[1] = sq(c->att_noise_arcsec * TA_ARCSEC);
+}
+

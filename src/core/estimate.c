@@ -1,0 +1,109 @@
+/* What is read back from the filter: the estimate, its health, compensation, status names. */
+#include <string.h>
+
+#include "internal.h"
+#include "model.h"
+#include "rotation.h"
+#include "ud.h"
+
+static int covariance_healthy(const ta_filter *f)
+{
+    int i, j;
+    for (i = 0; i < TA_NX; ++i) {
+        if (!ta_finite(f->x[i]) || !ta_finite(f->cov.d[i]) || !(f->cov.d[i] > 0)) {
+            return 0;
+        }
+        for (j = i + 1; j < TA_NX; ++j) {
+            if (!ta_finite(f->cov.ut[j][i])) {
+                return 0;
+            }
+        }
+    }
+    return 1;
+}
+
+void ta_get_estimate(const ta_filter *f, ta_estimate *out)
+{
+    ta_mat3 chat;
+    ta_real psi, theta, gamma, j[3][3];
+    int i, a, b;
+    if (f == NULL || out == NULL) {
+        return;
+    }
+    memset(out, 0, sizeof *out);
+    out->count = f->count;
+    if (!f->initialised) {
+        return;
+    }
+    out->t_us = f->t_last_us;
+    ta_estimate_dcm(f, &chat);
+    ta_dcm_to_euler(&chat, &psi, &theta, &gamma);
+    out->angle[0] = theta;
+    out->angle[1] = gamma;
+    out->angle[2] = psi;
+    /* sigma of the Euler angles: J P_mu J^T with C_b2^b1 = exp([mu x]) C_hat */
+    if (ta_euler_jacobian(&chat, j) == 0) {
+        for (i = 0; i < 3; ++i) {
+            ta_real v = 0;
+            for (a = 0; a < 3; ++a) {
+                for (b = 0; b < 3; ++b) {
+                    v += j[i][a] * ta_ud_element(&f->cov, TA_X_MU_THETA + a, TA_X_MU_THETA + b) *
+                         j[i][b];
+                }
+            }
+            out->sigma[i] = ta_sqrt(v > 0 ? v : 0);
+        }
+    } else {
+        for (i = 0; i < 3; ++i) {
+            out->sigma[i] = ta_sqrt(ta_ud_element(&f->cov, TA_X_MU_THETA + i, TA_X_MU_THETA + i));
+        }
+    }
+    out->flags = TA_FLAG_INITIALISED;
+    for (i = 0; i < 3; ++i) {
+        if (out->sigma[i] < f->cfg.converged_sigma_arcsec * TA_ARCSEC) {
+            out->flags |= TA_FLAG_CONV_THETA << i;
+        }
+    }
+    if (covariance_healthy(f)) {
+        out->flags |= TA_FLAG_HEALTHY;
+    }
+}
+
+ta_status ta_compensate(const ta_filter *f, const ta_ins_sample *ins2, ta_real *roll,
+                        ta_real *pitch, ta_real *heading)
+{
+    ta_mat3 c2, chat, c;
+    ta_real psi, theta, gamma;
+    if (f == NULL || ins2 == NULL || roll == NULL || pitch == NULL || heading == NULL) {
+        return TA_ERR_ARG;
+    }
+    ta_attitude_dcm(ins2, &c2);
+    ta_estimate_dcm(f, &chat);
+    ta_mat3_mult(&c2, &chat, &c);   /* C_b2^n C_hat^T = estimated C_b1^n */
+    ta_dcm_to_euler(&c, &psi, &theta, &gamma);
+    *roll = gamma;
+    *pitch = theta;
+    *heading = -psi;
+    if (*heading < 0) {
+        *heading += 2 * TA_PI;
+    }
+    return TA_OK;
+}
+
+const char *ta_status_str(ta_status s)
+{
+    switch (s) {
+    case TA_OK: return "ok";
+    case TA_GAP: return "gap: resumed after a long time step";
+    case TA_ERR_ARG: return "invalid argument";
+    case TA_ERR_NOT_FINITE: return "input not finite (NaN or Inf)";
+    case TA_ERR_RANGE: return "input out of range";
+    case TA_ERR_TIME_ORDER: return "time tag not after the last epoch";
+    case TA_ERR_TIME_STEP: return "time step too short";
+    case TA_ERR_BLOB_SIZE: return "state blob too small or truncated";
+    case TA_ERR_BLOB_FORMAT: return "not a twinalign state blob of this version and type";
+    case TA_ERR_BLOB_CRC: return "state blob corrupt (CRC mismatch)";
+    case TA_ERR_NOT_READY: return "filter not initialised";
+    }
+    return "unknown status";
+}
