@@ -74,8 +74,9 @@ static ta_real sq(ta_real v)
     return v * v;
 }
 
-/* Initial covariance, process noise and variance bounds from the sensor grades. */
-void ta_set_noise(ta_filter *f)
+/* Process noise, variance bounds, measurement noise and (reset) the initial covariance from
+ * the sensor grades. */
+static void noise(ta_filter *f, int reset)
 {
     const ta_config *c = &f->cfg;
     const ta_real eps0 = (sq(c->gyro_bias_dph[0]) + sq(c->gyro_bias_dph[1])) * sq(DPH);
@@ -85,7 +86,9 @@ void ta_set_noise(ta_filter *f)
     const ta_real vel0 = sq(c->init_vel_sigma_mps);
     const ta_real pos0 = sq(TA_R(10.0) / TA_WGS84_A);   /* 10 m: the INSs start together */
     int i;
-    memset(&f->cov, 0, sizeof f->cov);
+    if (reset) {
+        memset(&f->cov, 0, sizeof f->cov);
+    }
     for (i = 0; i < TA_NX; ++i) {
         ta_real p0, q, lo, hi;
         if (i <= TA_X_VN) {
@@ -119,13 +122,25 @@ void ta_set_noise(ta_filter *f)
             lo = sq(TA_R(1e-4) * TA_ARCSEC);
             hi = sq(TA_R(30.0) * DEG);
         }
-        f->cov.ut[i][i] = 1;
-        f->cov.d[i] = p0;
+        if (reset) {
+            f->cov.ut[i][i] = 1;
+            f->cov.d[i] = p0;
+        }
         f->q_diag[i] = q;
         f->var_min[i] = lo;
         f->var_max[i] = hi;
     }
     f->r_e[0] = sq(c->vel_noise_mps);
     f->r_e[1] = sq(c->att_noise_arcsec * TA_ARCSEC);
+}
+
+void ta_set_noise(ta_filter *f)
+{
+    noise(f, 1);
+}
+
+void ta_noise_model(ta_filter *f)
+{
+    noise(f, 0);
 }
 

@@ -14,6 +14,9 @@ int ta_config_valid(const ta_config *c);
 /** Initial covariance, process noise, variance bounds and measurement noise from f->cfg. */
 void ta_set_noise(ta_filter *f);
 
+/** As ta_set_noise, leaving the covariance as it is. */
+void ta_noise_model(ta_filter *f);
+
 /** The misalignment estimate C_b2^b1 = exp([mu x]) C_hat. */
 void ta_estimate_dcm(const ta_filter *f, ta_mat3 *c);
 

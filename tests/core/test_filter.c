@@ -278,7 +278,7 @@ static void test_blob_rejects_damage(void **state)
     /* CRC-valid but invalid content (a buggy writer): a NaN variance */
     memcpy(bad, blob, n);
     {
-        size_t off = 8 + 20 * sizeof(ta_real) + 4;   /* x[0], after the configuration */
+        size_t off = 8 + 21 * sizeof(ta_real) + 8;   /* x[0], after the configuration */
         const ta_real nan = (ta_real)NAN;
         uint32_t crc;
         memcpy(&bad[off], &nan, sizeof nan);
