@@ -163,6 +163,23 @@ typedef struct {
     ta_counters count;
 } ta_estimate;
 
+#define TA_F_MAX 48 /**< nonzero entries of F at most */
+
+/** Nonzero entries of a matrix (internal; here because ta_work holds one). */
+typedef struct {
+    int n;
+    uint8_t row[TA_F_MAX], col[TA_F_MAX];
+    ta_real val[TA_F_MAX];
+} ta_sparse;
+
+/** Scratch of a fusion: not state, never saved, meaningless between calls. It lives in the
+ * filter rather than on the stack so that an ECU's stack stays small. */
+typedef struct {
+    ta_real rows[TA_NY][TA_NX];          /* F's dynamic rows, dense */
+    ta_sparse F;                         /* the same, as nonzeros */
+    ta_real a[TA_NY][TA_NX], b[TA_NY][TA_NX], w[TA_NY][2 * TA_NY]; /* time update */
+} ta_work;
+
 /** Covariance factors P = U D U^T, U unit upper triangular, stored by columns:
  * ut[j][i] = U_ij for i <= j (ut[j][j] = 1; entries with i > j are zero). */
 typedef struct {
@@ -200,6 +217,7 @@ typedef struct {
     ta_real r_e[2];           /* measurement variances: velocity, attitude */
     int initialised;
     ta_counters count;
+    ta_work work;             /* scratch */
 } ta_filter;
 
 /** Fill cfg with the defaults above (the paper's Table 1 sensors on both INSs). O(1). */

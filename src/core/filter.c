@@ -82,7 +82,7 @@ static void propagate(ta_filter *f, const ta_sparse *F, ta_real dt)
             f->q_pending[i] += f->q_diag[i] * dt;
         }
     }
-    ta_ud_time_update(&f->cov, F, dt, qdt);
+    ta_ud_time_update(&f->cov, &f->work, F, dt, qdt);
 }
 
 /* Add the pending static-state noise to the factors. */
@@ -324,7 +324,6 @@ static void propagate_and_fuse(ta_filter *f, int gap)
     memcpy(x0, f->x, sizeof x0);
     if (dt > 0) {
         ta_nav nav;
-        ta_sparse F;
         int steps = 1;
         if (gap) {   /* the INS errors went on evolving: propagate in sub-steps */
             steps = (int)(dt / f->cfg.max_gap_s) + 1;
@@ -343,9 +342,9 @@ static void propagate_and_fuse(ta_filter *f, int gap)
             ta_specific_force(nav.lat, nav.alt, f->vel1_last, vmean, dt, nav.f_n);
         }
         nav.c_b1n = c1;
-        ta_error_dynamics(&nav, &F);
+        ta_error_dynamics(&nav, f->work.rows, &f->work.F);
         for (i = 0; i < steps; ++i) {
-            propagate(f, &F, dt / (ta_real)steps);
+            propagate(f, &f->work.F, dt / (ta_real)steps);
         }
     }
     fuse(f, x0, &c1);

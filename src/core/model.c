@@ -2,11 +2,10 @@
 
 #include "earth.h"
 
-void ta_error_dynamics(const ta_nav *nav, ta_sparse *F)
+void ta_error_dynamics(const ta_nav *nav, ta_real fy[TA_NY][TA_NX], ta_sparse *F)
 {
     /* Derivation: docs/filter.md. The rows are built densely (only the TA_NY dynamic rows
      * exist), then emitted as the nonzero list. */
-    ta_real fy[TA_NY][TA_NX];
     ta_real rm, rn, rmh, rnh, drm, drn;
     const ta_real sl = ta_sin(nav->lat), cl = ta_cos(nav->lat);
     const ta_real tl = sl / cl, sec2 = 1 / (cl * cl);

@@ -18,17 +18,11 @@ typedef struct {
     ta_mat3 c_b1n;   /**< C_b1^n */
 } ta_nav;
 
-#define TA_F_MAX 48
-
-/** Nonzero entries of F (continuous time): dx/dt = F x. At most TA_F_MAX entries. */
-typedef struct {
-    int n;
-    uint8_t row[TA_F_MAX], col[TA_F_MAX];
-    ta_real val[TA_F_MAX];
-} ta_sparse;
-
-/** F of the 15-state error model at nav. O(TA_NY TA_NX); at most TA_F_MAX entries. */
-void ta_error_dynamics(const ta_nav *nav, ta_sparse *F);
+/**
+ * F of the error model at nav (continuous time, dx/dt = F x): its dynamic rows densely in rows
+ * (the static tail has none), and the same as the nonzero list F. O(TA_NY TA_NX).
+ */
+void ta_error_dynamics(const ta_nav *nav, ta_real rows[TA_NY][TA_NX], ta_sparse *F);
 
 /** Dense copy of a sparse matrix (for tests and analysis tools). O(n^2). */
 void ta_sparse_to_dense(const ta_sparse *s, ta_real out[TA_NX][TA_NX]);

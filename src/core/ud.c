@@ -26,7 +26,8 @@ static void add_f_times(const ta_sparse *F, ta_real c, ta_real xh[TA_NY][TA_NX],
     }
 }
 
-void ta_ud_time_update(ta_ud *p, const ta_sparse *F, ta_real dt, const ta_real qdt[TA_NY])
+void ta_ud_time_update(ta_ud *p, ta_work *wk, const ta_sparse *F, ta_real dt,
+                       const ta_real qdt[TA_NY])
 {
     /* Phi = I + dt F + dt^2/2 F^2 = I + dt F (I + dt/2 F): second order, so that a batch of
      * epochs (or a gap) costs no accuracy in the velocity-tilt-drift chain. F has no tail rows,
@@ -40,17 +41,18 @@ void ta_ud_time_update(ta_ud *p, const ta_sparse *F, ta_real dt, const ta_real q
     enum { NW = 2 * TA_NY };
     ta_real (*ut)[TA_NX] = p->ut;
     ta_real *d = p->d;
-    ta_real a[TA_NY][TA_NX], b[TA_NY][TA_NX], w[TA_NY][NW], dw[NW], t[NW];
+    ta_real (*a)[TA_NX] = wk->a, (*b)[TA_NX] = wk->b, (*w)[NW] = wk->w;
+    ta_real dw[NW], t[NW];
     int lo[TA_NY], gcol[TA_NY];
     int i, j, k, nw = TA_NY;
-    memset(a, 0, sizeof a);
-    memset(w, 0, sizeof w);
+    memset(wk->a, 0, sizeof wk->a);
+    memset(wk->w, 0, sizeof wk->w);
     for (i = 0; i < TA_NY; ++i) {
         for (k = i; k < TA_NX; ++k) {
             a[i][k] = ut[k][i];
         }
     }
-    memcpy(b, a, sizeof b);
+    memcpy(wk->b, wk->a, sizeof wk->b);
     add_f_times(F, dt / 2, a, ut, b);
     for (i = 0; i < TA_NY; ++i) {
         lo[i] = i;

@@ -20,8 +20,10 @@
  * block follows U_yz <- Phi_yy U_yz + Phi_yz U_zz exactly, and only the dynamic block needs
  * Thornton's modified weighted Gram-Schmidt on [Phi_yy U_yy | G_y]: O(TA_NY^2 (TA_NY + m))
  * instead of O(TA_NX^3). Noise on static states is added with ta_ud_add_variance.
+ * wk: scratch (a, b, w), so the stack stays small.
  */
-void ta_ud_time_update(ta_ud *p, const ta_sparse *F, ta_real dt, const ta_real qdt[TA_NY]);
+void ta_ud_time_update(ta_ud *p, ta_work *wk, const ta_sparse *F, ta_real dt,
+                       const ta_real qdt[TA_NY]);
 
 /** A scalar measurement projected on the factors: f = U^T h^T, v = D f, s = h P h^T + r. */
 typedef struct {

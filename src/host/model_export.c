@@ -35,8 +35,8 @@ void ta_export_F(double lat, double alt, const double vel[3], const double f_n[3
                  const double c_b1n[9], double *F)
 {
     ta_nav nav;
-    ta_sparse s;
-    ta_real d[TA_NX][TA_NX];
+    static ta_sparse s;
+    static ta_real rows[TA_NY][TA_NX];
     int i, j;
     nav.lat = (ta_real)lat;
     nav.alt = (ta_real)alt;
@@ -45,11 +45,10 @@ void ta_export_F(double lat, double alt, const double vel[3], const double f_n[3
         nav.f_n[i] = (ta_real)f_n[i];
     }
     to_mat(c_b1n, &nav.c_b1n);
-    ta_error_dynamics(&nav, &s);
-    ta_sparse_to_dense(&s, d);
+    ta_error_dynamics(&nav, rows, &s);
     for (i = 0; i < TA_NX; ++i) {
         for (j = 0; j < TA_NX; ++j) {
-            F[i * TA_NX + j] = (double)d[i][j];
+            F[i * TA_NX + j] = i < TA_NY ? (double)rows[i][j] : 0.0;
         }
     }
 }

@@ -193,8 +193,8 @@ static void error_rate(nominal *n, const double x[TA_NX], double xdot[TA_NX])
 static void check_F(nominal *n)
 {
     ta_nav nav;
-    ta_sparse F;
-    ta_real fd[TA_NX][TA_NX];
+    static ta_sparse F;
+    static ta_real rows[TA_NY][TA_NX], fd[TA_NX][TA_NX];
     double x[TA_NX], gp[TA_NX], gm[TA_NX];
     /* perturbation sizes: small against the nonlinearity, large against round-off */
     const double step[TA_NX] = {1e-3, 1e-3, 1e-6, 1e-6, 1e-6, 1e-8, 1e-8, 1e-7, 1e-7, 1e-7,
@@ -209,12 +209,17 @@ static void check_F(nominal *n)
             nav.c_b1n.m[i][j] = TA_R(n->c1[i][j]);
         }
     }
-    ta_error_dynamics(&nav, &F);
+    ta_error_dynamics(&nav, rows, &F);
     assert_true(F.n <= TA_F_MAX);
     for (i = 0; i < F.n; ++i) {
         assert_true(F.row[i] < TA_NY);   /* the static tail has no dynamics */
     }
     ta_sparse_to_dense(&F, fd);
+    for (i = 0; i < TA_NY; ++i) {           /* the dense rows and the list agree */
+        for (j = 0; j < TA_NX; ++j) {
+            assert_true(fd[i][j] == rows[i][j]);
+        }
+    }
     for (j = 0; j < TA_NX; ++j) {
         double colmax = 0;
         memset(x, 0, sizeof x);

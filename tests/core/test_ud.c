@@ -51,7 +51,8 @@ static void assert_cov_close(double a[TA_NX][TA_NX], double b[TA_NX][TA_NX], dou
 static void test_time_update(void **state)
 {
     ta_ud p;
-    ta_sparse F;
+    static ta_sparse F;
+    static ta_work wk;
     ta_real qdt[TA_NY];
     double P[TA_NX][TA_NX], Phi[TA_NX][TA_NX], T[TA_NX][TA_NX], want[TA_NX][TA_NX], got[TA_NX][TA_NX];
     const double dt = 0.05;
@@ -109,7 +110,7 @@ static void test_time_update(void **state)
             }
         }
     }
-    ta_ud_time_update(&p, &F, TA_R(dt), qdt);
+    ta_ud_time_update(&p, &wk, &F, TA_R(dt), qdt);
     dense(&p, got);
     assert_cov_close(got, want, 100 * TA_TEST_TOL);
     for (j = 0; j < TA_NX; ++j) {
