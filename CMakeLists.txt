@@ -17,6 +17,17 @@ option(TA_BUILD_TESTS "Build the CMocka unit tests" ON)
 set(TA_WARNINGS -Wall -Wextra -Wpedantic -Werror -Wshadow -Wstrict-prototypes
     -Wmissing-prototypes -Wdouble-promotion -Wfloat-conversion -Wcast-qual -Wvla)
 
+if(CMAKE_CROSSCOMPILING)
+  # ECU build (CMakePresets.json: cortex-m4f, cortex-m7): the core library for TA_SCALAR, its
+  # symbol, stack and size checks, and the core's tests run on an emulated board.
+  set(TA_CORE_SCALARS ${TA_SCALAR})
+  add_subdirectory(src/core)
+  enable_testing()
+  add_subdirectory(ecu)
+  return()
+endif()
+
+set(TA_CORE_SCALARS float double)
 add_subdirectory(src/core)
 add_subdirectory(src/host)
 

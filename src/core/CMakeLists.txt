@@ -12,7 +12,7 @@ set(TA_CORE_SOURCES
   ud.c
 )
 
-foreach(scalar float double)
+foreach(scalar ${TA_CORE_SCALARS})
   add_library(twinalign_core_${scalar} STATIC ${TA_CORE_SOURCES})
   target_include_directories(twinalign_core_${scalar}
     PUBLIC ${PROJECT_SOURCE_DIR}/include
@@ -21,9 +21,16 @@ foreach(scalar float double)
   if(scalar STREQUAL "float")
     target_compile_definitions(twinalign_core_${scalar} PUBLIC TA_USE_FLOAT=1)
   endif()
-  find_library(TA_LIBM m)
-  if(TA_LIBM)
-    target_link_libraries(twinalign_core_${scalar} PUBLIC ${TA_LIBM})
+  if(CMAKE_CROSSCOMPILING)
+    # what firmware links: libtwinalign.a; the stack analysis reads the call graph GCC writes
+    set_target_properties(twinalign_core_${scalar} PROPERTIES OUTPUT_NAME twinalign)
+    target_compile_options(twinalign_core_${scalar} PRIVATE -fstack-usage -fcallgraph-info=su)
+    target_link_libraries(twinalign_core_${scalar} PUBLIC m)
+  else()
+    find_library(TA_LIBM m)
+    if(TA_LIBM)
+      target_link_libraries(twinalign_core_${scalar} PUBLIC ${TA_LIBM})
+    endif()
   endif()
 endforeach()
 

@@ -16,7 +16,7 @@
 #define TA_BLOB_VERSION 2u
 #define HEADER 8
 
-enum io_mode { IO_SIZE, IO_SAVE, IO_CHECK, IO_LOAD };
+enum io_mode { IO_SAVE, IO_CHECK, IO_LOAD };
 enum check { ANY, FINITE, POSITIVE, NONNEG };
 
 typedef struct {
@@ -185,20 +185,14 @@ static void walk(io_t *io, ta_filter *f, ta_config *cfg)
     }
 }
 
-static size_t payload_size(void)
-{
-    static ta_filter probe;   /* const zero object: the walk in IO_SIZE only counts */
-    io_t io;
-    io.mode = IO_SIZE;
-    io.n = 0;
-    io.bad = 0;
-    walk(&io, &probe, &probe.cfg);
-    return io.n;
-}
+/* The walk's fields, counted (tests hold it equal to what ta_save writes). */
+#define N_REALS (21 + TA_NX + TA_NX * (TA_NX - 1) / 2 + TA_NX + 4 + 3 + (TA_NX - TA_NY) + 5 + 3 + 3 + \
+                 9 + 9 + 2)
+#define N_WORDS (2 + 3 * 2 + 7 + 9)
 
 size_t ta_blob_size(void)
 {
-    return HEADER + payload_size() + 4;
+    return HEADER + N_REALS * sizeof(ta_real) + 4 * N_WORDS + 4;
 }
 
 uint32_t ta_crc32(const uint8_t *p, size_t n)

@@ -1,0 +1,69 @@
+# ECU build: libtwinalign.a (the core for TA_SCALAR), its checks, and tests on QEMU.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_program(TA_NM arm-none-eabi-nm REQUIRED)
+find_program(TA_SIZE arm-none-eabi-size REQUIRED)
+set(TA_LIB twinalign_core_${TA_SCALAR})
+
+add_library(ta_sizeof_probe OBJECT sizeof_probe.c)
+target_include_directories(ta_sizeof_probe PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_compile_definitions(ta_sizeof_probe PRIVATE $<TARGET_PROPERTY:${TA_LIB},INTERFACE_COMPILE_DEFINITIONS>)
+
+# part of every build, and failing it fails the build: heap, stdio or stray symbols, a stack
+# above 2 KiB; it also prints the stack and size figures
+add_custom_target(ecu_checks ALL
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_lib.py
+          --nm ${TA_NM} --size ${TA_SIZE} --lib $<TARGET_FILE:${TA_LIB}>
+          --objdir ${PROJECT_BINARY_DIR}/src/core --probe $<TARGET_OBJECTS:ta_sizeof_probe>
+          --header ${PROJECT_SOURCE_DIR}/include/twinalign/twinalign.h --name ${TA_SCALAR}
+  VERBATIM)
+add_dependencies(ecu_checks ${TA_LIB} ta_sizeof_probe)
+
+# CMocka for the target, from Debian's source package (tools/setup --ecu fetches it)
+set(TA_CMOCKA_SRC ${PROJECT_SOURCE_DIR}/.deps/cmocka-1.1.5 CACHE PATH "CMocka source tree")
+if(NOT EXISTS ${TA_CMOCKA_SRC}/src/cmocka.c)
+  message(FATAL_ERROR "CMocka sources missing at ${TA_CMOCKA_SRC}: run tools/setup --ecu")
+endif()
+add_library(cmocka_target STATIC ${TA_CMOCKA_SRC}/src/cmocka.c)
+target_include_directories(cmocka_target PUBLIC ${TA_CMOCKA_SRC}/include)
+target_compile_definitions(cmocka_target PRIVATE HAVE_INTTYPES_H HAVE_STRINGS_H HAVE_SIGNAL_H)
+target_compile_options(cmocka_target PRIVATE -std=gnu99 -w)
+
+add_library(ta_board OBJECT startup.c)
+set(TA_LINK -T${CMAKE_CURRENT_SOURCE_DIR}/mps2.ld)
+
+foreach(t test_rotation test_model test_ud test_filter)
+  add_executable(${t} ${PROJECT_SOURCE_DIR}/tests/core/${t}.c $<TARGET_OBJECTS:ta_board>)
+  target_link_libraries(${t} PRIVATE ${TA_LIB} cmocka_target m)
+  target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
+  target_compile_options(${t} PRIVATE ${TA_WARNINGS} -Wno-missing-prototypes)
+  target_link_options(${t} PRIVATE ${TA_LINK})
+  add_test(NAME ${t} COMMAND ${t})
+  set_tests_properties(${t} PROPERTIES TIMEOUT 600)
+endforeach()
+
+# The paper-scenario check on the target against the host double build, on the same data.
+set(TA_SIM ${PROJECT_SOURCE_DIR}/.venv/bin/twinalign-sim)
+set(TA_HOST_RUNNER ${PROJECT_SOURCE_DIR}/build/twinalign-double)
+set(TA_DATA ${PROJECT_BINARY_DIR}/testdata/paper-seed1)
+add_test(NAME sim_paper_data COMMAND ${TA_SIM} --scenario paper --seed 1 --no-plots -q --out ${TA_DATA})
+add_test(NAME host_double_reference
+         COMMAND ${TA_HOST_RUNNER} --ins1 ${TA_DATA}/ins1.csv --ins2 ${TA_DATA}/ins2.csv
+                 --out ${TA_DATA}/host-double.csv -q)
+set_tests_properties(sim_paper_data PROPERTIES FIXTURES_SETUP paper_data)
+set_tests_properties(host_double_reference PROPERTIES FIXTURES_SETUP paper_ref FIXTURES_REQUIRED paper_data)
+add_executable(test_paper_ecu test_paper_ecu.c ${PROJECT_SOURCE_DIR}/src/host/ins_csv.c
+               $<TARGET_OBJECTS:ta_board>)
+target_link_libraries(test_paper_ecu PRIVATE ${TA_LIB} m)
+target_include_directories(test_paper_ecu PRIVATE ${PROJECT_SOURCE_DIR}/src/host)
+target_compile_definitions(test_paper_ecu PRIVATE TA_DATA_DIR="${TA_DATA}")
+target_compile_options(test_paper_ecu PRIVATE ${TA_WARNINGS})
+target_link_options(test_paper_ecu PRIVATE ${TA_LINK})
+add_test(NAME test_paper_ecu COMMAND test_paper_ecu)
+set_tests_properties(test_paper_ecu PROPERTIES FIXTURES_REQUIRED "paper_data;paper_ref" TIMEOUT 1200)
+
+# The integration example for firmware authors builds (and runs) here too.
+add_executable(example_ecu ${PROJECT_SOURCE_DIR}/examples/ecu_integration.c $<TARGET_OBJECTS:ta_board>)
+target_link_libraries(example_ecu PRIVATE ${TA_LIB} m)
+target_compile_options(example_ecu PRIVATE ${TA_WARNINGS})
+target_link_options(example_ecu PRIVATE ${TA_LINK})
+add_test(NAME example_ecu COMMAND example_ecu)

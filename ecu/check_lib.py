@@ -1,0 +1,110 @@
+"""Checks of the ECU library (run after every ECU build; a failed check fails the build).
+
+  symbols: nm finds no heap (malloc/calloc/realloc/free), no stdio, and nothing undefined
+           outside libm, libgcc's helpers and memset/memcpy;
+  stack:   worst-case stack of every public entry point from GCC's call graph
+           (-fcallgraph-info=su), at most --stack-limit bytes (no recursion allowed);
+  size:    flash (text + rodata + data) and RAM (data + bss + the caller's ta_filter).
+
+Usage: check_lib.py --nm NM --size SIZE --lib LIB --objdir DIR --probe PROBE.o --header H
+"""
+
+import argparse
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+LIBM = {"sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sqrt", "floor", "fabs", "sincos",
+        "fmod", "exp", "log", "pow", "hypot"}
+ALLOWED = {"memset", "memcpy", "memmove"} | LIBM | {f + "f" for f in LIBM}
+LIBGCC = re.compile(r"^(__aeabi_|__gnu_|__gcc_|__udivmod|__divdi|__moddi|__umoddi|__udivdi|__clz|__ctz)")
+EXTERNAL_ALLOWANCE = 256    # bytes assumed for a call into libm/libgcc (not analysed here)
+
+
+def symbols(nm, lib):
+    out = subprocess.run([nm, lib], capture_output=True, text=True, check=True).stdout
+    defined, undefined = set(), set()
+    for line in out.splitlines():
+        parts = line.split()
+        if len(parts) == 2 and parts[0] == "U":
+            undefined.add(parts[1])
+        elif len(parts) == 3:
+            defined.add(parts[2])
+    return defined, undefined - defined
+
+
+def call_graph(objdir):
+    nodes, edges = {}, {}
+    for ci in Path(objdir).rglob("*.ci"):
+        text = ci.read_text()
+        for m in re.finditer(r'node: \{ title: "([^"]+)" label: "[^"]*?\\n[^"]*?\\n(\d+) bytes \(([^)]*)\)', text):
+            nodes[m.group(1)] = (int(m.group(2)), m.group(3))
+        for m in re.finditer(r'edge: \{ sourcename: "([^"]+)" targetname: "([^"]+)"', text):
+            edges.setdefault(m.group(1), set()).add(m.group(2))
+    return nodes, edges
+
+
+def worst(fn, nodes, edges, path=()):
+    if fn in path:
+        raise RecursionError(" -> ".join(path + (fn,)))
+    own = nodes[fn][0] if fn in nodes else EXTERNAL_ALLOWANCE
+    callees = [worst(c, nodes, edges, path + (fn,)) for c in edges.get(fn, ())] if fn in nodes else []
+    return own + max([0] + callees)
+
+
+def public_entry_points(header):
+    text = Path(header).read_text()
+    return sorted(set(re.findall(r"^\S.*?\b(ta_\w+)\(", text, re.M)))
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    for a in ("--nm", "--size", "--lib", "--objdir", "--probe", "--header"):
+        ap.add_argument(a, required=True)
+    ap.add_argument("--stack-limit", type=int, default=2048)
+    ap.add_argument("--name", default="ECU")
+    args = ap.parse_args()
+    ok = True
+
+    defined, undefined = symbols(args.nm, args.lib)
+    bad = sorted(s for s in undefined if s not in ALLOWED and not LIBGCC.match(s))
+    heap = sorted(s for s in undefined | defined if s in {"malloc", "calloc", "realloc", "free"})
+    print(f"{args.name}: undefined symbols: {' '.join(sorted(undefined)) or 'none'}")
+    if bad or heap:
+        print(f"{args.name}: FAIL: not allowed in the ECU library: {' '.join(bad + heap)}")
+        ok = False
+
+    nodes, edges = call_graph(args.objdir)
+    if not nodes:
+        print(f"{args.name}: FAIL: no call graph (.ci) files under {args.objdir}")
+        return 1
+    print(f"{args.name}: worst-case stack per public entry point (bytes; calls into libm/libgcc "
+          f"counted as {EXTERNAL_ALLOWANCE}):")
+    for fn in public_entry_points(args.header):
+        if fn not in nodes:
+            continue
+        try:
+            w = worst(fn, nodes, edges)
+        except RecursionError as e:
+            print(f"  {fn}: FAIL: recursion {e}")
+            ok = False
+            continue
+        dyn = " (dynamic frame)" if "dynamic" in nodes[fn][1] and "bounded" not in nodes[fn][1] else ""
+        flag = "" if w <= args.stack_limit else f"  FAIL: above {args.stack_limit}"
+        ok &= w <= args.stack_limit and not dyn
+        print(f"  {fn:24s} {w:6d}{dyn}{flag}")
+
+    out = subprocess.run([args.size, "-t", args.lib], capture_output=True, text=True, check=True).stdout
+    total = out.strip().splitlines()[-1].split()
+    text, data, bss = int(total[0]), int(total[1]), int(total[2])
+    probe = subprocess.run([args.nm, "-S", args.probe], capture_output=True, text=True, check=True).stdout
+    m = re.search(r"^\w+ (\w+) \w ta_probe_filter$", probe, re.M)
+    filt = int(m.group(1), 16) if m else 0
+    print(f"{args.name}: flash {text + data} bytes (text+rodata {text}, data {data}); "
+          f"RAM {data + bss + filt} bytes (data {data}, bss {bss}, ta_filter {filt})")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
