@@ -67,3 +67,10 @@ target_link_libraries(example_ecu PRIVATE ${TA_LIB} m)
 target_compile_options(example_ecu PRIVATE ${TA_WARNINGS})
 target_link_options(example_ecu PRIVATE ${TA_LINK})
 add_test(NAME example_ecu COMMAND example_ecu)
+
+# A failing target program must fail its test: the exit status crosses semihosting.
+add_executable(exit_status exit_status.c $<TARGET_OBJECTS:ta_board>)
+target_link_options(exit_status PRIVATE ${TA_LINK})
+add_test(NAME exit_status_reaches_ctest
+         COMMAND ${CMAKE_COMMAND} -DQEMU=${TA_QEMU} -DMACHINE=${TA_QEMU_MACHINE}
+                 -DELF=$<TARGET_FILE:exit_status> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_exit.cmake)
