@@ -80,15 +80,16 @@ def score(runs, truth_list, times=TIMES):
     return out
 
 
-def evaluate(doc, seeds, models=("dcm", "paper"), scalars=("double", "float"), work=None, jobs=2):
-    """Simulate and run everything; return {(model, scalar): metrics}."""
+def evaluate(doc, seeds, models=("dcm", "paper"), scalars=("double", "float"), work=None, jobs=2,
+             extra=()):
+    """Simulate and run everything; return {(model, scalar): metrics}. extra: runner options."""
     work = Path(work or tempfile.mkdtemp(prefix="twinalign-acc-"))
     dirs = simulate_all(doc, seeds, work, jobs)
     truths = [estimate.truth_angles(d / "truth.json") for d in dirs]
     results = {}
     for model in models:
         for scalar in scalars:
-            runs = [run_one(d, model, scalar) for d in dirs]
+            runs = [run_one(d, model, scalar, extra) for d in dirs]
             results[(model, scalar)] = score(runs, truths)
     return results
 
@@ -130,6 +131,8 @@ def main(argv=None):
     p.add_argument("--work", type=Path, help="folder for the simulations (kept; default a temp dir)")
     p.add_argument("--json", type=Path, help="write the metrics here")
     p.add_argument("--jobs", type=int, default=2)
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="a filter configuration key for every run (repeatable), e.g. fuse_every=1")
     args = p.parse_args(argv)
     try:
         doc = (json.loads(scenario.preset_text(args.scenario)) if args.scenario in scenario.PRESETS
@@ -140,13 +143,14 @@ def main(argv=None):
         return 2
     seeds = list(range(1, args.seeds + 1))
     everything = {}
-    res = evaluate(doc, seeds, work=args.work, jobs=args.jobs)
+    extra = [x for kv in args.set for x in ("--set", kv)]
+    res = evaluate(doc, seeds, work=args.work, jobs=args.jobs, extra=extra)
     print(fmt_table(res, f"{doc.get('name')}: {len(seeds)} seeds, misalignment "
                          f"{doc['misalignment_deg']} deg (arcsec)"))
     everything[doc.get("name", "scenario")] = res
     if args.large:
         big = large_misalignment_doc(args.scenario if args.scenario in scenario.PRESETS else "paper")
-        res = evaluate(big, seeds, work=args.work, jobs=args.jobs)
+        res = evaluate(big, seeds, work=args.work, jobs=args.jobs, extra=extra)
         print()
         print(fmt_table(res, f"{big['name']}: misalignment {big['misalignment_deg']} deg"))
         everything[big["name"]] = res
