@@ -1,0 +1,2365 @@
+/**
+ * @file ta_can.c
+ *
+ *
+ * @copyright Copyright (c) 2018-2019 Erik Moqvist
+ *
+ * @par License
+ * The MIT License (MIT)
+ *
+ * Permission is hereby granted, free of charge, to any person
+ * obtaining a copy of this software and associated documentation
+ * files (the "Software"), to deal in the Software without
+ * restriction, including without limitation the rights to use, copy,
+ * modify, merge, publish, distribute, sublicense, and/or sell copies
+ * of the Software, and to permit persons to whom the Software is
+ * furnished to do so, subject to the following conditions:
+ *
+ * The above copyright notice and this permission notice shall be
+ * included in all copies or substantial portions of the Software.
+ *
+ * THE SOFTWARE IS PROVIDED "AS IS", WITHOUT WARRANTY OF ANY KIND,
+ * EXPRESS OR IMPLIED, INCLUDING BUT NOT LIMITED TO THE WARRANTIES OF
+ * MERCHANTABILITY, FITNESS FOR A PARTICULAR PURPOSE AND
+ * NONINFRINGEMENT. IN NO EVENT SHALL THE AUTHORS OR COPYRIGHT HOLDERS
+ * BE LIABLE FOR ANY CLAIM, DAMAGES OR OTHER LIABILITY, WHETHER IN AN
+ * ACTION OF CONTRACT, TORT OR OTHERWISE, ARISING FROM, OUT OF OR IN
+ * CONNECTION WITH THE SOFTWARE OR THE USE OR OTHER DEALINGS IN THE
+ * SOFTWARE.
+ */
+
+#include <math.h>
+#include <string.h>
+
+#include "ta_can.h"
+
+static inline uint8_t pack_left_shift_u8(
+    uint8_t value,
+    uint8_t shift,
+    uint8_t mask)
+{
+    return (uint8_t)((uint8_t)(value << shift) & mask);
+}
+
+static inline uint8_t pack_left_shift_u16(
+    uint16_t value,
+    uint8_t shift,
+    uint8_t mask)
+{
+    return (uint8_t)((uint8_t)(value << shift) & mask);
+}
+
+static inline uint8_t pack_left_shift_u32(
+    uint32_t value,
+    uint8_t shift,
+    uint8_t mask)
+{
+    return (uint8_t)((uint8_t)(value << shift) & mask);
+}
+
+static inline uint8_t pack_left_shift_u64(
+    uint64_t value,
+    uint8_t shift,
+    uint8_t mask)
+{
+    return (uint8_t)((uint8_t)(value << shift) & mask);
+}
+
+static inline uint8_t pack_right_shift_u16(
+    uint16_t value,
+    uint8_t shift,
+    uint8_t mask)
+{
+    return (uint8_t)((uint8_t)(value >> shift) & mask);
+}
+
+static inline uint8_t pack_right_shift_u32(
+    uint32_t value,
+    uint8_t shift,
+    uint8_t mask)
+{
+    return (uint8_t)((uint8_t)(value >> shift) & mask);
+}
+
+static inline uint8_t pack_right_shift_u64(
+    uint64_t value,
+    uint8_t shift,
+    uint8_t mask)
+{
+    return (uint8_t)((uint8_t)(value >> shift) & mask);
+}
+
+static inline uint16_t unpack_left_shift_u16(
+    uint8_t value,
+    uint8_t shift,
+    uint8_t mask)
+{
+    return (uint16_t)((uint16_t)(value & mask) << shift);
+}
+
+static inline uint32_t unpack_left_shift_u32(
+    uint8_t value,
+    uint8_t shift,
+    uint8_t mask)
+{
+    return (uint32_t)((uint32_t)(value & mask) << shift);
+}
+
+static inline uint64_t unpack_left_shift_u64(
+    uint8_t value,
+    uint8_t shift,
+    uint8_t mask)
+{
+    return (uint64_t)((uint64_t)(value & mask) << shift);
+}
+
+static inline uint8_t unpack_right_shift_u8(
+    uint8_t value,
+    uint8_t shift,
+    uint8_t mask)
+{
+    return (uint8_t)((uint8_t)(value & mask) >> shift);
+}
+
+static inline uint16_t unpack_right_shift_u16(
+    uint8_t value,
+    uint8_t shift,
+    uint8_t mask)
+{
+    return (uint16_t)((uint16_t)(value & mask) >> shift);
+}
+
+static inline uint32_t unpack_right_shift_u32(
+    uint8_t value,
+    uint8_t shift,
+    uint8_t mask)
+{
+    return (uint32_t)((uint32_t)(value & mask) >> shift);
+}
+
+static inline uint64_t unpack_right_shift_u64(
+    uint8_t value,
+    uint8_t shift,
+    uint8_t mask)
+{
+    return (uint64_t)((uint64_t)(value & mask) >> shift);
+}
+
+int ta_can_ins1_time_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ins1_time_t *src_p,
+    size_t size)
+{
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    memset(&dst_p[0], 0, 8);
+
+    dst_p[0] |= pack_left_shift_u8(src_p->epoch_counter, 0u, 0xffu);
+    dst_p[1] |= pack_left_shift_u8(src_p->att_valid, 0u, 0x01u);
+    dst_p[1] |= pack_left_shift_u8(src_p->vel_valid, 1u, 0x02u);
+    dst_p[1] |= pack_left_shift_u8(src_p->pos_valid, 2u, 0x04u);
+    dst_p[1] |= pack_left_shift_u8(src_p->nav_ready, 3u, 0x08u);
+    dst_p[2] |= pack_left_shift_u64(src_p->time_tag, 0u, 0xffu);
+    dst_p[3] |= pack_right_shift_u64(src_p->time_tag, 8u, 0xffu);
+    dst_p[4] |= pack_right_shift_u64(src_p->time_tag, 16u, 0xffu);
+    dst_p[5] |= pack_right_shift_u64(src_p->time_tag, 24u, 0xffu);
+    dst_p[6] |= pack_right_shift_u64(src_p->time_tag, 32u, 0xffu);
+    dst_p[7] |= pack_right_shift_u64(src_p->time_tag, 40u, 0xffu);
+
+    return (8);
+}
+
+int ta_can_ins1_time_unpack(
+    struct ta_can_ins1_time_t *dst_p,
+    const uint8_t *src_p,
+    size_t size)
+{
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    dst_p->epoch_counter = unpack_right_shift_u8(src_p[0], 0u, 0xffu);
+    dst_p->att_valid = unpack_right_shift_u8(src_p[1], 0u, 0x01u);
+    dst_p->vel_valid = unpack_right_shift_u8(src_p[1], 1u, 0x02u);
+    dst_p->pos_valid = unpack_right_shift_u8(src_p[1], 2u, 0x04u);
+    dst_p->nav_ready = unpack_right_shift_u8(src_p[1], 3u, 0x08u);
+    dst_p->time_tag = unpack_right_shift_u64(src_p[2], 0u, 0xffu);
+    dst_p->time_tag |= unpack_left_shift_u64(src_p[3], 8u, 0xffu);
+    dst_p->time_tag |= unpack_left_shift_u64(src_p[4], 16u, 0xffu);
+    dst_p->time_tag |= unpack_left_shift_u64(src_p[5], 24u, 0xffu);
+    dst_p->time_tag |= unpack_left_shift_u64(src_p[6], 32u, 0xffu);
+    dst_p->time_tag |= unpack_left_shift_u64(src_p[7], 40u, 0xffu);
+
+    return (0);
+}
+
+int ta_can_ins1_time_init(struct ta_can_ins1_time_t *msg_p)
+{
+    if (msg_p == NULL) return -1;
+
+    memset(msg_p, 0, sizeof(struct ta_can_ins1_time_t));
+
+    return 0;
+}
+
+uint8_t ta_can_ins1_time_epoch_counter_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ins1_time_epoch_counter_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ins1_time_epoch_counter_is_in_range(uint8_t value)
+{
+    (void)value;
+
+    return (true);
+}
+
+uint8_t ta_can_ins1_time_att_valid_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ins1_time_att_valid_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ins1_time_att_valid_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+uint8_t ta_can_ins1_time_vel_valid_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ins1_time_vel_valid_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ins1_time_vel_valid_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+uint8_t ta_can_ins1_time_pos_valid_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ins1_time_pos_valid_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ins1_time_pos_valid_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+uint8_t ta_can_ins1_time_nav_ready_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ins1_time_nav_ready_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ins1_time_nav_ready_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+uint64_t ta_can_ins1_time_time_tag_encode(double value)
+{
+    return (uint64_t)(round(value));
+}
+
+double ta_can_ins1_time_time_tag_decode(uint64_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ins1_time_time_tag_is_in_range(uint64_t value)
+{
+    return (value <= 281474976710655ull);
+}
+
+int ta_can_ins1_attitude_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ins1_attitude_t *src_p,
+    size_t size)
+{
+    uint32_t pitch;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    memset(&dst_p[0], 0, 8);
+
+    dst_p[0] |= pack_left_shift_u8(src_p->epoch_counter, 0u, 0xffu);
+    dst_p[1] |= pack_left_shift_u32(src_p->heading, 0u, 0xffu);
+    dst_p[2] |= pack_right_shift_u32(src_p->heading, 8u, 0xffu);
+    dst_p[3] |= pack_right_shift_u32(src_p->heading, 16u, 0xffu);
+    dst_p[4] |= pack_right_shift_u32(src_p->heading, 24u, 0x07u);
+    pitch = (uint32_t)src_p->pitch;
+    dst_p[4] |= pack_left_shift_u32(pitch, 3u, 0xf8u);
+    dst_p[5] |= pack_right_shift_u32(pitch, 5u, 0xffu);
+    dst_p[6] |= pack_right_shift_u32(pitch, 13u, 0xffu);
+    dst_p[7] |= pack_right_shift_u32(pitch, 21u, 0x1fu);
+
+    return (8);
+}
+
+int ta_can_ins1_attitude_unpack(
+    struct ta_can_ins1_attitude_t *dst_p,
+    const uint8_t *src_p,
+    size_t size)
+{
+    uint32_t pitch;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    dst_p->epoch_counter = unpack_right_shift_u8(src_p[0], 0u, 0xffu);
+    dst_p->heading = unpack_right_shift_u32(src_p[1], 0u, 0xffu);
+    dst_p->heading |= unpack_left_shift_u32(src_p[2], 8u, 0xffu);
+    dst_p->heading |= unpack_left_shift_u32(src_p[3], 16u, 0xffu);
+    dst_p->heading |= unpack_left_shift_u32(src_p[4], 24u, 0x07u);
+    pitch = unpack_right_shift_u32(src_p[4], 3u, 0xf8u);
+    pitch |= unpack_left_shift_u32(src_p[5], 5u, 0xffu);
+    pitch |= unpack_left_shift_u32(src_p[6], 13u, 0xffu);
+    pitch |= unpack_left_shift_u32(src_p[7], 21u, 0x1fu);
+
+    if ((pitch & (1u << 25)) != 0u) {
+        pitch |= 0xfc000000u;
+    }
+
+    dst_p->pitch = (int32_t)pitch;
+
+    return (0);
+}
+
+int ta_can_ins1_attitude_init(struct ta_can_ins1_attitude_t *msg_p)
+{
+    if (msg_p == NULL) return -1;
+
+    memset(msg_p, 0, sizeof(struct ta_can_ins1_attitude_t));
+
+    return 0;
+}
+
+uint8_t ta_can_ins1_attitude_epoch_counter_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ins1_attitude_epoch_counter_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ins1_attitude_epoch_counter_is_in_range(uint8_t value)
+{
+    (void)value;
+
+    return (true);
+}
+
+uint32_t ta_can_ins1_attitude_heading_encode(double value)
+{
+    return (uint32_t)(round(value / 5e-06));
+}
+
+double ta_can_ins1_attitude_heading_decode(uint32_t value)
+{
+    return ((double)value * 5e-06);
+}
+
+bool ta_can_ins1_attitude_heading_is_in_range(uint32_t value)
+{
+    return (value <= 72000000u);
+}
+
+int32_t ta_can_ins1_attitude_pitch_encode(double value)
+{
+    return (int32_t)(round(value / 5e-06));
+}
+
+double ta_can_ins1_attitude_pitch_decode(int32_t value)
+{
+    return ((double)value * 5e-06);
+}
+
+bool ta_can_ins1_attitude_pitch_is_in_range(int32_t value)
+{
+    return ((value >= -18000000) && (value <= 18000000));
+}
+
+int ta_can_ins1_roll_vel_e_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ins1_roll_vel_e_t *src_p,
+    size_t size)
+{
+    uint32_t roll;
+    uint32_t vel_e;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    memset(&dst_p[0], 0, 8);
+
+    dst_p[0] |= pack_left_shift_u8(src_p->epoch_counter, 0u, 0xffu);
+    roll = (uint32_t)src_p->roll;
+    dst_p[1] |= pack_left_shift_u32(roll, 0u, 0xffu);
+    dst_p[2] |= pack_right_shift_u32(roll, 8u, 0xffu);
+    dst_p[3] |= pack_right_shift_u32(roll, 16u, 0xffu);
+    dst_p[4] |= pack_right_shift_u32(roll, 24u, 0x07u);
+    vel_e = (uint32_t)src_p->vel_e;
+    dst_p[4] |= pack_left_shift_u32(vel_e, 3u, 0xf8u);
+    dst_p[5] |= pack_right_shift_u32(vel_e, 5u, 0xffu);
+    dst_p[6] |= pack_right_shift_u32(vel_e, 13u, 0xffu);
+    dst_p[7] |= pack_right_shift_u32(vel_e, 21u, 0x03u);
+
+    return (8);
+}
+
+int ta_can_ins1_roll_vel_e_unpack(
+    struct ta_can_ins1_roll_vel_e_t *dst_p,
+    const uint8_t *src_p,
+    size_t size)
+{
+    uint32_t roll;
+    uint32_t vel_e;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    dst_p->epoch_counter = unpack_right_shift_u8(src_p[0], 0u, 0xffu);
+    roll = unpack_right_shift_u32(src_p[1], 0u, 0xffu);
+    roll |= unpack_left_shift_u32(src_p[2], 8u, 0xffu);
+    roll |= unpack_left_shift_u32(src_p[3], 16u, 0xffu);
+    roll |= unpack_left_shift_u32(src_p[4], 24u, 0x07u);
+
+    if ((roll & (1u << 26)) != 0u) {
+        roll |= 0xf8000000u;
+    }
+
+    dst_p->roll = (int32_t)roll;
+    vel_e = unpack_right_shift_u32(src_p[4], 3u, 0xf8u);
+    vel_e |= unpack_left_shift_u32(src_p[5], 5u, 0xffu);
+    vel_e |= unpack_left_shift_u32(src_p[6], 13u, 0xffu);
+    vel_e |= unpack_left_shift_u32(src_p[7], 21u, 0x03u);
+
+    if ((vel_e & (1u << 22)) != 0u) {
+        vel_e |= 0xff800000u;
+    }
+
+    dst_p->vel_e = (int32_t)vel_e;
+
+    return (0);
+}
+
+int ta_can_ins1_roll_vel_e_init(struct ta_can_ins1_roll_vel_e_t *msg_p)
+{
+    if (msg_p == NULL) return -1;
+
+    memset(msg_p, 0, sizeof(struct ta_can_ins1_roll_vel_e_t));
+
+    return 0;
+}
+
+uint8_t ta_can_ins1_roll_vel_e_epoch_counter_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ins1_roll_vel_e_epoch_counter_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ins1_roll_vel_e_epoch_counter_is_in_range(uint8_t value)
+{
+    (void)value;
+
+    return (true);
+}
+
+int32_t ta_can_ins1_roll_vel_e_roll_encode(double value)
+{
+    return (int32_t)(round(value / 5e-06));
+}
+
+double ta_can_ins1_roll_vel_e_roll_decode(int32_t value)
+{
+    return ((double)value * 5e-06);
+}
+
+bool ta_can_ins1_roll_vel_e_roll_is_in_range(int32_t value)
+{
+    return ((value >= -36000000) && (value <= 36000000));
+}
+
+int32_t ta_can_ins1_roll_vel_e_vel_e_encode(double value)
+{
+    return (int32_t)(round(value / 0.0001));
+}
+
+double ta_can_ins1_roll_vel_e_vel_e_decode(int32_t value)
+{
+    return ((double)value * 0.0001);
+}
+
+bool ta_can_ins1_roll_vel_e_vel_e_is_in_range(int32_t value)
+{
+    return ((value >= -4194304) && (value <= 4194303));
+}
+
+int ta_can_ins1_vel_nu_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ins1_vel_nu_t *src_p,
+    size_t size)
+{
+    uint32_t vel_n;
+    uint32_t vel_u;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    memset(&dst_p[0], 0, 8);
+
+    dst_p[0] |= pack_left_shift_u8(src_p->epoch_counter, 0u, 0xffu);
+    vel_n = (uint32_t)src_p->vel_n;
+    dst_p[1] |= pack_left_shift_u32(vel_n, 0u, 0xffu);
+    dst_p[2] |= pack_right_shift_u32(vel_n, 8u, 0xffu);
+    dst_p[3] |= pack_right_shift_u32(vel_n, 16u, 0x7fu);
+    vel_u = (uint32_t)src_p->vel_u;
+    dst_p[3] |= pack_left_shift_u32(vel_u, 7u, 0x80u);
+    dst_p[4] |= pack_right_shift_u32(vel_u, 1u, 0xffu);
+    dst_p[5] |= pack_right_shift_u32(vel_u, 9u, 0xffu);
+    dst_p[6] |= pack_right_shift_u32(vel_u, 17u, 0x3fu);
+
+    return (8);
+}
+
+int ta_can_ins1_vel_nu_unpack(
+    struct ta_can_ins1_vel_nu_t *dst_p,
+    const uint8_t *src_p,
+    size_t size)
+{
+    uint32_t vel_n;
+    uint32_t vel_u;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    dst_p->epoch_counter = unpack_right_shift_u8(src_p[0], 0u, 0xffu);
+    vel_n = unpack_right_shift_u32(src_p[1], 0u, 0xffu);
+    vel_n |= unpack_left_shift_u32(src_p[2], 8u, 0xffu);
+    vel_n |= unpack_left_shift_u32(src_p[3], 16u, 0x7fu);
+
+    if ((vel_n & (1u << 22)) != 0u) {
+        vel_n |= 0xff800000u;
+    }
+
+    dst_p->vel_n = (int32_t)vel_n;
+    vel_u = unpack_right_shift_u32(src_p[3], 7u, 0x80u);
+    vel_u |= unpack_left_shift_u32(src_p[4], 1u, 0xffu);
+    vel_u |= unpack_left_shift_u32(src_p[5], 9u, 0xffu);
+    vel_u |= unpack_left_shift_u32(src_p[6], 17u, 0x3fu);
+
+    if ((vel_u & (1u << 22)) != 0u) {
+        vel_u |= 0xff800000u;
+    }
+
+    dst_p->vel_u = (int32_t)vel_u;
+
+    return (0);
+}
+
+int ta_can_ins1_vel_nu_init(struct ta_can_ins1_vel_nu_t *msg_p)
+{
+    if (msg_p == NULL) return -1;
+
+    memset(msg_p, 0, sizeof(struct ta_can_ins1_vel_nu_t));
+
+    return 0;
+}
+
+uint8_t ta_can_ins1_vel_nu_epoch_counter_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ins1_vel_nu_epoch_counter_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ins1_vel_nu_epoch_counter_is_in_range(uint8_t value)
+{
+    (void)value;
+
+    return (true);
+}
+
+int32_t ta_can_ins1_vel_nu_vel_n_encode(double value)
+{
+    return (int32_t)(round(value / 0.0001));
+}
+
+double ta_can_ins1_vel_nu_vel_n_decode(int32_t value)
+{
+    return ((double)value * 0.0001);
+}
+
+bool ta_can_ins1_vel_nu_vel_n_is_in_range(int32_t value)
+{
+    return ((value >= -4194304) && (value <= 4194303));
+}
+
+int32_t ta_can_ins1_vel_nu_vel_u_encode(double value)
+{
+    return (int32_t)(round(value / 0.0001));
+}
+
+double ta_can_ins1_vel_nu_vel_u_decode(int32_t value)
+{
+    return ((double)value * 0.0001);
+}
+
+bool ta_can_ins1_vel_nu_vel_u_is_in_range(int32_t value)
+{
+    return ((value >= -4194304) && (value <= 4194303));
+}
+
+int ta_can_ins1_lat_alt_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ins1_lat_alt_t *src_p,
+    size_t size)
+{
+    uint32_t altitude;
+    uint32_t latitude;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    memset(&dst_p[0], 0, 8);
+
+    dst_p[0] |= pack_left_shift_u8(src_p->epoch_counter, 0u, 0xffu);
+    latitude = (uint32_t)src_p->latitude;
+    dst_p[1] |= pack_left_shift_u32(latitude, 0u, 0xffu);
+    dst_p[2] |= pack_right_shift_u32(latitude, 8u, 0xffu);
+    dst_p[3] |= pack_right_shift_u32(latitude, 16u, 0xffu);
+    dst_p[4] |= pack_right_shift_u32(latitude, 24u, 0x7fu);
+    altitude = (uint32_t)src_p->altitude;
+    dst_p[4] |= pack_left_shift_u32(altitude, 7u, 0x80u);
+    dst_p[5] |= pack_right_shift_u32(altitude, 1u, 0xffu);
+    dst_p[6] |= pack_right_shift_u32(altitude, 9u, 0xffu);
+    dst_p[7] |= pack_right_shift_u32(altitude, 17u, 0x7fu);
+
+    return (8);
+}
+
+int ta_can_ins1_lat_alt_unpack(
+    struct ta_can_ins1_lat_alt_t *dst_p,
+    const uint8_t *src_p,
+    size_t size)
+{
+    uint32_t altitude;
+    uint32_t latitude;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    dst_p->epoch_counter = unpack_right_shift_u8(src_p[0], 0u, 0xffu);
+    latitude = unpack_right_shift_u32(src_p[1], 0u, 0xffu);
+    latitude |= unpack_left_shift_u32(src_p[2], 8u, 0xffu);
+    latitude |= unpack_left_shift_u32(src_p[3], 16u, 0xffu);
+    latitude |= unpack_left_shift_u32(src_p[4], 24u, 0x7fu);
+
+    if ((latitude & (1u << 30)) != 0u) {
+        latitude |= 0x80000000u;
+    }
+
+    dst_p->latitude = (int32_t)latitude;
+    altitude = unpack_right_shift_u32(src_p[4], 7u, 0x80u);
+    altitude |= unpack_left_shift_u32(src_p[5], 1u, 0xffu);
+    altitude |= unpack_left_shift_u32(src_p[6], 9u, 0xffu);
+    altitude |= unpack_left_shift_u32(src_p[7], 17u, 0x7fu);
+
+    if ((altitude & (1u << 23)) != 0u) {
+        altitude |= 0xff000000u;
+    }
+
+    dst_p->altitude = (int32_t)altitude;
+
+    return (0);
+}
+
+int ta_can_ins1_lat_alt_init(struct ta_can_ins1_lat_alt_t *msg_p)
+{
+    if (msg_p == NULL) return -1;
+
+    memset(msg_p, 0, sizeof(struct ta_can_ins1_lat_alt_t));
+
+    return 0;
+}
+
+uint8_t ta_can_ins1_lat_alt_epoch_counter_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ins1_lat_alt_epoch_counter_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ins1_lat_alt_epoch_counter_is_in_range(uint8_t value)
+{
+    (void)value;
+
+    return (true);
+}
+
+int32_t ta_can_ins1_lat_alt_latitude_encode(double value)
+{
+    return (int32_t)(round(value / 1e-07));
+}
+
+double ta_can_ins1_lat_alt_latitude_decode(int32_t value)
+{
+    return ((double)value * 1e-07);
+}
+
+bool ta_can_ins1_lat_alt_latitude_is_in_range(int32_t value)
+{
+    return ((value >= -900000000) && (value <= 900000000));
+}
+
+int32_t ta_can_ins1_lat_alt_altitude_encode(double value)
+{
+    return (int32_t)(round(value / 0.01));
+}
+
+double ta_can_ins1_lat_alt_altitude_decode(int32_t value)
+{
+    return ((double)value * 0.01);
+}
+
+bool ta_can_ins1_lat_alt_altitude_is_in_range(int32_t value)
+{
+    return ((value >= -8388608) && (value <= 8388607));
+}
+
+int ta_can_ins1_longitude_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ins1_longitude_t *src_p,
+    size_t size)
+{
+    uint32_t longitude;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    memset(&dst_p[0], 0, 8);
+
+    dst_p[0] |= pack_left_shift_u8(src_p->epoch_counter, 0u, 0xffu);
+    longitude = (uint32_t)src_p->longitude;
+    dst_p[1] |= pack_left_shift_u32(longitude, 0u, 0xffu);
+    dst_p[2] |= pack_right_shift_u32(longitude, 8u, 0xffu);
+    dst_p[3] |= pack_right_shift_u32(longitude, 16u, 0xffu);
+    dst_p[4] |= pack_right_shift_u32(longitude, 24u, 0xffu);
+
+    return (8);
+}
+
+int ta_can_ins1_longitude_unpack(
+    struct ta_can_ins1_longitude_t *dst_p,
+    const uint8_t *src_p,
+    size_t size)
+{
+    uint32_t longitude;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    dst_p->epoch_counter = unpack_right_shift_u8(src_p[0], 0u, 0xffu);
+    longitude = unpack_right_shift_u32(src_p[1], 0u, 0xffu);
+    longitude |= unpack_left_shift_u32(src_p[2], 8u, 0xffu);
+    longitude |= unpack_left_shift_u32(src_p[3], 16u, 0xffu);
+    longitude |= unpack_left_shift_u32(src_p[4], 24u, 0xffu);
+    dst_p->longitude = (int32_t)longitude;
+
+    return (0);
+}
+
+int ta_can_ins1_longitude_init(struct ta_can_ins1_longitude_t *msg_p)
+{
+    if (msg_p == NULL) return -1;
+
+    memset(msg_p, 0, sizeof(struct ta_can_ins1_longitude_t));
+
+    return 0;
+}
+
+uint8_t ta_can_ins1_longitude_epoch_counter_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ins1_longitude_epoch_counter_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ins1_longitude_epoch_counter_is_in_range(uint8_t value)
+{
+    (void)value;
+
+    return (true);
+}
+
+int32_t ta_can_ins1_longitude_longitude_encode(double value)
+{
+    return (int32_t)(round(value / 1e-07));
+}
+
+double ta_can_ins1_longitude_longitude_decode(int32_t value)
+{
+    return ((double)value * 1e-07);
+}
+
+bool ta_can_ins1_longitude_longitude_is_in_range(int32_t value)
+{
+    return ((value >= -1800000000) && (value <= 1800000000));
+}
+
+int ta_can_ins2_time_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ins2_time_t *src_p,
+    size_t size)
+{
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    memset(&dst_p[0], 0, 8);
+
+    dst_p[0] |= pack_left_shift_u8(src_p->epoch_counter, 0u, 0xffu);
+    dst_p[1] |= pack_left_shift_u8(src_p->att_valid, 0u, 0x01u);
+    dst_p[1] |= pack_left_shift_u8(src_p->vel_valid, 1u, 0x02u);
+    dst_p[1] |= pack_left_shift_u8(src_p->pos_valid, 2u, 0x04u);
+    dst_p[1] |= pack_left_shift_u8(src_p->nav_ready, 3u, 0x08u);
+    dst_p[2] |= pack_left_shift_u64(src_p->time_tag, 0u, 0xffu);
+    dst_p[3] |= pack_right_shift_u64(src_p->time_tag, 8u, 0xffu);
+    dst_p[4] |= pack_right_shift_u64(src_p->time_tag, 16u, 0xffu);
+    dst_p[5] |= pack_right_shift_u64(src_p->time_tag, 24u, 0xffu);
+    dst_p[6] |= pack_right_shift_u64(src_p->time_tag, 32u, 0xffu);
+    dst_p[7] |= pack_right_shift_u64(src_p->time_tag, 40u, 0xffu);
+
+    return (8);
+}
+
+int ta_can_ins2_time_unpack(
+    struct ta_can_ins2_time_t *dst_p,
+    const uint8_t *src_p,
+    size_t size)
+{
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    dst_p->epoch_counter = unpack_right_shift_u8(src_p[0], 0u, 0xffu);
+    dst_p->att_valid = unpack_right_shift_u8(src_p[1], 0u, 0x01u);
+    dst_p->vel_valid = unpack_right_shift_u8(src_p[1], 1u, 0x02u);
+    dst_p->pos_valid = unpack_right_shift_u8(src_p[1], 2u, 0x04u);
+    dst_p->nav_ready = unpack_right_shift_u8(src_p[1], 3u, 0x08u);
+    dst_p->time_tag = unpack_right_shift_u64(src_p[2], 0u, 0xffu);
+    dst_p->time_tag |= unpack_left_shift_u64(src_p[3], 8u, 0xffu);
+    dst_p->time_tag |= unpack_left_shift_u64(src_p[4], 16u, 0xffu);
+    dst_p->time_tag |= unpack_left_shift_u64(src_p[5], 24u, 0xffu);
+    dst_p->time_tag |= unpack_left_shift_u64(src_p[6], 32u, 0xffu);
+    dst_p->time_tag |= unpack_left_shift_u64(src_p[7], 40u, 0xffu);
+
+    return (0);
+}
+
+int ta_can_ins2_time_init(struct ta_can_ins2_time_t *msg_p)
+{
+    if (msg_p == NULL) return -1;
+
+    memset(msg_p, 0, sizeof(struct ta_can_ins2_time_t));
+
+    return 0;
+}
+
+uint8_t ta_can_ins2_time_epoch_counter_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ins2_time_epoch_counter_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ins2_time_epoch_counter_is_in_range(uint8_t value)
+{
+    (void)value;
+
+    return (true);
+}
+
+uint8_t ta_can_ins2_time_att_valid_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ins2_time_att_valid_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ins2_time_att_valid_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+uint8_t ta_can_ins2_time_vel_valid_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ins2_time_vel_valid_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ins2_time_vel_valid_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+uint8_t ta_can_ins2_time_pos_valid_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ins2_time_pos_valid_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ins2_time_pos_valid_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+uint8_t ta_can_ins2_time_nav_ready_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ins2_time_nav_ready_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ins2_time_nav_ready_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+uint64_t ta_can_ins2_time_time_tag_encode(double value)
+{
+    return (uint64_t)(round(value));
+}
+
+double ta_can_ins2_time_time_tag_decode(uint64_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ins2_time_time_tag_is_in_range(uint64_t value)
+{
+    return (value <= 281474976710655ull);
+}
+
+int ta_can_ins2_attitude_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ins2_attitude_t *src_p,
+    size_t size)
+{
+    uint32_t pitch;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    memset(&dst_p[0], 0, 8);
+
+    dst_p[0] |= pack_left_shift_u8(src_p->epoch_counter, 0u, 0xffu);
+    dst_p[1] |= pack_left_shift_u32(src_p->heading, 0u, 0xffu);
+    dst_p[2] |= pack_right_shift_u32(src_p->heading, 8u, 0xffu);
+    dst_p[3] |= pack_right_shift_u32(src_p->heading, 16u, 0xffu);
+    dst_p[4] |= pack_right_shift_u32(src_p->heading, 24u, 0x07u);
+    pitch = (uint32_t)src_p->pitch;
+    dst_p[4] |= pack_left_shift_u32(pitch, 3u, 0xf8u);
+    dst_p[5] |= pack_right_shift_u32(pitch, 5u, 0xffu);
+    dst_p[6] |= pack_right_shift_u32(pitch, 13u, 0xffu);
+    dst_p[7] |= pack_right_shift_u32(pitch, 21u, 0x1fu);
+
+    return (8);
+}
+
+int ta_can_ins2_attitude_unpack(
+    struct ta_can_ins2_attitude_t *dst_p,
+    const uint8_t *src_p,
+    size_t size)
+{
+    uint32_t pitch;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    dst_p->epoch_counter = unpack_right_shift_u8(src_p[0], 0u, 0xffu);
+    dst_p->heading = unpack_right_shift_u32(src_p[1], 0u, 0xffu);
+    dst_p->heading |= unpack_left_shift_u32(src_p[2], 8u, 0xffu);
+    dst_p->heading |= unpack_left_shift_u32(src_p[3], 16u, 0xffu);
+    dst_p->heading |= unpack_left_shift_u32(src_p[4], 24u, 0x07u);
+    pitch = unpack_right_shift_u32(src_p[4], 3u, 0xf8u);
+    pitch |= unpack_left_shift_u32(src_p[5], 5u, 0xffu);
+    pitch |= unpack_left_shift_u32(src_p[6], 13u, 0xffu);
+    pitch |= unpack_left_shift_u32(src_p[7], 21u, 0x1fu);
+
+    if ((pitch & (1u << 25)) != 0u) {
+        pitch |= 0xfc000000u;
+    }
+
+    dst_p->pitch = (int32_t)pitch;
+
+    return (0);
+}
+
+int ta_can_ins2_attitude_init(struct ta_can_ins2_attitude_t *msg_p)
+{
+    if (msg_p == NULL) return -1;
+
+    memset(msg_p, 0, sizeof(struct ta_can_ins2_attitude_t));
+
+    return 0;
+}
+
+uint8_t ta_can_ins2_attitude_epoch_counter_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ins2_attitude_epoch_counter_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ins2_attitude_epoch_counter_is_in_range(uint8_t value)
+{
+    (void)value;
+
+    return (true);
+}
+
+uint32_t ta_can_ins2_attitude_heading_encode(double value)
+{
+    return (uint32_t)(round(value / 5e-06));
+}
+
+double ta_can_ins2_attitude_heading_decode(uint32_t value)
+{
+    return ((double)value * 5e-06);
+}
+
+bool ta_can_ins2_attitude_heading_is_in_range(uint32_t value)
+{
+    return (value <= 72000000u);
+}
+
+int32_t ta_can_ins2_attitude_pitch_encode(double value)
+{
+    return (int32_t)(round(value / 5e-06));
+}
+
+double ta_can_ins2_attitude_pitch_decode(int32_t value)
+{
+    return ((double)value * 5e-06);
+}
+
+bool ta_can_ins2_attitude_pitch_is_in_range(int32_t value)
+{
+    return ((value >= -18000000) && (value <= 18000000));
+}
+
+int ta_can_ins2_roll_vel_e_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ins2_roll_vel_e_t *src_p,
+    size_t size)
+{
+    uint32_t roll;
+    uint32_t vel_e;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    memset(&dst_p[0], 0, 8);
+
+    dst_p[0] |= pack_left_shift_u8(src_p->epoch_counter, 0u, 0xffu);
+    roll = (uint32_t)src_p->roll;
+    dst_p[1] |= pack_left_shift_u32(roll, 0u, 0xffu);
+    dst_p[2] |= pack_right_shift_u32(roll, 8u, 0xffu);
+    dst_p[3] |= pack_right_shift_u32(roll, 16u, 0xffu);
+    dst_p[4] |= pack_right_shift_u32(roll, 24u, 0x07u);
+    vel_e = (uint32_t)src_p->vel_e;
+    dst_p[4] |= pack_left_shift_u32(vel_e, 3u, 0xf8u);
+    dst_p[5] |= pack_right_shift_u32(vel_e, 5u, 0xffu);
+    dst_p[6] |= pack_right_shift_u32(vel_e, 13u, 0xffu);
+    dst_p[7] |= pack_right_shift_u32(vel_e, 21u, 0x03u);
+
+    return (8);
+}
+
+int ta_can_ins2_roll_vel_e_unpack(
+    struct ta_can_ins2_roll_vel_e_t *dst_p,
+    const uint8_t *src_p,
+    size_t size)
+{
+    uint32_t roll;
+    uint32_t vel_e;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    dst_p->epoch_counter = unpack_right_shift_u8(src_p[0], 0u, 0xffu);
+    roll = unpack_right_shift_u32(src_p[1], 0u, 0xffu);
+    roll |= unpack_left_shift_u32(src_p[2], 8u, 0xffu);
+    roll |= unpack_left_shift_u32(src_p[3], 16u, 0xffu);
+    roll |= unpack_left_shift_u32(src_p[4], 24u, 0x07u);
+
+    if ((roll & (1u << 26)) != 0u) {
+        roll |= 0xf8000000u;
+    }
+
+    dst_p->roll = (int32_t)roll;
+    vel_e = unpack_right_shift_u32(src_p[4], 3u, 0xf8u);
+    vel_e |= unpack_left_shift_u32(src_p[5], 5u, 0xffu);
+    vel_e |= unpack_left_shift_u32(src_p[6], 13u, 0xffu);
+    vel_e |= unpack_left_shift_u32(src_p[7], 21u, 0x03u);
+
+    if ((vel_e & (1u << 22)) != 0u) {
+        vel_e |= 0xff800000u;
+    }
+
+    dst_p->vel_e = (int32_t)vel_e;
+
+    return (0);
+}
+
+int ta_can_ins2_roll_vel_e_init(struct ta_can_ins2_roll_vel_e_t *msg_p)
+{
+    if (msg_p == NULL) return -1;
+
+    memset(msg_p, 0, sizeof(struct ta_can_ins2_roll_vel_e_t));
+
+    return 0;
+}
+
+uint8_t ta_can_ins2_roll_vel_e_epoch_counter_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ins2_roll_vel_e_epoch_counter_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ins2_roll_vel_e_epoch_counter_is_in_range(uint8_t value)
+{
+    (void)value;
+
+    return (true);
+}
+
+int32_t ta_can_ins2_roll_vel_e_roll_encode(double value)
+{
+    return (int32_t)(round(value / 5e-06));
+}
+
+double ta_can_ins2_roll_vel_e_roll_decode(int32_t value)
+{
+    return ((double)value * 5e-06);
+}
+
+bool ta_can_ins2_roll_vel_e_roll_is_in_range(int32_t value)
+{
+    return ((value >= -36000000) && (value <= 36000000));
+}
+
+int32_t ta_can_ins2_roll_vel_e_vel_e_encode(double value)
+{
+    return (int32_t)(round(value / 0.0001));
+}
+
+double ta_can_ins2_roll_vel_e_vel_e_decode(int32_t value)
+{
+    return ((double)value * 0.0001);
+}
+
+bool ta_can_ins2_roll_vel_e_vel_e_is_in_range(int32_t value)
+{
+    return ((value >= -4194304) && (value <= 4194303));
+}
+
+int ta_can_ins2_vel_nu_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ins2_vel_nu_t *src_p,
+    size_t size)
+{
+    uint32_t vel_n;
+    uint32_t vel_u;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    memset(&dst_p[0], 0, 8);
+
+    dst_p[0] |= pack_left_shift_u8(src_p->epoch_counter, 0u, 0xffu);
+    vel_n = (uint32_t)src_p->vel_n;
+    dst_p[1] |= pack_left_shift_u32(vel_n, 0u, 0xffu);
+    dst_p[2] |= pack_right_shift_u32(vel_n, 8u, 0xffu);
+    dst_p[3] |= pack_right_shift_u32(vel_n, 16u, 0x7fu);
+    vel_u = (uint32_t)src_p->vel_u;
+    dst_p[3] |= pack_left_shift_u32(vel_u, 7u, 0x80u);
+    dst_p[4] |= pack_right_shift_u32(vel_u, 1u, 0xffu);
+    dst_p[5] |= pack_right_shift_u32(vel_u, 9u, 0xffu);
+    dst_p[6] |= pack_right_shift_u32(vel_u, 17u, 0x3fu);
+
+    return (8);
+}
+
+int ta_can_ins2_vel_nu_unpack(
+    struct ta_can_ins2_vel_nu_t *dst_p,
+    const uint8_t *src_p,
+    size_t size)
+{
+    uint32_t vel_n;
+    uint32_t vel_u;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    dst_p->epoch_counter = unpack_right_shift_u8(src_p[0], 0u, 0xffu);
+    vel_n = unpack_right_shift_u32(src_p[1], 0u, 0xffu);
+    vel_n |= unpack_left_shift_u32(src_p[2], 8u, 0xffu);
+    vel_n |= unpack_left_shift_u32(src_p[3], 16u, 0x7fu);
+
+    if ((vel_n & (1u << 22)) != 0u) {
+        vel_n |= 0xff800000u;
+    }
+
+    dst_p->vel_n = (int32_t)vel_n;
+    vel_u = unpack_right_shift_u32(src_p[3], 7u, 0x80u);
+    vel_u |= unpack_left_shift_u32(src_p[4], 1u, 0xffu);
+    vel_u |= unpack_left_shift_u32(src_p[5], 9u, 0xffu);
+    vel_u |= unpack_left_shift_u32(src_p[6], 17u, 0x3fu);
+
+    if ((vel_u & (1u << 22)) != 0u) {
+        vel_u |= 0xff800000u;
+    }
+
+    dst_p->vel_u = (int32_t)vel_u;
+
+    return (0);
+}
+
+int ta_can_ins2_vel_nu_init(struct ta_can_ins2_vel_nu_t *msg_p)
+{
+    if (msg_p == NULL) return -1;
+
+    memset(msg_p, 0, sizeof(struct ta_can_ins2_vel_nu_t));
+
+    return 0;
+}
+
+uint8_t ta_can_ins2_vel_nu_epoch_counter_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ins2_vel_nu_epoch_counter_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ins2_vel_nu_epoch_counter_is_in_range(uint8_t value)
+{
+    (void)value;
+
+    return (true);
+}
+
+int32_t ta_can_ins2_vel_nu_vel_n_encode(double value)
+{
+    return (int32_t)(round(value / 0.0001));
+}
+
+double ta_can_ins2_vel_nu_vel_n_decode(int32_t value)
+{
+    return ((double)value * 0.0001);
+}
+
+bool ta_can_ins2_vel_nu_vel_n_is_in_range(int32_t value)
+{
+    return ((value >= -4194304) && (value <= 4194303));
+}
+
+int32_t ta_can_ins2_vel_nu_vel_u_encode(double value)
+{
+    return (int32_t)(round(value / 0.0001));
+}
+
+double ta_can_ins2_vel_nu_vel_u_decode(int32_t value)
+{
+    return ((double)value * 0.0001);
+}
+
+bool ta_can_ins2_vel_nu_vel_u_is_in_range(int32_t value)
+{
+    return ((value >= -4194304) && (value <= 4194303));
+}
+
+int ta_can_ins2_lat_alt_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ins2_lat_alt_t *src_p,
+    size_t size)
+{
+    uint32_t altitude;
+    uint32_t latitude;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    memset(&dst_p[0], 0, 8);
+
+    dst_p[0] |= pack_left_shift_u8(src_p->epoch_counter, 0u, 0xffu);
+    latitude = (uint32_t)src_p->latitude;
+    dst_p[1] |= pack_left_shift_u32(latitude, 0u, 0xffu);
+    dst_p[2] |= pack_right_shift_u32(latitude, 8u, 0xffu);
+    dst_p[3] |= pack_right_shift_u32(latitude, 16u, 0xffu);
+    dst_p[4] |= pack_right_shift_u32(latitude, 24u, 0x7fu);
+    altitude = (uint32_t)src_p->altitude;
+    dst_p[4] |= pack_left_shift_u32(altitude, 7u, 0x80u);
+    dst_p[5] |= pack_right_shift_u32(altitude, 1u, 0xffu);
+    dst_p[6] |= pack_right_shift_u32(altitude, 9u, 0xffu);
+    dst_p[7] |= pack_right_shift_u32(altitude, 17u, 0x7fu);
+
+    return (8);
+}
+
+int ta_can_ins2_lat_alt_unpack(
+    struct ta_can_ins2_lat_alt_t *dst_p,
+    const uint8_t *src_p,
+    size_t size)
+{
+    uint32_t altitude;
+    uint32_t latitude;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    dst_p->epoch_counter = unpack_right_shift_u8(src_p[0], 0u, 0xffu);
+    latitude = unpack_right_shift_u32(src_p[1], 0u, 0xffu);
+    latitude |= unpack_left_shift_u32(src_p[2], 8u, 0xffu);
+    latitude |= unpack_left_shift_u32(src_p[3], 16u, 0xffu);
+    latitude |= unpack_left_shift_u32(src_p[4], 24u, 0x7fu);
+
+    if ((latitude & (1u << 30)) != 0u) {
+        latitude |= 0x80000000u;
+    }
+
+    dst_p->latitude = (int32_t)latitude;
+    altitude = unpack_right_shift_u32(src_p[4], 7u, 0x80u);
+    altitude |= unpack_left_shift_u32(src_p[5], 1u, 0xffu);
+    altitude |= unpack_left_shift_u32(src_p[6], 9u, 0xffu);
+    altitude |= unpack_left_shift_u32(src_p[7], 17u, 0x7fu);
+
+    if ((altitude & (1u << 23)) != 0u) {
+        altitude |= 0xff000000u;
+    }
+
+    dst_p->altitude = (int32_t)altitude;
+
+    return (0);
+}
+
+int ta_can_ins2_lat_alt_init(struct ta_can_ins2_lat_alt_t *msg_p)
+{
+    if (msg_p == NULL) return -1;
+
+    memset(msg_p, 0, sizeof(struct ta_can_ins2_lat_alt_t));
+
+    return 0;
+}
+
+uint8_t ta_can_ins2_lat_alt_epoch_counter_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ins2_lat_alt_epoch_counter_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ins2_lat_alt_epoch_counter_is_in_range(uint8_t value)
+{
+    (void)value;
+
+    return (true);
+}
+
+int32_t ta_can_ins2_lat_alt_latitude_encode(double value)
+{
+    return (int32_t)(round(value / 1e-07));
+}
+
+double ta_can_ins2_lat_alt_latitude_decode(int32_t value)
+{
+    return ((double)value * 1e-07);
+}
+
+bool ta_can_ins2_lat_alt_latitude_is_in_range(int32_t value)
+{
+    return ((value >= -900000000) && (value <= 900000000));
+}
+
+int32_t ta_can_ins2_lat_alt_altitude_encode(double value)
+{
+    return (int32_t)(round(value / 0.01));
+}
+
+double ta_can_ins2_lat_alt_altitude_decode(int32_t value)
+{
+    return ((double)value * 0.01);
+}
+
+bool ta_can_ins2_lat_alt_altitude_is_in_range(int32_t value)
+{
+    return ((value >= -8388608) && (value <= 8388607));
+}
+
+int ta_can_ins2_longitude_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ins2_longitude_t *src_p,
+    size_t size)
+{
+    uint32_t longitude;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    memset(&dst_p[0], 0, 8);
+
+    dst_p[0] |= pack_left_shift_u8(src_p->epoch_counter, 0u, 0xffu);
+    longitude = (uint32_t)src_p->longitude;
+    dst_p[1] |= pack_left_shift_u32(longitude, 0u, 0xffu);
+    dst_p[2] |= pack_right_shift_u32(longitude, 8u, 0xffu);
+    dst_p[3] |= pack_right_shift_u32(longitude, 16u, 0xffu);
+    dst_p[4] |= pack_right_shift_u32(longitude, 24u, 0xffu);
+
+    return (8);
+}
+
+int ta_can_ins2_longitude_unpack(
+    struct ta_can_ins2_longitude_t *dst_p,
+    const uint8_t *src_p,
+    size_t size)
+{
+    uint32_t longitude;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    dst_p->epoch_counter = unpack_right_shift_u8(src_p[0], 0u, 0xffu);
+    longitude = unpack_right_shift_u32(src_p[1], 0u, 0xffu);
+    longitude |= unpack_left_shift_u32(src_p[2], 8u, 0xffu);
+    longitude |= unpack_left_shift_u32(src_p[3], 16u, 0xffu);
+    longitude |= unpack_left_shift_u32(src_p[4], 24u, 0xffu);
+    dst_p->longitude = (int32_t)longitude;
+
+    return (0);
+}
+
+int ta_can_ins2_longitude_init(struct ta_can_ins2_longitude_t *msg_p)
+{
+    if (msg_p == NULL) return -1;
+
+    memset(msg_p, 0, sizeof(struct ta_can_ins2_longitude_t));
+
+    return 0;
+}
+
+uint8_t ta_can_ins2_longitude_epoch_counter_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ins2_longitude_epoch_counter_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ins2_longitude_epoch_counter_is_in_range(uint8_t value)
+{
+    (void)value;
+
+    return (true);
+}
+
+int32_t ta_can_ins2_longitude_longitude_encode(double value)
+{
+    return (int32_t)(round(value / 1e-07));
+}
+
+double ta_can_ins2_longitude_longitude_decode(int32_t value)
+{
+    return ((double)value * 1e-07);
+}
+
+bool ta_can_ins2_longitude_longitude_is_in_range(int32_t value)
+{
+    return ((value >= -1800000000) && (value <= 1800000000));
+}
+
+int ta_can_ta_estimate_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ta_estimate_t *src_p,
+    size_t size)
+{
+    uint32_t d_gamma;
+    uint32_t d_theta;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    memset(&dst_p[0], 0, 8);
+
+    dst_p[0] |= pack_left_shift_u8(src_p->rolling_counter, 0u, 0x0fu);
+    d_theta = (uint32_t)src_p->d_theta;
+    dst_p[0] |= pack_left_shift_u32(d_theta, 4u, 0xf0u);
+    dst_p[1] |= pack_right_shift_u32(d_theta, 4u, 0xffu);
+    dst_p[2] |= pack_right_shift_u32(d_theta, 12u, 0xffu);
+    dst_p[3] |= pack_right_shift_u32(d_theta, 20u, 0x07u);
+    d_gamma = (uint32_t)src_p->d_gamma;
+    dst_p[3] |= pack_left_shift_u32(d_gamma, 3u, 0xf8u);
+    dst_p[4] |= pack_right_shift_u32(d_gamma, 5u, 0xffu);
+    dst_p[5] |= pack_right_shift_u32(d_gamma, 13u, 0xffu);
+    dst_p[6] |= pack_right_shift_u32(d_gamma, 21u, 0x03u);
+    dst_p[6] |= pack_left_shift_u8(src_p->conv_theta, 2u, 0x04u);
+    dst_p[6] |= pack_left_shift_u8(src_p->conv_gamma, 3u, 0x08u);
+    dst_p[6] |= pack_left_shift_u8(src_p->conv_psi, 4u, 0x10u);
+
+    return (8);
+}
+
+int ta_can_ta_estimate_unpack(
+    struct ta_can_ta_estimate_t *dst_p,
+    const uint8_t *src_p,
+    size_t size)
+{
+    uint32_t d_gamma;
+    uint32_t d_theta;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    dst_p->rolling_counter = unpack_right_shift_u8(src_p[0], 0u, 0x0fu);
+    d_theta = unpack_right_shift_u32(src_p[0], 4u, 0xf0u);
+    d_theta |= unpack_left_shift_u32(src_p[1], 4u, 0xffu);
+    d_theta |= unpack_left_shift_u32(src_p[2], 12u, 0xffu);
+    d_theta |= unpack_left_shift_u32(src_p[3], 20u, 0x07u);
+
+    if ((d_theta & (1u << 22)) != 0u) {
+        d_theta |= 0xff800000u;
+    }
+
+    dst_p->d_theta = (int32_t)d_theta;
+    d_gamma = unpack_right_shift_u32(src_p[3], 3u, 0xf8u);
+    d_gamma |= unpack_left_shift_u32(src_p[4], 5u, 0xffu);
+    d_gamma |= unpack_left_shift_u32(src_p[5], 13u, 0xffu);
+    d_gamma |= unpack_left_shift_u32(src_p[6], 21u, 0x03u);
+
+    if ((d_gamma & (1u << 22)) != 0u) {
+        d_gamma |= 0xff800000u;
+    }
+
+    dst_p->d_gamma = (int32_t)d_gamma;
+    dst_p->conv_theta = unpack_right_shift_u8(src_p[6], 2u, 0x04u);
+    dst_p->conv_gamma = unpack_right_shift_u8(src_p[6], 3u, 0x08u);
+    dst_p->conv_psi = unpack_right_shift_u8(src_p[6], 4u, 0x10u);
+
+    return (0);
+}
+
+int ta_can_ta_estimate_init(struct ta_can_ta_estimate_t *msg_p)
+{
+    if (msg_p == NULL) return -1;
+
+    memset(msg_p, 0, sizeof(struct ta_can_ta_estimate_t));
+
+    return 0;
+}
+
+uint8_t ta_can_ta_estimate_rolling_counter_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_estimate_rolling_counter_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_estimate_rolling_counter_is_in_range(uint8_t value)
+{
+    return (value <= 15u);
+}
+
+int32_t ta_can_ta_estimate_d_theta_encode(double value)
+{
+    return (int32_t)(round(value / 0.01));
+}
+
+double ta_can_ta_estimate_d_theta_decode(int32_t value)
+{
+    return ((double)value * 0.01);
+}
+
+bool ta_can_ta_estimate_d_theta_is_in_range(int32_t value)
+{
+    return ((value >= -4194304) && (value <= 4194303));
+}
+
+int32_t ta_can_ta_estimate_d_gamma_encode(double value)
+{
+    return (int32_t)(round(value / 0.01));
+}
+
+double ta_can_ta_estimate_d_gamma_decode(int32_t value)
+{
+    return ((double)value * 0.01);
+}
+
+bool ta_can_ta_estimate_d_gamma_is_in_range(int32_t value)
+{
+    return ((value >= -4194304) && (value <= 4194303));
+}
+
+uint8_t ta_can_ta_estimate_conv_theta_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_estimate_conv_theta_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_estimate_conv_theta_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+uint8_t ta_can_ta_estimate_conv_gamma_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_estimate_conv_gamma_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_estimate_conv_gamma_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+uint8_t ta_can_ta_estimate_conv_psi_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_estimate_conv_psi_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_estimate_conv_psi_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+int ta_can_ta_estimate_psi_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ta_estimate_psi_t *src_p,
+    size_t size)
+{
+    uint32_t d_psi;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    memset(&dst_p[0], 0, 8);
+
+    dst_p[0] |= pack_left_shift_u8(src_p->rolling_counter, 0u, 0x0fu);
+    d_psi = (uint32_t)src_p->d_psi;
+    dst_p[0] |= pack_left_shift_u32(d_psi, 4u, 0xf0u);
+    dst_p[1] |= pack_right_shift_u32(d_psi, 4u, 0xffu);
+    dst_p[2] |= pack_right_shift_u32(d_psi, 12u, 0xffu);
+    dst_p[3] |= pack_right_shift_u32(d_psi, 20u, 0x07u);
+    dst_p[3] |= pack_left_shift_u32(src_p->time_tag_ms, 3u, 0xf8u);
+    dst_p[4] |= pack_right_shift_u32(src_p->time_tag_ms, 5u, 0xffu);
+    dst_p[5] |= pack_right_shift_u32(src_p->time_tag_ms, 13u, 0xffu);
+    dst_p[6] |= pack_right_shift_u32(src_p->time_tag_ms, 21u, 0xffu);
+    dst_p[7] |= pack_right_shift_u32(src_p->time_tag_ms, 29u, 0x07u);
+
+    return (8);
+}
+
+int ta_can_ta_estimate_psi_unpack(
+    struct ta_can_ta_estimate_psi_t *dst_p,
+    const uint8_t *src_p,
+    size_t size)
+{
+    uint32_t d_psi;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    dst_p->rolling_counter = unpack_right_shift_u8(src_p[0], 0u, 0x0fu);
+    d_psi = unpack_right_shift_u32(src_p[0], 4u, 0xf0u);
+    d_psi |= unpack_left_shift_u32(src_p[1], 4u, 0xffu);
+    d_psi |= unpack_left_shift_u32(src_p[2], 12u, 0xffu);
+    d_psi |= unpack_left_shift_u32(src_p[3], 20u, 0x07u);
+
+    if ((d_psi & (1u << 22)) != 0u) {
+        d_psi |= 0xff800000u;
+    }
+
+    dst_p->d_psi = (int32_t)d_psi;
+    dst_p->time_tag_ms = unpack_right_shift_u32(src_p[3], 3u, 0xf8u);
+    dst_p->time_tag_ms |= unpack_left_shift_u32(src_p[4], 5u, 0xffu);
+    dst_p->time_tag_ms |= unpack_left_shift_u32(src_p[5], 13u, 0xffu);
+    dst_p->time_tag_ms |= unpack_left_shift_u32(src_p[6], 21u, 0xffu);
+    dst_p->time_tag_ms |= unpack_left_shift_u32(src_p[7], 29u, 0x07u);
+
+    return (0);
+}
+
+int ta_can_ta_estimate_psi_init(struct ta_can_ta_estimate_psi_t *msg_p)
+{
+    if (msg_p == NULL) return -1;
+
+    memset(msg_p, 0, sizeof(struct ta_can_ta_estimate_psi_t));
+
+    return 0;
+}
+
+uint8_t ta_can_ta_estimate_psi_rolling_counter_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_estimate_psi_rolling_counter_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_estimate_psi_rolling_counter_is_in_range(uint8_t value)
+{
+    return (value <= 15u);
+}
+
+int32_t ta_can_ta_estimate_psi_d_psi_encode(double value)
+{
+    return (int32_t)(round(value / 0.01));
+}
+
+double ta_can_ta_estimate_psi_d_psi_decode(int32_t value)
+{
+    return ((double)value * 0.01);
+}
+
+bool ta_can_ta_estimate_psi_d_psi_is_in_range(int32_t value)
+{
+    return ((value >= -4194304) && (value <= 4194303));
+}
+
+uint32_t ta_can_ta_estimate_psi_time_tag_ms_encode(double value)
+{
+    return (uint32_t)(round(value));
+}
+
+double ta_can_ta_estimate_psi_time_tag_ms_decode(uint32_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_estimate_psi_time_tag_ms_is_in_range(uint32_t value)
+{
+    (void)value;
+
+    return (true);
+}
+
+int ta_can_ta_sigma_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ta_sigma_t *src_p,
+    size_t size)
+{
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    memset(&dst_p[0], 0, 8);
+
+    dst_p[0] |= pack_left_shift_u8(src_p->rolling_counter, 0u, 0x0fu);
+    dst_p[0] |= pack_left_shift_u16(src_p->sigma_d_theta, 4u, 0xf0u);
+    dst_p[1] |= pack_right_shift_u16(src_p->sigma_d_theta, 4u, 0xffu);
+    dst_p[2] |= pack_right_shift_u16(src_p->sigma_d_theta, 12u, 0x0fu);
+    dst_p[2] |= pack_left_shift_u16(src_p->sigma_d_gamma, 4u, 0xf0u);
+    dst_p[3] |= pack_right_shift_u16(src_p->sigma_d_gamma, 4u, 0xffu);
+    dst_p[4] |= pack_right_shift_u16(src_p->sigma_d_gamma, 12u, 0x0fu);
+    dst_p[4] |= pack_left_shift_u16(src_p->sigma_d_psi, 4u, 0xf0u);
+    dst_p[5] |= pack_right_shift_u16(src_p->sigma_d_psi, 4u, 0xffu);
+    dst_p[6] |= pack_right_shift_u16(src_p->sigma_d_psi, 12u, 0x0fu);
+
+    return (8);
+}
+
+int ta_can_ta_sigma_unpack(
+    struct ta_can_ta_sigma_t *dst_p,
+    const uint8_t *src_p,
+    size_t size)
+{
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    dst_p->rolling_counter = unpack_right_shift_u8(src_p[0], 0u, 0x0fu);
+    dst_p->sigma_d_theta = unpack_right_shift_u16(src_p[0], 4u, 0xf0u);
+    dst_p->sigma_d_theta |= unpack_left_shift_u16(src_p[1], 4u, 0xffu);
+    dst_p->sigma_d_theta |= unpack_left_shift_u16(src_p[2], 12u, 0x0fu);
+    dst_p->sigma_d_gamma = unpack_right_shift_u16(src_p[2], 4u, 0xf0u);
+    dst_p->sigma_d_gamma |= unpack_left_shift_u16(src_p[3], 4u, 0xffu);
+    dst_p->sigma_d_gamma |= unpack_left_shift_u16(src_p[4], 12u, 0x0fu);
+    dst_p->sigma_d_psi = unpack_right_shift_u16(src_p[4], 4u, 0xf0u);
+    dst_p->sigma_d_psi |= unpack_left_shift_u16(src_p[5], 4u, 0xffu);
+    dst_p->sigma_d_psi |= unpack_left_shift_u16(src_p[6], 12u, 0x0fu);
+
+    return (0);
+}
+
+int ta_can_ta_sigma_init(struct ta_can_ta_sigma_t *msg_p)
+{
+    if (msg_p == NULL) return -1;
+
+    memset(msg_p, 0, sizeof(struct ta_can_ta_sigma_t));
+
+    return 0;
+}
+
+uint8_t ta_can_ta_sigma_rolling_counter_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_sigma_rolling_counter_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_sigma_rolling_counter_is_in_range(uint8_t value)
+{
+    return (value <= 15u);
+}
+
+uint16_t ta_can_ta_sigma_sigma_d_theta_encode(double value)
+{
+    return (uint16_t)(round(value / 0.01));
+}
+
+double ta_can_ta_sigma_sigma_d_theta_decode(uint16_t value)
+{
+    return ((double)value * 0.01);
+}
+
+bool ta_can_ta_sigma_sigma_d_theta_is_in_range(uint16_t value)
+{
+    (void)value;
+
+    return (true);
+}
+
+uint16_t ta_can_ta_sigma_sigma_d_gamma_encode(double value)
+{
+    return (uint16_t)(round(value / 0.01));
+}
+
+double ta_can_ta_sigma_sigma_d_gamma_decode(uint16_t value)
+{
+    return ((double)value * 0.01);
+}
+
+bool ta_can_ta_sigma_sigma_d_gamma_is_in_range(uint16_t value)
+{
+    (void)value;
+
+    return (true);
+}
+
+uint16_t ta_can_ta_sigma_sigma_d_psi_encode(double value)
+{
+    return (uint16_t)(round(value / 0.01));
+}
+
+double ta_can_ta_sigma_sigma_d_psi_decode(uint16_t value)
+{
+    return ((double)value * 0.01);
+}
+
+bool ta_can_ta_sigma_sigma_d_psi_is_in_range(uint16_t value)
+{
+    (void)value;
+
+    return (true);
+}
+
+int ta_can_ta_status_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ta_status_t *src_p,
+    size_t size)
+{
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    memset(&dst_p[0], 0, 8);
+
+    dst_p[0] |= pack_left_shift_u8(src_p->rolling_counter, 0u, 0x0fu);
+    dst_p[0] |= pack_left_shift_u8(src_p->ins1_alive, 4u, 0x10u);
+    dst_p[0] |= pack_left_shift_u8(src_p->ins2_alive, 5u, 0x20u);
+    dst_p[0] |= pack_left_shift_u8(src_p->healthy, 6u, 0x40u);
+    dst_p[0] |= pack_left_shift_u8(src_p->model, 7u, 0x80u);
+    dst_p[1] |= pack_left_shift_u32(src_p->epochs_processed, 0u, 0xffu);
+    dst_p[2] |= pack_right_shift_u32(src_p->epochs_processed, 8u, 0xffu);
+    dst_p[3] |= pack_right_shift_u32(src_p->epochs_processed, 16u, 0xffu);
+    dst_p[4] |= pack_left_shift_u16(src_p->updates_rejected, 0u, 0xffu);
+    dst_p[5] |= pack_right_shift_u16(src_p->updates_rejected, 8u, 0xffu);
+    dst_p[6] |= pack_left_shift_u8(src_p->worst_latency, 0u, 0xffu);
+
+    return (8);
+}
+
+int ta_can_ta_status_unpack(
+    struct ta_can_ta_status_t *dst_p,
+    const uint8_t *src_p,
+    size_t size)
+{
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    dst_p->rolling_counter = unpack_right_shift_u8(src_p[0], 0u, 0x0fu);
+    dst_p->ins1_alive = unpack_right_shift_u8(src_p[0], 4u, 0x10u);
+    dst_p->ins2_alive = unpack_right_shift_u8(src_p[0], 5u, 0x20u);
+    dst_p->healthy = unpack_right_shift_u8(src_p[0], 6u, 0x40u);
+    dst_p->model = unpack_right_shift_u8(src_p[0], 7u, 0x80u);
+    dst_p->epochs_processed = unpack_right_shift_u32(src_p[1], 0u, 0xffu);
+    dst_p->epochs_processed |= unpack_left_shift_u32(src_p[2], 8u, 0xffu);
+    dst_p->epochs_processed |= unpack_left_shift_u32(src_p[3], 16u, 0xffu);
+    dst_p->updates_rejected = unpack_right_shift_u16(src_p[4], 0u, 0xffu);
+    dst_p->updates_rejected |= unpack_left_shift_u16(src_p[5], 8u, 0xffu);
+    dst_p->worst_latency = unpack_right_shift_u8(src_p[6], 0u, 0xffu);
+
+    return (0);
+}
+
+int ta_can_ta_status_init(struct ta_can_ta_status_t *msg_p)
+{
+    if (msg_p == NULL) return -1;
+
+    memset(msg_p, 0, sizeof(struct ta_can_ta_status_t));
+
+    return 0;
+}
+
+uint8_t ta_can_ta_status_rolling_counter_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_status_rolling_counter_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_status_rolling_counter_is_in_range(uint8_t value)
+{
+    return (value <= 15u);
+}
+
+uint8_t ta_can_ta_status_ins1_alive_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_status_ins1_alive_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_status_ins1_alive_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+uint8_t ta_can_ta_status_ins2_alive_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_status_ins2_alive_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_status_ins2_alive_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+uint8_t ta_can_ta_status_healthy_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_status_healthy_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_status_healthy_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+uint8_t ta_can_ta_status_model_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_status_model_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_status_model_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+uint32_t ta_can_ta_status_epochs_processed_encode(double value)
+{
+    return (uint32_t)(round(value));
+}
+
+double ta_can_ta_status_epochs_processed_decode(uint32_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_status_epochs_processed_is_in_range(uint32_t value)
+{
+    return (value <= 16777215u);
+}
+
+uint16_t ta_can_ta_status_updates_rejected_encode(double value)
+{
+    return (uint16_t)(round(value));
+}
+
+double ta_can_ta_status_updates_rejected_decode(uint16_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_status_updates_rejected_is_in_range(uint16_t value)
+{
+    (void)value;
+
+    return (true);
+}
+
+uint8_t ta_can_ta_status_worst_latency_encode(double value)
+{
+    return (uint8_t)(round(value / 10.0));
+}
+
+double ta_can_ta_status_worst_latency_decode(uint8_t value)
+{
+    return ((double)value * 10.0);
+}
+
+bool ta_can_ta_status_worst_latency_is_in_range(uint8_t value)
+{
+    (void)value;
+
+    return (true);
+}
+
+int ta_can_ta_comp_attitude_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ta_comp_attitude_t *src_p,
+    size_t size)
+{
+    uint32_t pitch;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    memset(&dst_p[0], 0, 8);
+
+    dst_p[0] |= pack_left_shift_u8(src_p->rolling_counter, 0u, 0x0fu);
+    dst_p[0] |= pack_left_shift_u32(src_p->heading, 4u, 0xf0u);
+    dst_p[1] |= pack_right_shift_u32(src_p->heading, 4u, 0xffu);
+    dst_p[2] |= pack_right_shift_u32(src_p->heading, 12u, 0xffu);
+    dst_p[3] |= pack_right_shift_u32(src_p->heading, 20u, 0x7fu);
+    pitch = (uint32_t)src_p->pitch;
+    dst_p[3] |= pack_left_shift_u32(pitch, 7u, 0x80u);
+    dst_p[4] |= pack_right_shift_u32(pitch, 1u, 0xffu);
+    dst_p[5] |= pack_right_shift_u32(pitch, 9u, 0xffu);
+    dst_p[6] |= pack_right_shift_u32(pitch, 17u, 0xffu);
+    dst_p[7] |= pack_right_shift_u32(pitch, 25u, 0x01u);
+
+    return (8);
+}
+
+int ta_can_ta_comp_attitude_unpack(
+    struct ta_can_ta_comp_attitude_t *dst_p,
+    const uint8_t *src_p,
+    size_t size)
+{
+    uint32_t pitch;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    dst_p->rolling_counter = unpack_right_shift_u8(src_p[0], 0u, 0x0fu);
+    dst_p->heading = unpack_right_shift_u32(src_p[0], 4u, 0xf0u);
+    dst_p->heading |= unpack_left_shift_u32(src_p[1], 4u, 0xffu);
+    dst_p->heading |= unpack_left_shift_u32(src_p[2], 12u, 0xffu);
+    dst_p->heading |= unpack_left_shift_u32(src_p[3], 20u, 0x7fu);
+    pitch = unpack_right_shift_u32(src_p[3], 7u, 0x80u);
+    pitch |= unpack_left_shift_u32(src_p[4], 1u, 0xffu);
+    pitch |= unpack_left_shift_u32(src_p[5], 9u, 0xffu);
+    pitch |= unpack_left_shift_u32(src_p[6], 17u, 0xffu);
+    pitch |= unpack_left_shift_u32(src_p[7], 25u, 0x01u);
+
+    if ((pitch & (1u << 25)) != 0u) {
+        pitch |= 0xfc000000u;
+    }
+
+    dst_p->pitch = (int32_t)pitch;
+
+    return (0);
+}
+
+int ta_can_ta_comp_attitude_init(struct ta_can_ta_comp_attitude_t *msg_p)
+{
+    if (msg_p == NULL) return -1;
+
+    memset(msg_p, 0, sizeof(struct ta_can_ta_comp_attitude_t));
+
+    return 0;
+}
+
+uint8_t ta_can_ta_comp_attitude_rolling_counter_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_comp_attitude_rolling_counter_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_comp_attitude_rolling_counter_is_in_range(uint8_t value)
+{
+    return (value <= 15u);
+}
+
+uint32_t ta_can_ta_comp_attitude_heading_encode(double value)
+{
+    return (uint32_t)(round(value / 5e-06));
+}
+
+double ta_can_ta_comp_attitude_heading_decode(uint32_t value)
+{
+    return ((double)value * 5e-06);
+}
+
+bool ta_can_ta_comp_attitude_heading_is_in_range(uint32_t value)
+{
+    return (value <= 72000000u);
+}
+
+int32_t ta_can_ta_comp_attitude_pitch_encode(double value)
+{
+    return (int32_t)(round(value / 5e-06));
+}
+
+double ta_can_ta_comp_attitude_pitch_decode(int32_t value)
+{
+    return ((double)value * 5e-06);
+}
+
+bool ta_can_ta_comp_attitude_pitch_is_in_range(int32_t value)
+{
+    return ((value >= -18000000) && (value <= 18000000));
+}
+
+int ta_can_ta_comp_roll_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ta_comp_roll_t *src_p,
+    size_t size)
+{
+    uint32_t roll;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    memset(&dst_p[0], 0, 8);
+
+    dst_p[0] |= pack_left_shift_u8(src_p->rolling_counter, 0u, 0x0fu);
+    roll = (uint32_t)src_p->roll;
+    dst_p[0] |= pack_left_shift_u32(roll, 4u, 0xf0u);
+    dst_p[1] |= pack_right_shift_u32(roll, 4u, 0xffu);
+    dst_p[2] |= pack_right_shift_u32(roll, 12u, 0xffu);
+    dst_p[3] |= pack_right_shift_u32(roll, 20u, 0x7fu);
+
+    return (8);
+}
+
+int ta_can_ta_comp_roll_unpack(
+    struct ta_can_ta_comp_roll_t *dst_p,
+    const uint8_t *src_p,
+    size_t size)
+{
+    uint32_t roll;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    dst_p->rolling_counter = unpack_right_shift_u8(src_p[0], 0u, 0x0fu);
+    roll = unpack_right_shift_u32(src_p[0], 4u, 0xf0u);
+    roll |= unpack_left_shift_u32(src_p[1], 4u, 0xffu);
+    roll |= unpack_left_shift_u32(src_p[2], 12u, 0xffu);
+    roll |= unpack_left_shift_u32(src_p[3], 20u, 0x7fu);
+
+    if ((roll & (1u << 26)) != 0u) {
+        roll |= 0xf8000000u;
+    }
+
+    dst_p->roll = (int32_t)roll;
+
+    return (0);
+}
+
+int ta_can_ta_comp_roll_init(struct ta_can_ta_comp_roll_t *msg_p)
+{
+    if (msg_p == NULL) return -1;
+
+    memset(msg_p, 0, sizeof(struct ta_can_ta_comp_roll_t));
+
+    return 0;
+}
+
+uint8_t ta_can_ta_comp_roll_rolling_counter_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_comp_roll_rolling_counter_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_comp_roll_rolling_counter_is_in_range(uint8_t value)
+{
+    return (value <= 15u);
+}
+
+int32_t ta_can_ta_comp_roll_roll_encode(double value)
+{
+    return (int32_t)(round(value / 5e-06));
+}
+
+double ta_can_ta_comp_roll_roll_decode(int32_t value)
+{
+    return ((double)value * 5e-06);
+}
+
+bool ta_can_ta_comp_roll_roll_is_in_range(int32_t value)
+{
+    return ((value >= -36000000) && (value <= 36000000));
+}

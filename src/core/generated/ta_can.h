@@ -1,0 +1,3294 @@
+/**
+ * @file ta_can.h
+ *
+ *
+ * @copyright Copyright (c) 2018-2019 Erik Moqvist
+ *
+ * @par License
+ * The MIT License (MIT)
+ *
+ * Permission is hereby granted, free of charge, to any person
+ * obtaining a copy of this software and associated documentation
+ * files (the "Software"), to deal in the Software without
+ * restriction, including without limitation the rights to use, copy,
+ * modify, merge, publish, distribute, sublicense, and/or sell copies
+ * of the Software, and to permit persons to whom the Software is
+ * furnished to do so, subject to the following conditions:
+ *
+ * The above copyright notice and this permission notice shall be
+ * included in all copies or substantial portions of the Software.
+ *
+ * THE SOFTWARE IS PROVIDED "AS IS", WITHOUT WARRANTY OF ANY KIND,
+ * EXPRESS OR IMPLIED, INCLUDING BUT NOT LIMITED TO THE WARRANTIES OF
+ * MERCHANTABILITY, FITNESS FOR A PARTICULAR PURPOSE AND
+ * NONINFRINGEMENT. IN NO EVENT SHALL THE AUTHORS OR COPYRIGHT HOLDERS
+ * BE LIABLE FOR ANY CLAIM, DAMAGES OR OTHER LIABILITY, WHETHER IN AN
+ * ACTION OF CONTRACT, TORT OR OTHERWISE, ARISING FROM, OUT OF OR IN
+ * CONNECTION WITH THE SOFTWARE OR THE USE OR OTHER DEALINGS IN THE
+ * SOFTWARE.
+ */
+
+#ifndef TA_CAN_H
+#define TA_CAN_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#include <stdint.h>
+#include <stdbool.h>
+#include <stddef.h>
+
+#ifndef EINVAL
+#    define EINVAL 22
+#endif
+
+/* Frame ids. */
+#define TA_CAN_INS1_TIME_FRAME_ID (0x100u)
+#define TA_CAN_INS1_ATTITUDE_FRAME_ID (0x101u)
+#define TA_CAN_INS1_ROLL_VEL_E_FRAME_ID (0x102u)
+#define TA_CAN_INS1_VEL_NU_FRAME_ID (0x103u)
+#define TA_CAN_INS1_LAT_ALT_FRAME_ID (0x104u)
+#define TA_CAN_INS1_LONGITUDE_FRAME_ID (0x105u)
+#define TA_CAN_INS2_TIME_FRAME_ID (0x110u)
+#define TA_CAN_INS2_ATTITUDE_FRAME_ID (0x111u)
+#define TA_CAN_INS2_ROLL_VEL_E_FRAME_ID (0x112u)
+#define TA_CAN_INS2_VEL_NU_FRAME_ID (0x113u)
+#define TA_CAN_INS2_LAT_ALT_FRAME_ID (0x114u)
+#define TA_CAN_INS2_LONGITUDE_FRAME_ID (0x115u)
+#define TA_CAN_TA_ESTIMATE_FRAME_ID (0x180u)
+#define TA_CAN_TA_ESTIMATE_PSI_FRAME_ID (0x181u)
+#define TA_CAN_TA_SIGMA_FRAME_ID (0x182u)
+#define TA_CAN_TA_STATUS_FRAME_ID (0x183u)
+#define TA_CAN_TA_COMP_ATTITUDE_FRAME_ID (0x184u)
+#define TA_CAN_TA_COMP_ROLL_FRAME_ID (0x185u)
+
+/* Frame lengths in bytes. */
+#define TA_CAN_INS1_TIME_LENGTH (8u)
+#define TA_CAN_INS1_ATTITUDE_LENGTH (8u)
+#define TA_CAN_INS1_ROLL_VEL_E_LENGTH (8u)
+#define TA_CAN_INS1_VEL_NU_LENGTH (8u)
+#define TA_CAN_INS1_LAT_ALT_LENGTH (8u)
+#define TA_CAN_INS1_LONGITUDE_LENGTH (8u)
+#define TA_CAN_INS2_TIME_LENGTH (8u)
+#define TA_CAN_INS2_ATTITUDE_LENGTH (8u)
+#define TA_CAN_INS2_ROLL_VEL_E_LENGTH (8u)
+#define TA_CAN_INS2_VEL_NU_LENGTH (8u)
+#define TA_CAN_INS2_LAT_ALT_LENGTH (8u)
+#define TA_CAN_INS2_LONGITUDE_LENGTH (8u)
+#define TA_CAN_TA_ESTIMATE_LENGTH (8u)
+#define TA_CAN_TA_ESTIMATE_PSI_LENGTH (8u)
+#define TA_CAN_TA_SIGMA_LENGTH (8u)
+#define TA_CAN_TA_STATUS_LENGTH (8u)
+#define TA_CAN_TA_COMP_ATTITUDE_LENGTH (8u)
+#define TA_CAN_TA_COMP_ROLL_LENGTH (8u)
+
+/* Extended or standard frame types. */
+#define TA_CAN_INS1_TIME_IS_EXTENDED (0)
+#define TA_CAN_INS1_ATTITUDE_IS_EXTENDED (0)
+#define TA_CAN_INS1_ROLL_VEL_E_IS_EXTENDED (0)
+#define TA_CAN_INS1_VEL_NU_IS_EXTENDED (0)
+#define TA_CAN_INS1_LAT_ALT_IS_EXTENDED (0)
+#define TA_CAN_INS1_LONGITUDE_IS_EXTENDED (0)
+#define TA_CAN_INS2_TIME_IS_EXTENDED (0)
+#define TA_CAN_INS2_ATTITUDE_IS_EXTENDED (0)
+#define TA_CAN_INS2_ROLL_VEL_E_IS_EXTENDED (0)
+#define TA_CAN_INS2_VEL_NU_IS_EXTENDED (0)
+#define TA_CAN_INS2_LAT_ALT_IS_EXTENDED (0)
+#define TA_CAN_INS2_LONGITUDE_IS_EXTENDED (0)
+#define TA_CAN_TA_ESTIMATE_IS_EXTENDED (0)
+#define TA_CAN_TA_ESTIMATE_PSI_IS_EXTENDED (0)
+#define TA_CAN_TA_SIGMA_IS_EXTENDED (0)
+#define TA_CAN_TA_STATUS_IS_EXTENDED (0)
+#define TA_CAN_TA_COMP_ATTITUDE_IS_EXTENDED (0)
+#define TA_CAN_TA_COMP_ROLL_IS_EXTENDED (0)
+
+/* Frame cycle times in milliseconds. */
+#define TA_CAN_INS1_TIME_CYCLE_TIME_MS (5u)
+#define TA_CAN_INS1_ATTITUDE_CYCLE_TIME_MS (5u)
+#define TA_CAN_INS1_ROLL_VEL_E_CYCLE_TIME_MS (5u)
+#define TA_CAN_INS1_VEL_NU_CYCLE_TIME_MS (5u)
+#define TA_CAN_INS1_LAT_ALT_CYCLE_TIME_MS (20u)
+#define TA_CAN_INS1_LONGITUDE_CYCLE_TIME_MS (20u)
+#define TA_CAN_INS2_TIME_CYCLE_TIME_MS (5u)
+#define TA_CAN_INS2_ATTITUDE_CYCLE_TIME_MS (5u)
+#define TA_CAN_INS2_ROLL_VEL_E_CYCLE_TIME_MS (5u)
+#define TA_CAN_INS2_VEL_NU_CYCLE_TIME_MS (5u)
+#define TA_CAN_INS2_LAT_ALT_CYCLE_TIME_MS (20u)
+#define TA_CAN_INS2_LONGITUDE_CYCLE_TIME_MS (20u)
+#define TA_CAN_TA_ESTIMATE_CYCLE_TIME_MS (100u)
+#define TA_CAN_TA_ESTIMATE_PSI_CYCLE_TIME_MS (100u)
+#define TA_CAN_TA_SIGMA_CYCLE_TIME_MS (100u)
+#define TA_CAN_TA_STATUS_CYCLE_TIME_MS (1000u)
+#define TA_CAN_TA_COMP_ATTITUDE_CYCLE_TIME_MS (100u)
+#define TA_CAN_TA_COMP_ROLL_CYCLE_TIME_MS (100u)
+
+/* Signal choices. */
+
+
+/* Frame Names. */
+#define TA_CAN_INS1_TIME_NAME "INS1_Time"
+#define TA_CAN_INS1_ATTITUDE_NAME "INS1_Attitude"
+#define TA_CAN_INS1_ROLL_VEL_E_NAME "INS1_RollVelE"
+#define TA_CAN_INS1_VEL_NU_NAME "INS1_VelNU"
+#define TA_CAN_INS1_LAT_ALT_NAME "INS1_LatAlt"
+#define TA_CAN_INS1_LONGITUDE_NAME "INS1_Longitude"
+#define TA_CAN_INS2_TIME_NAME "INS2_Time"
+#define TA_CAN_INS2_ATTITUDE_NAME "INS2_Attitude"
+#define TA_CAN_INS2_ROLL_VEL_E_NAME "INS2_RollVelE"
+#define TA_CAN_INS2_VEL_NU_NAME "INS2_VelNU"
+#define TA_CAN_INS2_LAT_ALT_NAME "INS2_LatAlt"
+#define TA_CAN_INS2_LONGITUDE_NAME "INS2_Longitude"
+#define TA_CAN_TA_ESTIMATE_NAME "TA_Estimate"
+#define TA_CAN_TA_ESTIMATE_PSI_NAME "TA_EstimatePsi"
+#define TA_CAN_TA_SIGMA_NAME "TA_Sigma"
+#define TA_CAN_TA_STATUS_NAME "TA_Status"
+#define TA_CAN_TA_COMP_ATTITUDE_NAME "TA_CompAttitude"
+#define TA_CAN_TA_COMP_ROLL_NAME "TA_CompRoll"
+
+/* Signal Names. */
+#define TA_CAN_INS1_TIME_EPOCH_COUNTER_NAME "Epoch_Counter"
+#define TA_CAN_INS1_TIME_ATT_VALID_NAME "Att_Valid"
+#define TA_CAN_INS1_TIME_VEL_VALID_NAME "Vel_Valid"
+#define TA_CAN_INS1_TIME_POS_VALID_NAME "Pos_Valid"
+#define TA_CAN_INS1_TIME_NAV_READY_NAME "Nav_Ready"
+#define TA_CAN_INS1_TIME_TIME_TAG_NAME "Time_Tag"
+#define TA_CAN_INS1_ATTITUDE_EPOCH_COUNTER_NAME "Epoch_Counter"
+#define TA_CAN_INS1_ATTITUDE_HEADING_NAME "Heading"
+#define TA_CAN_INS1_ATTITUDE_PITCH_NAME "Pitch"
+#define TA_CAN_INS1_ROLL_VEL_E_EPOCH_COUNTER_NAME "Epoch_Counter"
+#define TA_CAN_INS1_ROLL_VEL_E_ROLL_NAME "Roll"
+#define TA_CAN_INS1_ROLL_VEL_E_VEL_E_NAME "Vel_E"
+#define TA_CAN_INS1_VEL_NU_EPOCH_COUNTER_NAME "Epoch_Counter"
+#define TA_CAN_INS1_VEL_NU_VEL_N_NAME "Vel_N"
+#define TA_CAN_INS1_VEL_NU_VEL_U_NAME "Vel_U"
+#define TA_CAN_INS1_LAT_ALT_EPOCH_COUNTER_NAME "Epoch_Counter"
+#define TA_CAN_INS1_LAT_ALT_LATITUDE_NAME "Latitude"
+#define TA_CAN_INS1_LAT_ALT_ALTITUDE_NAME "Altitude"
+#define TA_CAN_INS1_LONGITUDE_EPOCH_COUNTER_NAME "Epoch_Counter"
+#define TA_CAN_INS1_LONGITUDE_LONGITUDE_NAME "Longitude"
+#define TA_CAN_INS2_TIME_EPOCH_COUNTER_NAME "Epoch_Counter"
+#define TA_CAN_INS2_TIME_ATT_VALID_NAME "Att_Valid"
+#define TA_CAN_INS2_TIME_VEL_VALID_NAME "Vel_Valid"
+#define TA_CAN_INS2_TIME_POS_VALID_NAME "Pos_Valid"
+#define TA_CAN_INS2_TIME_NAV_READY_NAME "Nav_Ready"
+#define TA_CAN_INS2_TIME_TIME_TAG_NAME "Time_Tag"
+#define TA_CAN_INS2_ATTITUDE_EPOCH_COUNTER_NAME "Epoch_Counter"
+#define TA_CAN_INS2_ATTITUDE_HEADING_NAME "Heading"
+#define TA_CAN_INS2_ATTITUDE_PITCH_NAME "Pitch"
+#define TA_CAN_INS2_ROLL_VEL_E_EPOCH_COUNTER_NAME "Epoch_Counter"
+#define TA_CAN_INS2_ROLL_VEL_E_ROLL_NAME "Roll"
+#define TA_CAN_INS2_ROLL_VEL_E_VEL_E_NAME "Vel_E"
+#define TA_CAN_INS2_VEL_NU_EPOCH_COUNTER_NAME "Epoch_Counter"
+#define TA_CAN_INS2_VEL_NU_VEL_N_NAME "Vel_N"
+#define TA_CAN_INS2_VEL_NU_VEL_U_NAME "Vel_U"
+#define TA_CAN_INS2_LAT_ALT_EPOCH_COUNTER_NAME "Epoch_Counter"
+#define TA_CAN_INS2_LAT_ALT_LATITUDE_NAME "Latitude"
+#define TA_CAN_INS2_LAT_ALT_ALTITUDE_NAME "Altitude"
+#define TA_CAN_INS2_LONGITUDE_EPOCH_COUNTER_NAME "Epoch_Counter"
+#define TA_CAN_INS2_LONGITUDE_LONGITUDE_NAME "Longitude"
+#define TA_CAN_TA_ESTIMATE_ROLLING_COUNTER_NAME "Rolling_Counter"
+#define TA_CAN_TA_ESTIMATE_D_THETA_NAME "DTheta"
+#define TA_CAN_TA_ESTIMATE_D_GAMMA_NAME "DGamma"
+#define TA_CAN_TA_ESTIMATE_CONV_THETA_NAME "Conv_Theta"
+#define TA_CAN_TA_ESTIMATE_CONV_GAMMA_NAME "Conv_Gamma"
+#define TA_CAN_TA_ESTIMATE_CONV_PSI_NAME "Conv_Psi"
+#define TA_CAN_TA_ESTIMATE_PSI_ROLLING_COUNTER_NAME "Rolling_Counter"
+#define TA_CAN_TA_ESTIMATE_PSI_D_PSI_NAME "DPsi"
+#define TA_CAN_TA_ESTIMATE_PSI_TIME_TAG_MS_NAME "Time_Tag_ms"
+#define TA_CAN_TA_SIGMA_ROLLING_COUNTER_NAME "Rolling_Counter"
+#define TA_CAN_TA_SIGMA_SIGMA_D_THETA_NAME "Sigma_DTheta"
+#define TA_CAN_TA_SIGMA_SIGMA_D_GAMMA_NAME "Sigma_DGamma"
+#define TA_CAN_TA_SIGMA_SIGMA_D_PSI_NAME "Sigma_DPsi"
+#define TA_CAN_TA_STATUS_ROLLING_COUNTER_NAME "Rolling_Counter"
+#define TA_CAN_TA_STATUS_INS1_ALIVE_NAME "INS1_Alive"
+#define TA_CAN_TA_STATUS_INS2_ALIVE_NAME "INS2_Alive"
+#define TA_CAN_TA_STATUS_HEALTHY_NAME "Healthy"
+#define TA_CAN_TA_STATUS_MODEL_NAME "Model"
+#define TA_CAN_TA_STATUS_EPOCHS_PROCESSED_NAME "Epochs_Processed"
+#define TA_CAN_TA_STATUS_UPDATES_REJECTED_NAME "Updates_Rejected"
+#define TA_CAN_TA_STATUS_WORST_LATENCY_NAME "Worst_Latency"
+#define TA_CAN_TA_COMP_ATTITUDE_ROLLING_COUNTER_NAME "Rolling_Counter"
+#define TA_CAN_TA_COMP_ATTITUDE_HEADING_NAME "Heading"
+#define TA_CAN_TA_COMP_ATTITUDE_PITCH_NAME "Pitch"
+#define TA_CAN_TA_COMP_ROLL_ROLLING_COUNTER_NAME "Rolling_Counter"
+#define TA_CAN_TA_COMP_ROLL_ROLL_NAME "Roll"
+
+/**
+ * Signals in message INS1_Time.
+ *
+ * INS1: the epoch's time tag (INS clock, microseconds, wraps after 2^48) and validity; first frame of each epoch
+ *
+ * All signal values are as on the CAN bus.
+ */
+struct ta_can_ins1_time_t {
+    /**
+     * Range: 0..255 (0..255 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t epoch_counter;
+
+    /**
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t att_valid;
+
+    /**
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t vel_valid;
+
+    /**
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t pos_valid;
+
+    /**
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t nav_ready;
+
+    /**
+     * Range: 0..281474976710655 (0..281474976710655 us)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint64_t time_tag;
+};
+
+/**
+ * Signals in message INS1_Attitude.
+ *
+ * INS1: heading (clockwise from north) and pitch (nose up), 5e-6 deg = 8.7e-8 rad
+ *
+ * All signal values are as on the CAN bus.
+ */
+struct ta_can_ins1_attitude_t {
+    /**
+     * Range: 0..255 (0..255 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t epoch_counter;
+
+    /**
+     * Range: 0..72000000 (0..360 deg)
+     * Scale: 5e-06
+     * Offset: 0
+     */
+    uint32_t heading;
+
+    /**
+     * Range: -18000000..18000000 (-90..90 deg)
+     * Scale: 5e-06
+     * Offset: 0
+     */
+    int32_t pitch;
+};
+
+/**
+ * Signals in message INS1_RollVelE.
+ *
+ * INS1: roll (right side down) and east velocity
+ *
+ * All signal values are as on the CAN bus.
+ */
+struct ta_can_ins1_roll_vel_e_t {
+    /**
+     * Range: 0..255 (0..255 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t epoch_counter;
+
+    /**
+     * Range: -36000000..36000000 (-180..180 deg)
+     * Scale: 5e-06
+     * Offset: 0
+     */
+    int32_t roll;
+
+    /**
+     * Range: -4194304..4194303 (-419.4304..419.4303 m/s)
+     * Scale: 0.0001
+     * Offset: 0
+     */
+    int32_t vel_e;
+};
+
+/**
+ * Signals in message INS1_VelNU.
+ *
+ * INS1: north and up velocity
+ *
+ * All signal values are as on the CAN bus.
+ */
+struct ta_can_ins1_vel_nu_t {
+    /**
+     * Range: 0..255 (0..255 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t epoch_counter;
+
+    /**
+     * Range: -4194304..4194303 (-419.4304..419.4303 m/s)
+     * Scale: 0.0001
+     * Offset: 0
+     */
+    int32_t vel_n;
+
+    /**
+     * Range: -4194304..4194303 (-419.4304..419.4303 m/s)
+     * Scale: 0.0001
+     * Offset: 0
+     */
+    int32_t vel_u;
+};
+
+/**
+ * Signals in message INS1_LatAlt.
+ *
+ * INS1: latitude and height above the ellipsoid (may come at a lower rate than attitude)
+ *
+ * All signal values are as on the CAN bus.
+ */
+struct ta_can_ins1_lat_alt_t {
+    /**
+     * Range: 0..255 (0..255 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t epoch_counter;
+
+    /**
+     * Range: -900000000..900000000 (-90..90 deg)
+     * Scale: 1e-07
+     * Offset: 0
+     */
+    int32_t latitude;
+
+    /**
+     * Range: -8388608..8388607 (-83886.08..83886.07 m)
+     * Scale: 0.01
+     * Offset: 0
+     */
+    int32_t altitude;
+};
+
+/**
+ * Signals in message INS1_Longitude.
+ *
+ * INS1: longitude (may come at a lower rate than attitude)
+ *
+ * All signal values are as on the CAN bus.
+ */
+struct ta_can_ins1_longitude_t {
+    /**
+     * Range: 0..255 (0..255 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t epoch_counter;
+
+    /**
+     * Range: -1800000000..1800000000 (-180..180 deg)
+     * Scale: 1e-07
+     * Offset: 0
+     */
+    int32_t longitude;
+};
+
+/**
+ * Signals in message INS2_Time.
+ *
+ * INS2: the epoch's time tag (INS clock, microseconds, wraps after 2^48) and validity; first frame of each epoch
+ *
+ * All signal values are as on the CAN bus.
+ */
+struct ta_can_ins2_time_t {
+    /**
+     * Range: 0..255 (0..255 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t epoch_counter;
+
+    /**
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t att_valid;
+
+    /**
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t vel_valid;
+
+    /**
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t pos_valid;
+
+    /**
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t nav_ready;
+
+    /**
+     * Range: 0..281474976710655 (0..281474976710655 us)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint64_t time_tag;
+};
+
+/**
+ * Signals in message INS2_Attitude.
+ *
+ * INS2: heading (clockwise from north) and pitch (nose up), 5e-6 deg = 8.7e-8 rad
+ *
+ * All signal values are as on the CAN bus.
+ */
+struct ta_can_ins2_attitude_t {
+    /**
+     * Range: 0..255 (0..255 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t epoch_counter;
+
+    /**
+     * Range: 0..72000000 (0..360 deg)
+     * Scale: 5e-06
+     * Offset: 0
+     */
+    uint32_t heading;
+
+    /**
+     * Range: -18000000..18000000 (-90..90 deg)
+     * Scale: 5e-06
+     * Offset: 0
+     */
+    int32_t pitch;
+};
+
+/**
+ * Signals in message INS2_RollVelE.
+ *
+ * INS2: roll (right side down) and east velocity
+ *
+ * All signal values are as on the CAN bus.
+ */
+struct ta_can_ins2_roll_vel_e_t {
+    /**
+     * Range: 0..255 (0..255 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t epoch_counter;
+
+    /**
+     * Range: -36000000..36000000 (-180..180 deg)
+     * Scale: 5e-06
+     * Offset: 0
+     */
+    int32_t roll;
+
+    /**
+     * Range: -4194304..4194303 (-419.4304..419.4303 m/s)
+     * Scale: 0.0001
+     * Offset: 0
+     */
+    int32_t vel_e;
+};
+
+/**
+ * Signals in message INS2_VelNU.
+ *
+ * INS2: north and up velocity
+ *
+ * All signal values are as on the CAN bus.
+ */
+struct ta_can_ins2_vel_nu_t {
+    /**
+     * Range: 0..255 (0..255 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t epoch_counter;
+
+    /**
+     * Range: -4194304..4194303 (-419.4304..419.4303 m/s)
+     * Scale: 0.0001
+     * Offset: 0
+     */
+    int32_t vel_n;
+
+    /**
+     * Range: -4194304..4194303 (-419.4304..419.4303 m/s)
+     * Scale: 0.0001
+     * Offset: 0
+     */
+    int32_t vel_u;
+};
+
+/**
+ * Signals in message INS2_LatAlt.
+ *
+ * INS2: latitude and height above the ellipsoid (may come at a lower rate than attitude)
+ *
+ * All signal values are as on the CAN bus.
+ */
+struct ta_can_ins2_lat_alt_t {
+    /**
+     * Range: 0..255 (0..255 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t epoch_counter;
+
+    /**
+     * Range: -900000000..900000000 (-90..90 deg)
+     * Scale: 1e-07
+     * Offset: 0
+     */
+    int32_t latitude;
+
+    /**
+     * Range: -8388608..8388607 (-83886.08..83886.07 m)
+     * Scale: 0.01
+     * Offset: 0
+     */
+    int32_t altitude;
+};
+
+/**
+ * Signals in message INS2_Longitude.
+ *
+ * INS2: longitude (may come at a lower rate than attitude)
+ *
+ * All signal values are as on the CAN bus.
+ */
+struct ta_can_ins2_longitude_t {
+    /**
+     * Range: 0..255 (0..255 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t epoch_counter;
+
+    /**
+     * Range: -1800000000..1800000000 (-180..180 deg)
+     * Scale: 1e-07
+     * Offset: 0
+     */
+    int32_t longitude;
+};
+
+/**
+ * Signals in message TA_Estimate.
+ *
+ * twinalign: misalignment dtheta, dgamma (INS2 in INS1's body frame, conventions.md), converged flags
+ *
+ * All signal values are as on the CAN bus.
+ */
+struct ta_can_ta_estimate_t {
+    /**
+     * Range: 0..15 (0..15 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t rolling_counter;
+
+    /**
+     * Range: -4194304..4194303 (-41943.04..41943.03 arcsec)
+     * Scale: 0.01
+     * Offset: 0
+     */
+    int32_t d_theta;
+
+    /**
+     * Range: -4194304..4194303 (-41943.04..41943.03 arcsec)
+     * Scale: 0.01
+     * Offset: 0
+     */
+    int32_t d_gamma;
+
+    /**
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t conv_theta;
+
+    /**
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t conv_gamma;
+
+    /**
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t conv_psi;
+};
+
+/**
+ * Signals in message TA_EstimatePsi.
+ *
+ * twinalign: misalignment dpsi and the INS1 time tag of the estimate (milliseconds, wraps)
+ *
+ * All signal values are as on the CAN bus.
+ */
+struct ta_can_ta_estimate_psi_t {
+    /**
+     * Range: 0..15 (0..15 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t rolling_counter;
+
+    /**
+     * Range: -4194304..4194303 (-41943.04..41943.03 arcsec)
+     * Scale: 0.01
+     * Offset: 0
+     */
+    int32_t d_psi;
+
+    /**
+     * Range: 0..4294967295 (0..4294967295 ms)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint32_t time_tag_ms;
+};
+
+/**
+ * Signals in message TA_Sigma.
+ *
+ * twinalign: 1-sigma of the three angles (saturates at 655.35)
+ *
+ * All signal values are as on the CAN bus.
+ */
+struct ta_can_ta_sigma_t {
+    /**
+     * Range: 0..15 (0..15 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t rolling_counter;
+
+    /**
+     * Range: 0..65535 (0..655.35 arcsec)
+     * Scale: 0.01
+     * Offset: 0
+     */
+    uint16_t sigma_d_theta;
+
+    /**
+     * Range: 0..65535 (0..655.35 arcsec)
+     * Scale: 0.01
+     * Offset: 0
+     */
+    uint16_t sigma_d_gamma;
+
+    /**
+     * Range: 0..65535 (0..655.35 arcsec)
+     * Scale: 0.01
+     * Offset: 0
+     */
+    uint16_t sigma_d_psi;
+};
+
+/**
+ * Signals in message TA_Status.
+ *
+ * twinalign: streams alive, filter healthy, model (0 dcm, 1 paper), epochs (wraps), updates rejected (saturates), worst loop latency
+ *
+ * All signal values are as on the CAN bus.
+ */
+struct ta_can_ta_status_t {
+    /**
+     * Range: 0..15 (0..15 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t rolling_counter;
+
+    /**
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t ins1_alive;
+
+    /**
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t ins2_alive;
+
+    /**
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t healthy;
+
+    /**
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t model;
+
+    /**
+     * Range: 0..16777215 (0..16777215 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint32_t epochs_processed;
+
+    /**
+     * Range: 0..65535 (0..65535 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint16_t updates_rejected;
+
+    /**
+     * Range: 0..255 (0..2550 us)
+     * Scale: 10
+     * Offset: 0
+     */
+    uint8_t worst_latency;
+};
+
+/**
+ * Signals in message TA_CompAttitude.
+ *
+ * twinalign: INS2's heading and pitch compensated into INS1's body frame (the paper's Fig. 14, live)
+ *
+ * All signal values are as on the CAN bus.
+ */
+struct ta_can_ta_comp_attitude_t {
+    /**
+     * Range: 0..15 (0..15 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t rolling_counter;
+
+    /**
+     * Range: 0..72000000 (0..360 deg)
+     * Scale: 5e-06
+     * Offset: 0
+     */
+    uint32_t heading;
+
+    /**
+     * Range: -18000000..18000000 (-90..90 deg)
+     * Scale: 5e-06
+     * Offset: 0
+     */
+    int32_t pitch;
+};
+
+/**
+ * Signals in message TA_CompRoll.
+ *
+ * twinalign: INS2's roll compensated into INS1's body frame
+ *
+ * All signal values are as on the CAN bus.
+ */
+struct ta_can_ta_comp_roll_t {
+    /**
+     * Range: 0..15 (0..15 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t rolling_counter;
+
+    /**
+     * Range: -36000000..36000000 (-180..180 deg)
+     * Scale: 5e-06
+     * Offset: 0
+     */
+    int32_t roll;
+};
+
+/**
+ * Pack message INS1_Time.
+ *
+ * @param[out] dst_p Buffer to pack the message into.
+ * @param[in] src_p Data to pack.
+ * @param[in] size Size of dst_p.
+ *
+ * @return Size of packed data, or negative error code.
+ */
+int ta_can_ins1_time_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ins1_time_t *src_p,
+    size_t size);
+
+/**
+ * Unpack message INS1_Time.
+ *
+ * @param[out] dst_p Object to unpack the message into.
+ * @param[in] src_p Message to unpack.
+ * @param[in] size Size of src_p.
+ *
+ * @return zero(0) or negative error code.
+ */
+int ta_can_ins1_time_unpack(
+    struct ta_can_ins1_time_t *dst_p,
+    const uint8_t *src_p,
+    size_t size);
+
+/**
+ * Init message fields to default values from INS1_Time.
+ *
+ * @param[in] msg_p Message to init.
+ *
+ * @return zero(0) on success or (-1) in case of nullptr argument.
+ */
+int ta_can_ins1_time_init(struct ta_can_ins1_time_t *msg_p);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ins1_time_epoch_counter_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins1_time_epoch_counter_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins1_time_epoch_counter_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ins1_time_att_valid_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins1_time_att_valid_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins1_time_att_valid_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ins1_time_vel_valid_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins1_time_vel_valid_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins1_time_vel_valid_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ins1_time_pos_valid_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins1_time_pos_valid_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins1_time_pos_valid_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ins1_time_nav_ready_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins1_time_nav_ready_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins1_time_nav_ready_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint64_t ta_can_ins1_time_time_tag_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins1_time_time_tag_decode(uint64_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins1_time_time_tag_is_in_range(uint64_t value);
+
+/**
+ * Pack message INS1_Attitude.
+ *
+ * @param[out] dst_p Buffer to pack the message into.
+ * @param[in] src_p Data to pack.
+ * @param[in] size Size of dst_p.
+ *
+ * @return Size of packed data, or negative error code.
+ */
+int ta_can_ins1_attitude_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ins1_attitude_t *src_p,
+    size_t size);
+
+/**
+ * Unpack message INS1_Attitude.
+ *
+ * @param[out] dst_p Object to unpack the message into.
+ * @param[in] src_p Message to unpack.
+ * @param[in] size Size of src_p.
+ *
+ * @return zero(0) or negative error code.
+ */
+int ta_can_ins1_attitude_unpack(
+    struct ta_can_ins1_attitude_t *dst_p,
+    const uint8_t *src_p,
+    size_t size);
+
+/**
+ * Init message fields to default values from INS1_Attitude.
+ *
+ * @param[in] msg_p Message to init.
+ *
+ * @return zero(0) on success or (-1) in case of nullptr argument.
+ */
+int ta_can_ins1_attitude_init(struct ta_can_ins1_attitude_t *msg_p);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ins1_attitude_epoch_counter_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins1_attitude_epoch_counter_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins1_attitude_epoch_counter_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint32_t ta_can_ins1_attitude_heading_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins1_attitude_heading_decode(uint32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins1_attitude_heading_is_in_range(uint32_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int32_t ta_can_ins1_attitude_pitch_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins1_attitude_pitch_decode(int32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins1_attitude_pitch_is_in_range(int32_t value);
+
+/**
+ * Pack message INS1_RollVelE.
+ *
+ * @param[out] dst_p Buffer to pack the message into.
+ * @param[in] src_p Data to pack.
+ * @param[in] size Size of dst_p.
+ *
+ * @return Size of packed data, or negative error code.
+ */
+int ta_can_ins1_roll_vel_e_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ins1_roll_vel_e_t *src_p,
+    size_t size);
+
+/**
+ * Unpack message INS1_RollVelE.
+ *
+ * @param[out] dst_p Object to unpack the message into.
+ * @param[in] src_p Message to unpack.
+ * @param[in] size Size of src_p.
+ *
+ * @return zero(0) or negative error code.
+ */
+int ta_can_ins1_roll_vel_e_unpack(
+    struct ta_can_ins1_roll_vel_e_t *dst_p,
+    const uint8_t *src_p,
+    size_t size);
+
+/**
+ * Init message fields to default values from INS1_RollVelE.
+ *
+ * @param[in] msg_p Message to init.
+ *
+ * @return zero(0) on success or (-1) in case of nullptr argument.
+ */
+int ta_can_ins1_roll_vel_e_init(struct ta_can_ins1_roll_vel_e_t *msg_p);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ins1_roll_vel_e_epoch_counter_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins1_roll_vel_e_epoch_counter_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins1_roll_vel_e_epoch_counter_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int32_t ta_can_ins1_roll_vel_e_roll_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins1_roll_vel_e_roll_decode(int32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins1_roll_vel_e_roll_is_in_range(int32_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int32_t ta_can_ins1_roll_vel_e_vel_e_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins1_roll_vel_e_vel_e_decode(int32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins1_roll_vel_e_vel_e_is_in_range(int32_t value);
+
+/**
+ * Pack message INS1_VelNU.
+ *
+ * @param[out] dst_p Buffer to pack the message into.
+ * @param[in] src_p Data to pack.
+ * @param[in] size Size of dst_p.
+ *
+ * @return Size of packed data, or negative error code.
+ */
+int ta_can_ins1_vel_nu_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ins1_vel_nu_t *src_p,
+    size_t size);
+
+/**
+ * Unpack message INS1_VelNU.
+ *
+ * @param[out] dst_p Object to unpack the message into.
+ * @param[in] src_p Message to unpack.
+ * @param[in] size Size of src_p.
+ *
+ * @return zero(0) or negative error code.
+ */
+int ta_can_ins1_vel_nu_unpack(
+    struct ta_can_ins1_vel_nu_t *dst_p,
+    const uint8_t *src_p,
+    size_t size);
+
+/**
+ * Init message fields to default values from INS1_VelNU.
+ *
+ * @param[in] msg_p Message to init.
+ *
+ * @return zero(0) on success or (-1) in case of nullptr argument.
+ */
+int ta_can_ins1_vel_nu_init(struct ta_can_ins1_vel_nu_t *msg_p);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ins1_vel_nu_epoch_counter_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins1_vel_nu_epoch_counter_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins1_vel_nu_epoch_counter_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int32_t ta_can_ins1_vel_nu_vel_n_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins1_vel_nu_vel_n_decode(int32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins1_vel_nu_vel_n_is_in_range(int32_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int32_t ta_can_ins1_vel_nu_vel_u_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins1_vel_nu_vel_u_decode(int32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins1_vel_nu_vel_u_is_in_range(int32_t value);
+
+/**
+ * Pack message INS1_LatAlt.
+ *
+ * @param[out] dst_p Buffer to pack the message into.
+ * @param[in] src_p Data to pack.
+ * @param[in] size Size of dst_p.
+ *
+ * @return Size of packed data, or negative error code.
+ */
+int ta_can_ins1_lat_alt_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ins1_lat_alt_t *src_p,
+    size_t size);
+
+/**
+ * Unpack message INS1_LatAlt.
+ *
+ * @param[out] dst_p Object to unpack the message into.
+ * @param[in] src_p Message to unpack.
+ * @param[in] size Size of src_p.
+ *
+ * @return zero(0) or negative error code.
+ */
+int ta_can_ins1_lat_alt_unpack(
+    struct ta_can_ins1_lat_alt_t *dst_p,
+    const uint8_t *src_p,
+    size_t size);
+
+/**
+ * Init message fields to default values from INS1_LatAlt.
+ *
+ * @param[in] msg_p Message to init.
+ *
+ * @return zero(0) on success or (-1) in case of nullptr argument.
+ */
+int ta_can_ins1_lat_alt_init(struct ta_can_ins1_lat_alt_t *msg_p);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ins1_lat_alt_epoch_counter_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins1_lat_alt_epoch_counter_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins1_lat_alt_epoch_counter_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int32_t ta_can_ins1_lat_alt_latitude_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins1_lat_alt_latitude_decode(int32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins1_lat_alt_latitude_is_in_range(int32_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int32_t ta_can_ins1_lat_alt_altitude_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins1_lat_alt_altitude_decode(int32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins1_lat_alt_altitude_is_in_range(int32_t value);
+
+/**
+ * Pack message INS1_Longitude.
+ *
+ * @param[out] dst_p Buffer to pack the message into.
+ * @param[in] src_p Data to pack.
+ * @param[in] size Size of dst_p.
+ *
+ * @return Size of packed data, or negative error code.
+ */
+int ta_can_ins1_longitude_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ins1_longitude_t *src_p,
+    size_t size);
+
+/**
+ * Unpack message INS1_Longitude.
+ *
+ * @param[out] dst_p Object to unpack the message into.
+ * @param[in] src_p Message to unpack.
+ * @param[in] size Size of src_p.
+ *
+ * @return zero(0) or negative error code.
+ */
+int ta_can_ins1_longitude_unpack(
+    struct ta_can_ins1_longitude_t *dst_p,
+    const uint8_t *src_p,
+    size_t size);
+
+/**
+ * Init message fields to default values from INS1_Longitude.
+ *
+ * @param[in] msg_p Message to init.
+ *
+ * @return zero(0) on success or (-1) in case of nullptr argument.
+ */
+int ta_can_ins1_longitude_init(struct ta_can_ins1_longitude_t *msg_p);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ins1_longitude_epoch_counter_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins1_longitude_epoch_counter_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins1_longitude_epoch_counter_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int32_t ta_can_ins1_longitude_longitude_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins1_longitude_longitude_decode(int32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins1_longitude_longitude_is_in_range(int32_t value);
+
+/**
+ * Pack message INS2_Time.
+ *
+ * @param[out] dst_p Buffer to pack the message into.
+ * @param[in] src_p Data to pack.
+ * @param[in] size Size of dst_p.
+ *
+ * @return Size of packed data, or negative error code.
+ */
+int ta_can_ins2_time_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ins2_time_t *src_p,
+    size_t size);
+
+/**
+ * Unpack message INS2_Time.
+ *
+ * @param[out] dst_p Object to unpack the message into.
+ * @param[in] src_p Message to unpack.
+ * @param[in] size Size of src_p.
+ *
+ * @return zero(0) or negative error code.
+ */
+int ta_can_ins2_time_unpack(
+    struct ta_can_ins2_time_t *dst_p,
+    const uint8_t *src_p,
+    size_t size);
+
+/**
+ * Init message fields to default values from INS2_Time.
+ *
+ * @param[in] msg_p Message to init.
+ *
+ * @return zero(0) on success or (-1) in case of nullptr argument.
+ */
+int ta_can_ins2_time_init(struct ta_can_ins2_time_t *msg_p);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ins2_time_epoch_counter_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins2_time_epoch_counter_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins2_time_epoch_counter_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ins2_time_att_valid_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins2_time_att_valid_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins2_time_att_valid_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ins2_time_vel_valid_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins2_time_vel_valid_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins2_time_vel_valid_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ins2_time_pos_valid_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins2_time_pos_valid_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins2_time_pos_valid_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ins2_time_nav_ready_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins2_time_nav_ready_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins2_time_nav_ready_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint64_t ta_can_ins2_time_time_tag_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins2_time_time_tag_decode(uint64_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins2_time_time_tag_is_in_range(uint64_t value);
+
+/**
+ * Pack message INS2_Attitude.
+ *
+ * @param[out] dst_p Buffer to pack the message into.
+ * @param[in] src_p Data to pack.
+ * @param[in] size Size of dst_p.
+ *
+ * @return Size of packed data, or negative error code.
+ */
+int ta_can_ins2_attitude_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ins2_attitude_t *src_p,
+    size_t size);
+
+/**
+ * Unpack message INS2_Attitude.
+ *
+ * @param[out] dst_p Object to unpack the message into.
+ * @param[in] src_p Message to unpack.
+ * @param[in] size Size of src_p.
+ *
+ * @return zero(0) or negative error code.
+ */
+int ta_can_ins2_attitude_unpack(
+    struct ta_can_ins2_attitude_t *dst_p,
+    const uint8_t *src_p,
+    size_t size);
+
+/**
+ * Init message fields to default values from INS2_Attitude.
+ *
+ * @param[in] msg_p Message to init.
+ *
+ * @return zero(0) on success or (-1) in case of nullptr argument.
+ */
+int ta_can_ins2_attitude_init(struct ta_can_ins2_attitude_t *msg_p);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ins2_attitude_epoch_counter_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins2_attitude_epoch_counter_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins2_attitude_epoch_counter_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint32_t ta_can_ins2_attitude_heading_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins2_attitude_heading_decode(uint32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins2_attitude_heading_is_in_range(uint32_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int32_t ta_can_ins2_attitude_pitch_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins2_attitude_pitch_decode(int32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins2_attitude_pitch_is_in_range(int32_t value);
+
+/**
+ * Pack message INS2_RollVelE.
+ *
+ * @param[out] dst_p Buffer to pack the message into.
+ * @param[in] src_p Data to pack.
+ * @param[in] size Size of dst_p.
+ *
+ * @return Size of packed data, or negative error code.
+ */
+int ta_can_ins2_roll_vel_e_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ins2_roll_vel_e_t *src_p,
+    size_t size);
+
+/**
+ * Unpack message INS2_RollVelE.
+ *
+ * @param[out] dst_p Object to unpack the message into.
+ * @param[in] src_p Message to unpack.
+ * @param[in] size Size of src_p.
+ *
+ * @return zero(0) or negative error code.
+ */
+int ta_can_ins2_roll_vel_e_unpack(
+    struct ta_can_ins2_roll_vel_e_t *dst_p,
+    const uint8_t *src_p,
+    size_t size);
+
+/**
+ * Init message fields to default values from INS2_RollVelE.
+ *
+ * @param[in] msg_p Message to init.
+ *
+ * @return zero(0) on success or (-1) in case of nullptr argument.
+ */
+int ta_can_ins2_roll_vel_e_init(struct ta_can_ins2_roll_vel_e_t *msg_p);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ins2_roll_vel_e_epoch_counter_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins2_roll_vel_e_epoch_counter_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins2_roll_vel_e_epoch_counter_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int32_t ta_can_ins2_roll_vel_e_roll_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins2_roll_vel_e_roll_decode(int32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins2_roll_vel_e_roll_is_in_range(int32_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int32_t ta_can_ins2_roll_vel_e_vel_e_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins2_roll_vel_e_vel_e_decode(int32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins2_roll_vel_e_vel_e_is_in_range(int32_t value);
+
+/**
+ * Pack message INS2_VelNU.
+ *
+ * @param[out] dst_p Buffer to pack the message into.
+ * @param[in] src_p Data to pack.
+ * @param[in] size Size of dst_p.
+ *
+ * @return Size of packed data, or negative error code.
+ */
+int ta_can_ins2_vel_nu_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ins2_vel_nu_t *src_p,
+    size_t size);
+
+/**
+ * Unpack message INS2_VelNU.
+ *
+ * @param[out] dst_p Object to unpack the message into.
+ * @param[in] src_p Message to unpack.
+ * @param[in] size Size of src_p.
+ *
+ * @return zero(0) or negative error code.
+ */
+int ta_can_ins2_vel_nu_unpack(
+    struct ta_can_ins2_vel_nu_t *dst_p,
+    const uint8_t *src_p,
+    size_t size);
+
+/**
+ * Init message fields to default values from INS2_VelNU.
+ *
+ * @param[in] msg_p Message to init.
+ *
+ * @return zero(0) on success or (-1) in case of nullptr argument.
+ */
+int ta_can_ins2_vel_nu_init(struct ta_can_ins2_vel_nu_t *msg_p);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ins2_vel_nu_epoch_counter_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins2_vel_nu_epoch_counter_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins2_vel_nu_epoch_counter_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int32_t ta_can_ins2_vel_nu_vel_n_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins2_vel_nu_vel_n_decode(int32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins2_vel_nu_vel_n_is_in_range(int32_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int32_t ta_can_ins2_vel_nu_vel_u_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins2_vel_nu_vel_u_decode(int32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins2_vel_nu_vel_u_is_in_range(int32_t value);
+
+/**
+ * Pack message INS2_LatAlt.
+ *
+ * @param[out] dst_p Buffer to pack the message into.
+ * @param[in] src_p Data to pack.
+ * @param[in] size Size of dst_p.
+ *
+ * @return Size of packed data, or negative error code.
+ */
+int ta_can_ins2_lat_alt_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ins2_lat_alt_t *src_p,
+    size_t size);
+
+/**
+ * Unpack message INS2_LatAlt.
+ *
+ * @param[out] dst_p Object to unpack the message into.
+ * @param[in] src_p Message to unpack.
+ * @param[in] size Size of src_p.
+ *
+ * @return zero(0) or negative error code.
+ */
+int ta_can_ins2_lat_alt_unpack(
+    struct ta_can_ins2_lat_alt_t *dst_p,
+    const uint8_t *src_p,
+    size_t size);
+
+/**
+ * Init message fields to default values from INS2_LatAlt.
+ *
+ * @param[in] msg_p Message to init.
+ *
+ * @return zero(0) on success or (-1) in case of nullptr argument.
+ */
+int ta_can_ins2_lat_alt_init(struct ta_can_ins2_lat_alt_t *msg_p);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ins2_lat_alt_epoch_counter_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins2_lat_alt_epoch_counter_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins2_lat_alt_epoch_counter_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int32_t ta_can_ins2_lat_alt_latitude_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins2_lat_alt_latitude_decode(int32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins2_lat_alt_latitude_is_in_range(int32_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int32_t ta_can_ins2_lat_alt_altitude_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins2_lat_alt_altitude_decode(int32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins2_lat_alt_altitude_is_in_range(int32_t value);
+
+/**
+ * Pack message INS2_Longitude.
+ *
+ * @param[out] dst_p Buffer to pack the message into.
+ * @param[in] src_p Data to pack.
+ * @param[in] size Size of dst_p.
+ *
+ * @return Size of packed data, or negative error code.
+ */
+int ta_can_ins2_longitude_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ins2_longitude_t *src_p,
+    size_t size);
+
+/**
+ * Unpack message INS2_Longitude.
+ *
+ * @param[out] dst_p Object to unpack the message into.
+ * @param[in] src_p Message to unpack.
+ * @param[in] size Size of src_p.
+ *
+ * @return zero(0) or negative error code.
+ */
+int ta_can_ins2_longitude_unpack(
+    struct ta_can_ins2_longitude_t *dst_p,
+    const uint8_t *src_p,
+    size_t size);
+
+/**
+ * Init message fields to default values from INS2_Longitude.
+ *
+ * @param[in] msg_p Message to init.
+ *
+ * @return zero(0) on success or (-1) in case of nullptr argument.
+ */
+int ta_can_ins2_longitude_init(struct ta_can_ins2_longitude_t *msg_p);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ins2_longitude_epoch_counter_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins2_longitude_epoch_counter_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins2_longitude_epoch_counter_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int32_t ta_can_ins2_longitude_longitude_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ins2_longitude_longitude_decode(int32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ins2_longitude_longitude_is_in_range(int32_t value);
+
+/**
+ * Pack message TA_Estimate.
+ *
+ * @param[out] dst_p Buffer to pack the message into.
+ * @param[in] src_p Data to pack.
+ * @param[in] size Size of dst_p.
+ *
+ * @return Size of packed data, or negative error code.
+ */
+int ta_can_ta_estimate_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ta_estimate_t *src_p,
+    size_t size);
+
+/**
+ * Unpack message TA_Estimate.
+ *
+ * @param[out] dst_p Object to unpack the message into.
+ * @param[in] src_p Message to unpack.
+ * @param[in] size Size of src_p.
+ *
+ * @return zero(0) or negative error code.
+ */
+int ta_can_ta_estimate_unpack(
+    struct ta_can_ta_estimate_t *dst_p,
+    const uint8_t *src_p,
+    size_t size);
+
+/**
+ * Init message fields to default values from TA_Estimate.
+ *
+ * @param[in] msg_p Message to init.
+ *
+ * @return zero(0) on success or (-1) in case of nullptr argument.
+ */
+int ta_can_ta_estimate_init(struct ta_can_ta_estimate_t *msg_p);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_estimate_rolling_counter_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_estimate_rolling_counter_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_estimate_rolling_counter_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int32_t ta_can_ta_estimate_d_theta_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_estimate_d_theta_decode(int32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_estimate_d_theta_is_in_range(int32_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int32_t ta_can_ta_estimate_d_gamma_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_estimate_d_gamma_decode(int32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_estimate_d_gamma_is_in_range(int32_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_estimate_conv_theta_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_estimate_conv_theta_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_estimate_conv_theta_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_estimate_conv_gamma_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_estimate_conv_gamma_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_estimate_conv_gamma_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_estimate_conv_psi_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_estimate_conv_psi_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_estimate_conv_psi_is_in_range(uint8_t value);
+
+/**
+ * Pack message TA_EstimatePsi.
+ *
+ * @param[out] dst_p Buffer to pack the message into.
+ * @param[in] src_p Data to pack.
+ * @param[in] size Size of dst_p.
+ *
+ * @return Size of packed data, or negative error code.
+ */
+int ta_can_ta_estimate_psi_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ta_estimate_psi_t *src_p,
+    size_t size);
+
+/**
+ * Unpack message TA_EstimatePsi.
+ *
+ * @param[out] dst_p Object to unpack the message into.
+ * @param[in] src_p Message to unpack.
+ * @param[in] size Size of src_p.
+ *
+ * @return zero(0) or negative error code.
+ */
+int ta_can_ta_estimate_psi_unpack(
+    struct ta_can_ta_estimate_psi_t *dst_p,
+    const uint8_t *src_p,
+    size_t size);
+
+/**
+ * Init message fields to default values from TA_EstimatePsi.
+ *
+ * @param[in] msg_p Message to init.
+ *
+ * @return zero(0) on success or (-1) in case of nullptr argument.
+ */
+int ta_can_ta_estimate_psi_init(struct ta_can_ta_estimate_psi_t *msg_p);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_estimate_psi_rolling_counter_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_estimate_psi_rolling_counter_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_estimate_psi_rolling_counter_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int32_t ta_can_ta_estimate_psi_d_psi_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_estimate_psi_d_psi_decode(int32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_estimate_psi_d_psi_is_in_range(int32_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint32_t ta_can_ta_estimate_psi_time_tag_ms_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_estimate_psi_time_tag_ms_decode(uint32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_estimate_psi_time_tag_ms_is_in_range(uint32_t value);
+
+/**
+ * Pack message TA_Sigma.
+ *
+ * @param[out] dst_p Buffer to pack the message into.
+ * @param[in] src_p Data to pack.
+ * @param[in] size Size of dst_p.
+ *
+ * @return Size of packed data, or negative error code.
+ */
+int ta_can_ta_sigma_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ta_sigma_t *src_p,
+    size_t size);
+
+/**
+ * Unpack message TA_Sigma.
+ *
+ * @param[out] dst_p Object to unpack the message into.
+ * @param[in] src_p Message to unpack.
+ * @param[in] size Size of src_p.
+ *
+ * @return zero(0) or negative error code.
+ */
+int ta_can_ta_sigma_unpack(
+    struct ta_can_ta_sigma_t *dst_p,
+    const uint8_t *src_p,
+    size_t size);
+
+/**
+ * Init message fields to default values from TA_Sigma.
+ *
+ * @param[in] msg_p Message to init.
+ *
+ * @return zero(0) on success or (-1) in case of nullptr argument.
+ */
+int ta_can_ta_sigma_init(struct ta_can_ta_sigma_t *msg_p);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_sigma_rolling_counter_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_sigma_rolling_counter_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_sigma_rolling_counter_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint16_t ta_can_ta_sigma_sigma_d_theta_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_sigma_sigma_d_theta_decode(uint16_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_sigma_sigma_d_theta_is_in_range(uint16_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint16_t ta_can_ta_sigma_sigma_d_gamma_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_sigma_sigma_d_gamma_decode(uint16_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_sigma_sigma_d_gamma_is_in_range(uint16_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint16_t ta_can_ta_sigma_sigma_d_psi_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_sigma_sigma_d_psi_decode(uint16_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_sigma_sigma_d_psi_is_in_range(uint16_t value);
+
+/**
+ * Pack message TA_Status.
+ *
+ * @param[out] dst_p Buffer to pack the message into.
+ * @param[in] src_p Data to pack.
+ * @param[in] size Size of dst_p.
+ *
+ * @return Size of packed data, or negative error code.
+ */
+int ta_can_ta_status_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ta_status_t *src_p,
+    size_t size);
+
+/**
+ * Unpack message TA_Status.
+ *
+ * @param[out] dst_p Object to unpack the message into.
+ * @param[in] src_p Message to unpack.
+ * @param[in] size Size of src_p.
+ *
+ * @return zero(0) or negative error code.
+ */
+int ta_can_ta_status_unpack(
+    struct ta_can_ta_status_t *dst_p,
+    const uint8_t *src_p,
+    size_t size);
+
+/**
+ * Init message fields to default values from TA_Status.
+ *
+ * @param[in] msg_p Message to init.
+ *
+ * @return zero(0) on success or (-1) in case of nullptr argument.
+ */
+int ta_can_ta_status_init(struct ta_can_ta_status_t *msg_p);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_status_rolling_counter_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_status_rolling_counter_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_status_rolling_counter_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_status_ins1_alive_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_status_ins1_alive_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_status_ins1_alive_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_status_ins2_alive_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_status_ins2_alive_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_status_ins2_alive_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_status_healthy_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_status_healthy_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_status_healthy_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_status_model_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_status_model_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_status_model_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint32_t ta_can_ta_status_epochs_processed_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_status_epochs_processed_decode(uint32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_status_epochs_processed_is_in_range(uint32_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint16_t ta_can_ta_status_updates_rejected_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_status_updates_rejected_decode(uint16_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_status_updates_rejected_is_in_range(uint16_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_status_worst_latency_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_status_worst_latency_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_status_worst_latency_is_in_range(uint8_t value);
+
+/**
+ * Pack message TA_CompAttitude.
+ *
+ * @param[out] dst_p Buffer to pack the message into.
+ * @param[in] src_p Data to pack.
+ * @param[in] size Size of dst_p.
+ *
+ * @return Size of packed data, or negative error code.
+ */
+int ta_can_ta_comp_attitude_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ta_comp_attitude_t *src_p,
+    size_t size);
+
+/**
+ * Unpack message TA_CompAttitude.
+ *
+ * @param[out] dst_p Object to unpack the message into.
+ * @param[in] src_p Message to unpack.
+ * @param[in] size Size of src_p.
+ *
+ * @return zero(0) or negative error code.
+ */
+int ta_can_ta_comp_attitude_unpack(
+    struct ta_can_ta_comp_attitude_t *dst_p,
+    const uint8_t *src_p,
+    size_t size);
+
+/**
+ * Init message fields to default values from TA_CompAttitude.
+ *
+ * @param[in] msg_p Message to init.
+ *
+ * @return zero(0) on success or (-1) in case of nullptr argument.
+ */
+int ta_can_ta_comp_attitude_init(struct ta_can_ta_comp_attitude_t *msg_p);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_comp_attitude_rolling_counter_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_comp_attitude_rolling_counter_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_comp_attitude_rolling_counter_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint32_t ta_can_ta_comp_attitude_heading_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_comp_attitude_heading_decode(uint32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_comp_attitude_heading_is_in_range(uint32_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int32_t ta_can_ta_comp_attitude_pitch_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_comp_attitude_pitch_decode(int32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_comp_attitude_pitch_is_in_range(int32_t value);
+
+/**
+ * Pack message TA_CompRoll.
+ *
+ * @param[out] dst_p Buffer to pack the message into.
+ * @param[in] src_p Data to pack.
+ * @param[in] size Size of dst_p.
+ *
+ * @return Size of packed data, or negative error code.
+ */
+int ta_can_ta_comp_roll_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ta_comp_roll_t *src_p,
+    size_t size);
+
+/**
+ * Unpack message TA_CompRoll.
+ *
+ * @param[out] dst_p Object to unpack the message into.
+ * @param[in] src_p Message to unpack.
+ * @param[in] size Size of src_p.
+ *
+ * @return zero(0) or negative error code.
+ */
+int ta_can_ta_comp_roll_unpack(
+    struct ta_can_ta_comp_roll_t *dst_p,
+    const uint8_t *src_p,
+    size_t size);
+
+/**
+ * Init message fields to default values from TA_CompRoll.
+ *
+ * @param[in] msg_p Message to init.
+ *
+ * @return zero(0) on success or (-1) in case of nullptr argument.
+ */
+int ta_can_ta_comp_roll_init(struct ta_can_ta_comp_roll_t *msg_p);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_comp_roll_rolling_counter_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_comp_roll_rolling_counter_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_comp_roll_rolling_counter_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int32_t ta_can_ta_comp_roll_roll_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_comp_roll_roll_decode(int32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_comp_roll_roll_is_in_range(int32_t value);
+
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
