@@ -67,8 +67,7 @@ typedef enum {
     TA_ERR_TIME_STEP = -5,   /**< time step below half the nominal period */
     TA_ERR_BLOB_SIZE = -6,   /**< state blob buffer too small, or blob truncated */
     TA_ERR_BLOB_FORMAT = -7, /**< not a twinalign blob, other version or other scalar type */
-    TA_ERR_BLOB_CRC = -8,    /**< blob corrupt (CRC-32 mismatch) */
-    TA_ERR_NOT_READY = -9    /**< call needs an initialised filter */
+    TA_ERR_BLOB_CRC = -8     /**< blob corrupt (CRC-32 mismatch) */
 } ta_status;
 
 /** Attitude measurement model. */

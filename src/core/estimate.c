@@ -103,7 +103,6 @@ const char *ta_status_str(ta_status s)
     case TA_ERR_BLOB_SIZE: return "state blob too small or truncated";
     case TA_ERR_BLOB_FORMAT: return "not a twinalign state blob of this version and type";
     case TA_ERR_BLOB_CRC: return "state blob corrupt (CRC mismatch)";
-    case TA_ERR_NOT_READY: return "filter not initialised";
     }
     return "unknown status";
 }

@@ -5,7 +5,6 @@ over 10 seeds of the paper scenario <= 0.3 arcsec at 300 s and below 1 arcsec fr
 with a sigma consistent with the errors, and the same with misalignments of 1-3 deg.
 """
 
-import json
 import subprocess
 
 import numpy as np

@@ -8,7 +8,6 @@ within 5 and 1 arcsec, and the NEES (mean of (error / sigma)^2; 1 for a consiste
 
 import argparse
 import json
-import math
 import subprocess
 import sys
 import tempfile

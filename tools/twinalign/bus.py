@@ -4,7 +4,6 @@ Worst-case bit stuffing (classic CAN, Davis et al. 2007): a frame of n data byte
 g + 8n + 13 + floor((g + 8n - 1) / 4) bit times, g = 34 for 11-bit and 54 for 29-bit IDs.
 """
 
-import math
 from pathlib import Path
 
 import cantools

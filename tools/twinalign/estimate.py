@@ -65,23 +65,29 @@ def settle_time(t, err, bound):
 
 
 def figures(est, truth, out_dir, title=""):
-    """convergence.png (estimate +- 1 sigma against truth) and residual.png; return paths."""
+    """convergence.png (estimate +- 1 sigma, against the truth when there is one) and, with a
+    truth, residual.png; return their paths."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    t, err, sig = errors(est, truth)
+    t = est["t"]
+    value = np.column_stack([est[f"{a}_arcsec"] for a in AXES])
+    sig = np.column_stack([est[f"sigma_{a}_arcsec"] for a in AXES])
+    centre = value[-1] if truth is None else truth
     paths = []
     fig, axs = plt.subplots(3, 1, figsize=(9, 8), sharex=True)
     for k, ax in enumerate(axs):
-        value = truth[k] + err[:, k]
-        ax.fill_between(t, value - sig[:, k], value + sig[:, k], color="C0", alpha=0.25,
+        ax.fill_between(t, value[:, k] - sig[:, k], value[:, k] + sig[:, k], color="C0", alpha=0.25,
                         label="estimate +- 1 sigma")
-        ax.plot(t, value, "C0", lw=1.2, label="estimate")
-        ax.axhline(truth[k], color="k", ls="--", lw=1.0, label="truth")
-        span = max(5.0, 3 * np.nanmax(np.abs(err[len(err) // 4:, k])))
-        ax.set_ylim(truth[k] - span, truth[k] + span)
+        ax.plot(t, value[:, k], "C0", lw=1.2, label="estimate")
+        if truth is not None:
+            ax.axhline(truth[k], color="k", ls="--", lw=1.0, label="truth")
+        late = value[len(t) // 4:, k] - centre[k]
+        spread = np.abs(late) if truth is not None else sig[len(t) // 4:, k]
+        span = max(5.0, 3 * float(np.nanmax(spread)))
+        ax.set_ylim(centre[k] - span, centre[k] + span)
         ax.set_ylabel(f"{AXES[k]} [arcsec]")
         ax.grid(True, alpha=0.3)
     axs[0].legend(loc="upper right", fontsize=8)
@@ -91,7 +97,10 @@ def figures(est, truth, out_dir, title=""):
     paths.append(out_dir / "convergence.png")
     fig.savefig(paths[-1], dpi=110, metadata={"Software": None})
     plt.close(fig)
+    if truth is None:
+        return paths
 
+    err = value - truth[None, :]
     fig, ax = plt.subplots(figsize=(9, 4.5))
     for k in range(3):
         ax.plot(t, err[:, k], lw=1.2, label=AXES[k])

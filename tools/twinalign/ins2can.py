@@ -12,7 +12,6 @@ import sys
 from pathlib import Path
 
 import can
-import numpy as np
 
 from . import bus, ins_csv
 

@@ -41,7 +41,6 @@ HINT = {"dtheta": "a turn (a pitch change alone does not do it)",
 def _specific_force(t, lat, alt, v):
     """INS1's specific force in n from its velocity, as the filter computes it."""
     dv = np.gradient(v, t, axis=0)
-    rm, rn = earth.radii(lat)
     w_ie = earth.omega_ie_n(lat)
     w_en = earth.omega_en_n(lat, alt, v)
     f = dv + np.cross(2 * w_ie + w_en, v)

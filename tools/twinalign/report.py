@@ -69,31 +69,6 @@ def figure_attitude(t, before, after, path):
     return path
 
 
-def figure_estimate_only(est, path):
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    t = est["t"]
-    fig, axs = plt.subplots(3, 1, figsize=(9, 8), sharex=True)
-    for ax, a in zip(axs, estimate.AXES):
-        v, s = est[f"{a}_arcsec"], est[f"sigma_{a}_arcsec"]
-        ax.fill_between(t, v - s, v + s, color="C0", alpha=0.25, label="+-1 sigma")
-        ax.plot(t, v, "C0", lw=1.2, label="estimate")
-        span = max(5.0, 3 * float(np.max(s[len(s) // 4:])))
-        ax.set_ylim(v[-1] - span, v[-1] + span)
-        ax.set_ylabel(f"{a} [arcsec]")
-        ax.grid(True, alpha=0.3)
-    axs[0].legend(fontsize=8)
-    axs[0].set_title("Misalignment estimates")
-    axs[-1].set_xlabel("time [s]")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110, metadata={"Software": None})
-    plt.close(fig)
-    return path
-
-
 def write_page(out, rows, figures, title):
     md = [f"# {title}", "", "| axis | estimate [arcsec] | sigma [arcsec] | truth [arcsec] | error [arcsec] | converged |",
           "|---|---|---|---|---|---|"]
@@ -133,10 +108,7 @@ def main(argv=None):
         truth = estimate.truth_angles(args.truth) if args.truth else None
         args.out.mkdir(parents=True, exist_ok=True)
         figures = []
-        if truth is not None:
-            figures += estimate.figures(est, truth, args.out)
-        else:
-            figures.append(figure_estimate_only(est, args.out / "convergence.png"))
+        figures += estimate.figures(est, truth, args.out)
         final = np.array([est[f"{a}_arcsec"][-1] for a in estimate.AXES])
         if args.ins1:
             t, before, after = attitude_differences(args.ins1, args.ins2, final)

@@ -46,7 +46,7 @@ def rates(sc):
     return ratio, n_sub, ratio // n_sub
 
 
-def _run_ins(truth_t, lat, lon, alt, v_n, c_bn, dtheta, dvel, sc, ins_cfg, rng, ideal):
+def _run_ins(lat, lon, alt, v_n, c_bn, dtheta, dvel, sc, ins_cfg, rng, ideal):
     ratio, n_sub, decim = rates(sc)
     dt = 1.0 / sc.imu_rate_hz
     if ideal:
@@ -73,7 +73,7 @@ def simulate(sc, seed=0, ideal=False):
     seqs = np.random.SeedSequence(seed).spawn(2)
     rng1, rng2 = (np.random.default_rng(s) for s in seqs)
 
-    out1, real1, tr1 = _run_ins(truth.t, truth.lat, truth.lon, truth.alt, truth.v_n, truth.C_bn,
+    out1, real1, tr1 = _run_ins(truth.lat, truth.lon, truth.alt, truth.v_n, truth.C_bn,
                                 truth.dtheta[:k], truth.dvel[:k], sc, sc.ins[0], rng1, ideal)
     c21 = misalignment_to_dcm(*np.radians(sc.misalignment_deg))      # C_b2^b1
     c12 = c21.T
@@ -85,7 +85,7 @@ def simulate(sc, seed=0, ideal=False):
     dth2 = truth.dtheta[:k] @ c12.T
     dv2 = dvel2_b1[:k] @ c12.T
     c_b2n = c_bn2_b1 @ c21
-    out2, real2, tr2 = _run_ins(truth.t, lat2, lon2, alt2, v2, c_b2n, dth2, dv2, sc, sc.ins[1],
+    out2, real2, tr2 = _run_ins(lat2, lon2, alt2, v2, c_b2n, dth2, dv2, sc, sc.ins[1],
                                 rng2, ideal)
     t_true = truth.t[:k + 1:ratio]
     ins1 = InsRun(t_true.copy(), out1, *tr1, realised=real1)

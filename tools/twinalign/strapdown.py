@@ -88,7 +88,7 @@ def mechanize(dtheta, dvel, imu_dt, n_sub, decim, init, alt_ref=None, damping_ta
     ve_p, vn_p, vu_p, lat_p, h_p = ve, vn, vu, lat, h
     om = earth.OMEGA_IE
     e2, a_e = earth.E2, earth.A
-    sin, cos, sqrt, tan = math.sin, math.cos, math.sqrt, math.tan
+    sin, cos, sqrt = math.sin, math.cos, math.sqrt
     gravity = earth.gravity_scalar
 
     n_out = m // decim + 1

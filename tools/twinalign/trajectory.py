@@ -173,7 +173,7 @@ class Truth:
     node_alt: np.ndarray
 
 
-def _position(profile_motion_nodes, motion_bnd, init, dt):
+def _position(profile_motion_nodes, init, dt):
     """Geodetic position at boundaries and nodes from the exact velocity."""
     vn_nodes = profile_motion_nodes["v_n"]
     h_b, h_n = _integrate(init.alt, vn_nodes[..., 2], dt)
@@ -198,7 +198,7 @@ def generate(profile, imu_rate_hz):
     t_nodes = t_b[:-1, None] + dt * GL_X[None, :]
     mn = motion(profile, t_nodes)
     mb = motion(profile, t_b)
-    lat_b, lon_b, h_b, lat_n, h_n = _position(mn, mb, profile.initial, dt)
+    lat_b, lon_b, h_b, lat_n, h_n = _position(mn, profile.initial, dt)
 
     def inertial(m, lat, h):
         w_ie = earth.omega_ie_n(lat)
