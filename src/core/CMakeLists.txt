@@ -10,6 +10,9 @@ set(TA_CORE_SOURCES
   blob.c
   interp.c
   ud.c
+  bus.c
+  can_codec.c
+  generated/ta_can.c
 )
 
 foreach(scalar ${TA_CORE_SCALARS})

@@ -4,6 +4,7 @@ set(TA_CORE_TESTS
   test_model
   test_ud
   test_filter
+  test_bus
 )
 
 foreach(scalar float double)
@@ -37,11 +38,9 @@ target_link_libraries(test_csv_number PRIVATE twinalign_host_double cmocka::cmoc
 target_compile_options(test_csv_number PRIVATE ${TA_WARNINGS} -Wno-missing-prototypes)
 add_test(NAME test_csv_number COMMAND test_csv_number)
 
-# The codec generated from the DBC (tools/gen-can-codec), built with the project's warnings.
-add_library(twinalign_can_codec STATIC ${PROJECT_SOURCE_DIR}/src/core/generated/ta_can.c)
-target_include_directories(twinalign_can_codec PUBLIC ${PROJECT_SOURCE_DIR}/src/core)
-target_compile_options(twinalign_can_codec PRIVATE ${TA_WARNINGS})
+# The codec generated from the DBC (tools/gen-can-codec), now part of the core library.
 add_executable(test_can_codec test_can_codec.c)
-target_link_libraries(test_can_codec PRIVATE twinalign_can_codec twinalign_core_double cmocka::cmocka m)
+target_link_libraries(test_can_codec PRIVATE twinalign_core_double cmocka::cmocka)
+target_include_directories(test_can_codec PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
 target_compile_options(test_can_codec PRIVATE ${TA_WARNINGS} -Wno-missing-prototypes)
 add_test(NAME test_can_codec COMMAND test_can_codec)

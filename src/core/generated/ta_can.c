@@ -1599,6 +1599,7 @@ int ta_can_ta_estimate_pack(
     dst_p[6] |= pack_left_shift_u8(src_p->conv_theta, 2u, 0x04u);
     dst_p[6] |= pack_left_shift_u8(src_p->conv_gamma, 3u, 0x08u);
     dst_p[6] |= pack_left_shift_u8(src_p->conv_psi, 4u, 0x10u);
+    dst_p[6] |= pack_left_shift_u8(src_p->healthy, 5u, 0x20u);
 
     return (8);
 }
@@ -1639,6 +1640,7 @@ int ta_can_ta_estimate_unpack(
     dst_p->conv_theta = unpack_right_shift_u8(src_p[6], 2u, 0x04u);
     dst_p->conv_gamma = unpack_right_shift_u8(src_p[6], 3u, 0x08u);
     dst_p->conv_psi = unpack_right_shift_u8(src_p[6], 4u, 0x10u);
+    dst_p->healthy = unpack_right_shift_u8(src_p[6], 5u, 0x20u);
 
     return (0);
 }
@@ -1738,6 +1740,21 @@ double ta_can_ta_estimate_conv_psi_decode(uint8_t value)
 }
 
 bool ta_can_ta_estimate_conv_psi_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+uint8_t ta_can_ta_estimate_healthy_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_estimate_healthy_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_estimate_healthy_is_in_range(uint8_t value)
 {
     return (value <= 1u);
 }
@@ -2002,6 +2019,9 @@ int ta_can_ta_status_pack(
     dst_p[4] |= pack_left_shift_u16(src_p->updates_rejected, 0u, 0xffu);
     dst_p[5] |= pack_right_shift_u16(src_p->updates_rejected, 8u, 0xffu);
     dst_p[6] |= pack_left_shift_u8(src_p->worst_latency, 0u, 0xffu);
+    dst_p[7] |= pack_left_shift_u8(src_p->bus_fault, 0u, 0x01u);
+    dst_p[7] |= pack_left_shift_u8(src_p->overrun, 1u, 0x02u);
+    dst_p[7] |= pack_left_shift_u8(src_p->resumed, 2u, 0x04u);
 
     return (8);
 }
@@ -2026,6 +2046,9 @@ int ta_can_ta_status_unpack(
     dst_p->updates_rejected = unpack_right_shift_u16(src_p[4], 0u, 0xffu);
     dst_p->updates_rejected |= unpack_left_shift_u16(src_p[5], 8u, 0xffu);
     dst_p->worst_latency = unpack_right_shift_u8(src_p[6], 0u, 0xffu);
+    dst_p->bus_fault = unpack_right_shift_u8(src_p[7], 0u, 0x01u);
+    dst_p->overrun = unpack_right_shift_u8(src_p[7], 1u, 0x02u);
+    dst_p->resumed = unpack_right_shift_u8(src_p[7], 2u, 0x04u);
 
     return (0);
 }
@@ -2161,6 +2184,51 @@ bool ta_can_ta_status_worst_latency_is_in_range(uint8_t value)
     (void)value;
 
     return (true);
+}
+
+uint8_t ta_can_ta_status_bus_fault_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_status_bus_fault_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_status_bus_fault_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+uint8_t ta_can_ta_status_overrun_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_status_overrun_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_status_overrun_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+uint8_t ta_can_ta_status_resumed_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_status_resumed_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_status_resumed_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
 }
 
 int ta_can_ta_comp_attitude_pack(

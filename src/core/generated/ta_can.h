@@ -193,6 +193,7 @@ extern "C" {
 #define TA_CAN_TA_ESTIMATE_CONV_THETA_NAME "Conv_Theta"
 #define TA_CAN_TA_ESTIMATE_CONV_GAMMA_NAME "Conv_Gamma"
 #define TA_CAN_TA_ESTIMATE_CONV_PSI_NAME "Conv_Psi"
+#define TA_CAN_TA_ESTIMATE_HEALTHY_NAME "Healthy"
 #define TA_CAN_TA_ESTIMATE_PSI_ROLLING_COUNTER_NAME "Rolling_Counter"
 #define TA_CAN_TA_ESTIMATE_PSI_D_PSI_NAME "DPsi"
 #define TA_CAN_TA_ESTIMATE_PSI_TIME_TAG_MS_NAME "Time_Tag_ms"
@@ -208,6 +209,9 @@ extern "C" {
 #define TA_CAN_TA_STATUS_EPOCHS_PROCESSED_NAME "Epochs_Processed"
 #define TA_CAN_TA_STATUS_UPDATES_REJECTED_NAME "Updates_Rejected"
 #define TA_CAN_TA_STATUS_WORST_LATENCY_NAME "Worst_Latency"
+#define TA_CAN_TA_STATUS_BUS_FAULT_NAME "Bus_Fault"
+#define TA_CAN_TA_STATUS_OVERRUN_NAME "Overrun"
+#define TA_CAN_TA_STATUS_RESUMED_NAME "Resumed"
 #define TA_CAN_TA_COMP_ATTITUDE_ROLLING_COUNTER_NAME "Rolling_Counter"
 #define TA_CAN_TA_COMP_ATTITUDE_HEADING_NAME "Heading"
 #define TA_CAN_TA_COMP_ATTITUDE_PITCH_NAME "Pitch"
@@ -244,6 +248,8 @@ struct ta_can_ins1_time_t {
     uint8_t vel_valid;
 
     /**
+     * 1: this epoch's LatAlt and Longitude frames follow, with a valid position; 0: none this epoch (the receiver advances the last position with the velocity)
+     *
      * Range: 0..1 (0..1 -)
      * Scale: 1
      * Offset: 0
@@ -251,6 +257,8 @@ struct ta_can_ins1_time_t {
     uint8_t pos_valid;
 
     /**
+     * 1: the INS is navigating (aligned); epochs with 0 are not used
+     *
      * Range: 0..1 (0..1 -)
      * Scale: 1
      * Offset: 0
@@ -438,6 +446,8 @@ struct ta_can_ins2_time_t {
     uint8_t vel_valid;
 
     /**
+     * 1: this epoch's LatAlt and Longitude frames follow, with a valid position; 0: none this epoch (the receiver advances the last position with the velocity)
+     *
      * Range: 0..1 (0..1 -)
      * Scale: 1
      * Offset: 0
@@ -445,6 +455,8 @@ struct ta_can_ins2_time_t {
     uint8_t pos_valid;
 
     /**
+     * 1: the INS is navigating (aligned); epochs with 0 are not used
+     *
      * Range: 0..1 (0..1 -)
      * Scale: 1
      * Offset: 0
@@ -651,6 +663,15 @@ struct ta_can_ta_estimate_t {
      * Offset: 0
      */
     uint8_t conv_psi;
+
+    /**
+     * filter state and covariance finite, variances positive
+     *
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t healthy;
 };
 
 /**
@@ -771,6 +792,8 @@ struct ta_can_ta_status_t {
     uint32_t epochs_processed;
 
     /**
+     * innovation-gated updates plus rejected input epochs, saturating
+     *
      * Range: 0..65535 (0..65535 -)
      * Scale: 1
      * Offset: 0
@@ -778,11 +801,40 @@ struct ta_can_ta_status_t {
     uint16_t updates_rejected;
 
     /**
+     * worst per-epoch processing latency since the last status message, saturating
+     *
      * Range: 0..255 (0..2550 us)
      * Scale: 10
      * Offset: 0
      */
     uint8_t worst_latency;
+
+    /**
+     * a bus error, bus-off or interface-down event since the last status message
+     *
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t bus_fault;
+
+    /**
+     * a missed 200 Hz deadline or an overrun since the last status message
+     *
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t overrun;
+
+    /**
+     * the calibration was resumed from a saved state at start
+     *
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t resumed;
 };
 
 /**
@@ -2562,6 +2614,33 @@ double ta_can_ta_estimate_conv_psi_decode(uint8_t value);
 bool ta_can_ta_estimate_conv_psi_is_in_range(uint8_t value);
 
 /**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_estimate_healthy_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_estimate_healthy_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_estimate_healthy_is_in_range(uint8_t value);
+
+/**
  * Pack message TA_EstimatePsi.
  *
  * @param[out] dst_p Buffer to pack the message into.
@@ -3076,6 +3155,87 @@ double ta_can_ta_status_worst_latency_decode(uint8_t value);
  * @return true if in range, false otherwise.
  */
 bool ta_can_ta_status_worst_latency_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_status_bus_fault_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_status_bus_fault_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_status_bus_fault_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_status_overrun_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_status_overrun_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_status_overrun_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_status_resumed_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_status_resumed_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_status_resumed_is_in_range(uint8_t value);
 
 /**
  * Pack message TA_CompAttitude.

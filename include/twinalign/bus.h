@@ -1,0 +1,237 @@
+/*
+ * twinalign bus layer: CAN frames of both INSs in, calibration frames out (dbc/twinalign.dbc).
+ *
+ * The portable core's service: decode (C code generated from the DBC by cantools), epoch
+ * assembly per INS, pairing of INS2 with INS1 by time tag, the filter (twinalign.h), and the
+ * output schedule. One function, ta_bus_on_frame(), takes a received frame and its receive
+ * time and returns the frames to transmit, so the Linux daemon, the offline runner and an ECU
+ * firmware drive the same code. C99, no heap, no OS calls, no global state, deterministic.
+ *
+ * Two clocks. Time tags (the INSs' own microsecond clock, carried in INSx_Time) order, pair
+ * and step the filter; nothing else. Receive times (the caller's monotonic microsecond clock,
+ * e.g. the kernel's receive timestamp or a capture's timestamps) drive the timeouts: epoch
+ * assembly, stream alive, and the output schedule. Receive times must not go backwards (an
+ * earlier one is treated as equal to the last).
+ *
+ * Epoch assembly. Every frame of an INS epoch carries its 8-bit epoch counter. An epoch is
+ * complete when its Time, Attitude, RollVelE and VelNU frames are in, plus LatAlt and Longitude
+ * when its Time frame says Pos_Valid; frames may come in any order and interleaved with the
+ * next epoch's. An epoch without position takes the INS's last position advanced by its
+ * velocity (the filter needs latitude and height only for the earth model); until a first
+ * position has come, or once it is older than pos_max_age_us, epochs are dropped. A complete
+ * epoch waits for an older, still incomplete epoch of the same INS (so epochs leave in counter
+ * order), at most until that one times out. Counted and dropped: a frame of wrong length,
+ * RTR or error frames and FD frames on an INS ID (wrong_layout), a repeated frame of an epoch
+ * (duplicates), a signal outside its DBC range (out_of_range), an epoch still incomplete
+ * epoch_timeout_us after its first frame (incomplete), an epoch with Nav_Ready, Att_Valid or
+ * Vel_Valid clear (invalid), an epoch whose time tag is not after the INS's previous one
+ * (late). Counter wrap is harmless: a slot lives for epoch_timeout_us, far below the 1.28 s
+ * the counter takes to wrap at 200 Hz. The 48-bit time tag is unwrapped to 64 bits.
+ *
+ * Pairing. Each INS1 epoch gets INS2 at its time tag: INS2's epoch when the tags agree within
+ * 1 us, else INS2 interpolated between the two INS2 epochs around it (ta_sample_interpolate:
+ * linear in position and velocity, on the rotation for attitude) when they are at most
+ * pair_max_span_us apart. INS1 epochs wait (up to TA_BUS_PAIR_QUEUE of them) for INS2 to pass
+ * their time tag; those INS2 cannot bracket are dropped (unpaired). A stream without a complete
+ * epoch for stream_timeout_us is not alive (status bit); the filter then simply gets no epochs,
+ * and resumes through its gap handling (TA_GAP) when both are back: never an interpolation
+ * across the silence.
+ *
+ * Outputs (IDs out_base + 0..5, the DBC's 0x180..0x185 by default): every out_period_us of
+ * receive time TA_Estimate, TA_EstimatePsi, TA_Sigma and, once an epoch has been paired,
+ * TA_CompAttitude and TA_CompRoll; every status_period_us TA_Status. Estimate frames start
+ * with the first accepted epoch, status at the first call. Each message has its own 4-bit
+ * rolling counter. Values outside a signal's range are saturated before the generated pack
+ * (counted in encode_clamped); a sigma that saturates reads 655.35 arcsec, "at least".
+ */
+#ifndef TWINALIGN_BUS_H
+#define TWINALIGN_BUS_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "twinalign/twinalign.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/** Frame flags. */
+enum {
+    TA_CAN_EXT = 1u << 0, /**< 29-bit identifier */
+    TA_CAN_FD = 1u << 1,  /**< CAN FD frame */
+    TA_CAN_RTR = 1u << 2, /**< remote request */
+    TA_CAN_ERR = 1u << 3  /**< error frame (SocketCAN CAN_ERR_FLAG) */
+};
+
+#define TA_CAN_MAX_LEN 64 /**< CAN FD payload at most */
+
+/** One CAN frame: what a driver or a capture line hands over. */
+typedef struct {
+    uint32_t id;                  /**< 11- or 29-bit identifier, without flag bits */
+    uint8_t len;                  /**< payload bytes, 0..64 */
+    uint8_t flags;                /**< TA_CAN_* */
+    uint8_t data[TA_CAN_MAX_LEN];
+} ta_can_frame;
+
+#define TA_BUS_MSGS 6          /**< messages per INS (Time .. Longitude) and outputs */
+#define TA_BUS_SLOTS 4         /**< epochs being assembled per INS */
+#define TA_BUS_PAIR_QUEUE 16   /**< INS1 epochs waiting for INS2 (80 ms at 200 Hz) */
+#define TA_BUS_MAX_OUT 6       /**< frames one call returns at most */
+
+/** Bus configuration. Fill with ta_bus_config_default(), then change what differs. */
+typedef struct {
+    uint32_t ins_base[2];       /**< first ID of INS1's / INS2's six messages; 0x100, 0x110 */
+    uint32_t out_base;          /**< first ID of the six outputs; 0x180 */
+    int extended;               /**< nonzero: all IDs are 29-bit; default 0 (11-bit) */
+    uint32_t epoch_timeout_us;  /**< incomplete epoch dropped after; default 20000 */
+    uint32_t stream_timeout_us; /**< stream not alive after this silence; default 50000 */
+    uint32_t pos_max_age_us;    /**< position advanced by velocity at most this long; 1000000 */
+    uint32_t pair_max_span_us;  /**< INS2 interpolated over at most this; default 20000 */
+    uint32_t out_period_us;     /**< estimate outputs; default 100000 (10 Hz); 0 = never */
+    uint32_t status_period_us;  /**< status output; default 1000000 (1 Hz); 0 = never */
+} ta_bus_config;
+
+/** Counters of the bus layer; they only grow (until ta_bus_init). */
+typedef struct {
+    uint32_t frames;           /**< frames offered */
+    uint32_t foreign;          /**< frames with an ID that is none of the INSs' */
+    uint32_t wrong_layout;     /**< INS frames of wrong length, FD, RTR or error frames */
+    uint32_t out_of_range;     /**< INS frames with a signal outside its range */
+    uint32_t duplicates;       /**< a frame an epoch already had */
+    uint32_t incomplete;       /**< epochs timed out or evicted before completion */
+    uint32_t invalid;          /**< epochs with validity bits clear */
+    uint32_t no_position;      /**< epochs without a usable position */
+    uint32_t late;             /**< epochs not after their INS's previous one */
+    uint32_t epochs[2];        /**< complete epochs per INS */
+    uint32_t paired;           /**< INS1 epochs paired (exact + interpolated) */
+    uint32_t interpolated;     /**< of which interpolated */
+    uint32_t unpaired;         /**< INS1 epochs without INS2 around them */
+    uint32_t step_errors;      /**< paired epochs ta_step refused */
+    uint32_t encode_clamped;   /**< output values saturated to their signal's range */
+    uint32_t outputs;          /**< frames returned for transmission */
+} ta_bus_counters;
+
+/** An INS epoch as assembled (internal; here because ta_bus holds them). */
+typedef struct {
+    int64_t t_us;              /**< unwrapped time tag */
+    ta_ins_sample s;
+} ta_bus_epoch;
+
+/** An epoch being assembled (internal). */
+typedef struct {
+    uint8_t state;             /* 0 free, 1 open, 2 complete and waiting, 3 done (holds counter) */
+    uint8_t counter;
+    uint8_t have;              /* bit i: message i received */
+    uint8_t need;              /* bits required (known once the Time frame is in) */
+    uint8_t flags;             /* validity bits of the Time frame */
+    int64_t first_rx_us;
+    uint64_t tag;              /* raw 48-bit time tag */
+    ta_real att[3];            /* heading, pitch, roll [rad] */
+    ta_real vel[3];
+    ta_real lat, alt, lon;
+} ta_bus_slot;
+
+/** One INS's assembly state (internal). */
+typedef struct {
+    ta_bus_slot slot[TA_BUS_SLOTS];
+    int have_tag;              /* a time tag has been unwrapped */
+    uint64_t last_tag;         /* raw tag of the last complete epoch */
+    int64_t last_t_us;         /* its unwrapped time */
+    int have_pos;
+    int64_t pos_t_us;          /* time of the last position (received or advanced) */
+    int64_t pos_fix_t_us;      /* time of the last received position */
+    ta_real pos[3];            /* lat, lon, alt at pos_t_us */
+    ta_real pos_vel[3];        /* velocity at pos_t_us */
+    int alive;
+    int64_t last_rx_us;        /* receive time of the last complete epoch */
+} ta_bus_ins;
+
+/** The hook's view of a filter step. */
+typedef void (*ta_bus_step_hook)(void *user, const ta_filter *f, const ta_epoch *e,
+                                 ta_status st);
+
+/**
+ * The whole service: treat as opaque except for `filter` (read its estimate with
+ * ta_get_estimate) and `count`. About 3.4 KiB in float, 6.4 KiB in double plus the filter.
+ */
+typedef struct {
+    ta_bus_config cfg;
+    ta_filter filter;
+    ta_bus_ins ins[2];
+    ta_bus_epoch queue[TA_BUS_PAIR_QUEUE]; /* INS1 epochs waiting for INS2 */
+    int queue_head, queue_n;
+    ta_bus_epoch ins2_prev, ins2_last;
+    int ins2_n;                /* INS2 epochs held: 0, 1 or 2 */
+    int have_comp;             /* an INS2 sample has been paired: comp_ins2 valid */
+    ta_ins_sample comp_ins2;   /* INS2 at the last paired epoch */
+    int have_rx;
+    int64_t last_rx_us;
+    int64_t next_out_us, next_status_us;
+    uint8_t rolling[TA_BUS_MSGS];
+    uint32_t host_flags;       /* TA_BUS_HOST_* reported by the host until the next status */
+    uint32_t worst_latency_us; /* since the last status */
+    ta_bus_step_hook hook;
+    void *hook_user;
+    ta_bus_counters count;
+} ta_bus;
+
+/** What the host reports for the status message (ta_bus_report). */
+enum {
+    TA_BUS_HOST_BUS_FAULT = 1u << 0, /**< bus error, bus-off or interface down */
+    TA_BUS_HOST_OVERRUN = 1u << 1,   /**< a missed deadline or an overrun */
+    TA_BUS_HOST_RESUMED = 1u << 2    /**< the calibration was resumed from saved state
+                                          (sticky: stays set until ta_bus_init) */
+};
+
+/** Fill cfg with the defaults above (the DBC's IDs and cycle times). O(1). */
+void ta_bus_config_default(ta_bus_config *cfg);
+
+/**
+ * Validate the configurations and start: filter fresh (ta_init), nothing assembled, no hook.
+ * Returns TA_OK, or TA_ERR_ARG for a NULL pointer, a filter configuration ta_init refuses, or
+ * base IDs whose six messages overlap or do not fit in 11 (29) bits, zero timeouts or spans.
+ * On error b is untouched. O(n^2) in the filter's states.
+ */
+ta_status ta_bus_init(ta_bus *b, const ta_bus_config *cfg, const ta_config *fcfg);
+
+/**
+ * Call fn(user, &b->filter, epoch, status) after every ta_step the bus makes (offline
+ * runners write their estimate rows there). NULL removes it. O(1).
+ */
+void ta_bus_set_hook(ta_bus *b, ta_bus_step_hook fn, void *user);
+
+/**
+ * Take one received frame: decode it if it is one of the INSs', complete, pair and step what
+ * it completes, expire what timed out, and fill out[0..] with the frames now due. rx_us is
+ * the receive time (see the header comment). Frames that are not the INSs' are counted
+ * (foreign) and otherwise ignored, so the whole bus may be fed in.
+ * Returns the number of frames written to out (0..TA_BUS_MAX_OUT; out must hold that many),
+ * or -1 on NULL arguments. Bounded time: O(TA_BUS_SLOTS + TA_BUS_PAIR_QUEUE) filter steps at
+ * most (normally one).
+ */
+int ta_bus_on_frame(ta_bus *b, const ta_can_frame *frame, int64_t rx_us, ta_can_frame *out);
+
+/**
+ * Advance the receive clock without a frame (a timer tick: the daemon calls it every 5 ms):
+ * expire epochs, update the stream-alive bits, fill out with the frames due. Returns as
+ * ta_bus_on_frame.
+ */
+int ta_bus_poll(ta_bus *b, int64_t rx_us, ta_can_frame *out);
+
+/**
+ * Report host events for the next status message: flags (TA_BUS_HOST_*) are ORed in and
+ * cleared when a status goes out (except RESUMED), latency_us is kept as the maximum since
+ * then. O(1). NULL b is ignored.
+ */
+void ta_bus_report(ta_bus *b, uint32_t flags, uint32_t latency_us);
+
+/** Nonzero if INS ins (0 = INS1, 1 = INS2) completed an epoch within stream_timeout_us of the
+ * last receive time. */
+int ta_bus_alive(const ta_bus *b, int ins);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* TWINALIGN_BUS_H */

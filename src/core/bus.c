@@ -1,0 +1,517 @@
+/* The bus layer (twinalign/bus.h): assembly, pairing, output schedule. */
+#include <string.h>
+
+#include "twinalign/bus.h"
+
+#include "can_codec.h"
+#include "earth.h"
+#include "internal.h"
+
+#define TAG_MASK 0xFFFFFFFFFFFFull /* 48-bit time tag */
+#define NEED_CORE 0x0Fu            /* Time, Attitude, RollVelE, VelNU */
+#define NEED_POS 0x30u             /* LatAlt, Longitude */
+
+enum { SLOT_FREE, SLOT_OPEN, SLOT_WAITING, SLOT_DONE };
+
+void ta_bus_config_default(ta_bus_config *c)
+{
+    if (c == NULL) {
+        return;
+    }
+    c->ins_base[0] = 0x100u;
+    c->ins_base[1] = 0x110u;
+    c->out_base = 0x180u;
+    c->extended = 0;
+    c->epoch_timeout_us = 20000u;
+    c->stream_timeout_us = 50000u;
+    c->pos_max_age_us = 1000000u;
+    c->pair_max_span_us = 20000u;
+    c->out_period_us = 100000u;
+    c->status_period_us = 1000000u;
+}
+
+static int overlap(uint32_t a, uint32_t b)
+{
+    return a < b + TA_BUS_MSGS && b < a + TA_BUS_MSGS;
+}
+
+static int bus_config_valid(const ta_bus_config *c)
+{
+    const uint32_t limit = c->extended ? (1ul << 29) : (1ul << 11);
+    const uint32_t base[3] = {c->ins_base[0], c->ins_base[1], c->out_base};
+    int i;
+    for (i = 0; i < 3; ++i) {
+        if (base[i] >= limit || limit - base[i] < TA_BUS_MSGS) {
+            return 0;
+        }
+    }
+    return !overlap(base[0], base[1]) && !overlap(base[0], base[2]) && !overlap(base[1], base[2]) &&
+           c->epoch_timeout_us > 0 && c->stream_timeout_us > 0 && c->pos_max_age_us > 0 &&
+           c->pair_max_span_us > 0;
+}
+
+ta_status ta_bus_init(ta_bus *b, const ta_bus_config *cfg, const ta_config *fcfg)
+{
+    ta_status st;
+    if (b == NULL || cfg == NULL || fcfg == NULL || !bus_config_valid(cfg)) {
+        return TA_ERR_ARG;
+    }
+    st = ta_init(&b->filter, fcfg);
+    if (st != TA_OK) {
+        return st;
+    }
+    memset(b, 0, sizeof *b);
+    b->cfg = *cfg;
+    return ta_init(&b->filter, fcfg);
+}
+
+void ta_bus_set_hook(ta_bus *b, ta_bus_step_hook fn, void *user)
+{
+    if (b != NULL) {
+        b->hook = fn;
+        b->hook_user = user;
+    }
+}
+
+void ta_bus_report(ta_bus *b, uint32_t flags, uint32_t latency_us)
+{
+    if (b == NULL) {
+        return;
+    }
+    b->host_flags |= flags;
+    if (latency_us > b->worst_latency_us) {
+        b->worst_latency_us = latency_us;
+    }
+}
+
+int ta_bus_alive(const ta_bus *b, int ins)
+{
+    const ta_bus_ins *s;
+    if (b == NULL || ins < 0 || ins > 1) {
+        return 0;
+    }
+    s = &b->ins[ins];
+    return s->alive && b->last_rx_us - s->last_rx_us <= (int64_t)b->cfg.stream_timeout_us;
+}
+
+/* ---- pairing ---------------------------------------------------------------------------- */
+
+static void step_pair(ta_bus *b, const ta_bus_epoch *e1, const ta_ins_sample *s2)
+{
+    ta_epoch e;
+    ta_status st;
+    e.t_us = e1->t_us;
+    e.ins1 = e1->s;
+    e.ins2 = *s2;
+    e.has_specific_force = 0;
+    e.f_b1[0] = e.f_b1[1] = e.f_b1[2] = 0;
+    st = ta_step(&b->filter, &e);
+    if (st < 0) {
+        ++b->count.step_errors;
+    } else {
+        b->comp_ins2 = *s2;
+        b->have_comp = 1;
+    }
+    if (b->hook != NULL) {
+        b->hook(b->hook_user, &b->filter, &e, st);
+    }
+}
+
+static int64_t abs64(int64_t v)
+{
+    return v < 0 ? -v : v;
+}
+
+/* Pair the waiting INS1 epochs that INS2 now covers, oldest first. */
+static void pair_process(ta_bus *b)
+{
+    while (b->queue_n > 0) {
+        const ta_bus_epoch *e1 = &b->queue[b->queue_head];
+        const int64_t t = e1->t_us;
+        const ta_bus_epoch *p = &b->ins2_prev, *l = &b->ins2_last;
+        int use = 0; /* 0 wait, 1 drop, 2 paired */
+        if (b->ins2_n == 0) {
+            break;
+        }
+        if (abs64(t - l->t_us) <= 1) {
+            step_pair(b, e1, &l->s);
+            use = 2;
+        } else if (b->ins2_n == 2 && abs64(t - p->t_us) <= 1) {
+            step_pair(b, e1, &p->s);
+            use = 2;
+        } else if (t > l->t_us) {
+            break;
+        } else if (b->ins2_n == 2 && p->t_us < t &&
+                   l->t_us - p->t_us <= (int64_t)b->cfg.pair_max_span_us) {
+            ta_ins_sample s2;
+            const ta_real w = (ta_real)(t - p->t_us) / (ta_real)(l->t_us - p->t_us);
+            (void)ta_sample_interpolate(&p->s, &l->s, w, &s2);
+            step_pair(b, e1, &s2);
+            ++b->count.interpolated;
+            use = 2;
+        } else {
+            use = 1;
+        }
+        if (use == 2) {
+            ++b->count.paired;
+        } else {
+            ++b->count.unpaired;
+        }
+        b->queue_head = (b->queue_head + 1) % TA_BUS_PAIR_QUEUE;
+        --b->queue_n;
+    }
+}
+
+static void pair_push(ta_bus *b, int ins, const ta_bus_epoch *e)
+{
+    if (ins == 0) {
+        if (b->queue_n == TA_BUS_PAIR_QUEUE) {
+            b->queue_head = (b->queue_head + 1) % TA_BUS_PAIR_QUEUE;
+            --b->queue_n;
+            ++b->count.unpaired;
+        }
+        b->queue[(b->queue_head + b->queue_n) % TA_BUS_PAIR_QUEUE] = *e;
+        ++b->queue_n;
+    } else {
+        b->ins2_prev = b->ins2_last;
+        b->ins2_last = *e;
+        if (b->ins2_n < 2) {
+            ++b->ins2_n;
+        }
+    }
+    pair_process(b);
+}
+
+/* ---- assembly --------------------------------------------------------------------------- */
+
+/* Position at time t: the received one, or the last one advanced with the mean velocity. */
+static int epoch_position(ta_bus *b, ta_bus_ins *s, const ta_bus_slot *sl, int64_t t,
+                          ta_ins_sample *out)
+{
+    if ((sl->need & NEED_POS) == NEED_POS) {
+        s->pos[0] = sl->lat;
+        s->pos[1] = sl->lon;
+        s->pos[2] = sl->alt;
+        s->pos_fix_t_us = t;
+        s->have_pos = 1;
+    } else if (s->have_pos && t - s->pos_fix_t_us <= (int64_t)b->cfg.pos_max_age_us) {
+        const ta_real dt = (ta_real)(t - s->pos_t_us) * TA_R(1e-6);
+        ta_real rm, rn, v[3];
+        int i;
+        for (i = 0; i < 3; ++i) {
+            v[i] = TA_R(0.5) * (s->pos_vel[i] + out->vel[i]);
+        }
+        ta_earth_radii(s->pos[0], &rm, &rn);
+        s->pos[0] += v[1] * dt / (rm + s->pos[2]);
+        s->pos[1] += v[0] * dt / ((rn + s->pos[2]) * ta_cos(s->pos[0]));
+        s->pos[2] += v[2] * dt;
+    } else {
+        return 0;
+    }
+    s->pos_t_us = t;
+    s->pos_vel[0] = out->vel[0];
+    s->pos_vel[1] = out->vel[1];
+    s->pos_vel[2] = out->vel[2];
+    out->lat = s->pos[0];
+    out->lon = s->pos[1];
+    out->alt = s->pos[2];
+    return 1;
+}
+
+static void deliver(ta_bus *b, int ins, const ta_bus_slot *sl, int64_t now)
+{
+    const unsigned valid = TA_NAV_READY | TA_VALID_ATT | TA_VALID_VEL;
+    ta_bus_ins *s = &b->ins[ins];
+    ta_bus_epoch e;
+    int64_t t;
+    if ((sl->flags & valid) != valid) {
+        ++b->count.invalid;
+        return;
+    }
+    if (s->have_tag) {
+        int64_t d = (int64_t)((sl->tag - s->last_tag) & TAG_MASK);
+        if (d >= (int64_t)1 << 47) {
+            d -= (int64_t)1 << 48;
+        }
+        t = s->last_t_us + d;
+        if (d <= 0) {
+            ++b->count.late;
+            return;
+        }
+    } else {
+        t = (int64_t)sl->tag;
+    }
+    s->have_tag = 1;
+    s->last_tag = sl->tag;
+    s->last_t_us = t;
+    e.t_us = t;
+    e.s.heading = sl->att[0];
+    e.s.pitch = sl->att[1];
+    e.s.roll = sl->att[2];
+    e.s.vel[0] = sl->vel[0];
+    e.s.vel[1] = sl->vel[1];
+    e.s.vel[2] = sl->vel[2];
+    if (!epoch_position(b, s, sl, t, &e.s)) {
+        ++b->count.no_position;
+        return;
+    }
+    ++b->count.epochs[ins];
+    s->alive = 1;
+    s->last_rx_us = now;
+    pair_push(b, ins, &e);
+}
+
+static int older(uint8_t a, uint8_t b)
+{
+    return (int8_t)(uint8_t)(a - b) < 0;
+}
+
+/* Release complete epochs in counter order, each once no older epoch is still open. */
+static void flush(ta_bus *b, int ins, int64_t now)
+{
+    ta_bus_slot *sl = b->ins[ins].slot;
+    for (;;) {
+        int i, w = -1;
+        for (i = 0; i < TA_BUS_SLOTS; ++i) {
+            if (sl[i].state == SLOT_WAITING && (w < 0 || older(sl[i].counter, sl[w].counter))) {
+                w = i;
+            }
+        }
+        if (w < 0) {
+            return;
+        }
+        for (i = 0; i < TA_BUS_SLOTS; ++i) {
+            if (sl[i].state == SLOT_OPEN && older(sl[i].counter, sl[w].counter)) {
+                return;
+            }
+        }
+        sl[w].state = SLOT_DONE;
+        deliver(b, ins, &sl[w], now);
+    }
+}
+
+static void expire(ta_bus *b, int64_t now)
+{
+    int ins, i;
+    for (ins = 0; ins < 2; ++ins) {
+        ta_bus_slot *sl = b->ins[ins].slot;
+        int freed = 0;
+        for (i = 0; i < TA_BUS_SLOTS; ++i) {
+            if ((sl[i].state == SLOT_OPEN || sl[i].state == SLOT_DONE) &&
+                now - sl[i].first_rx_us > (int64_t)b->cfg.epoch_timeout_us) {
+                if (sl[i].state == SLOT_OPEN) {
+                    ++b->count.incomplete;
+                    freed = 1;
+                }
+                sl[i].state = SLOT_FREE;
+            }
+        }
+        if (freed) {
+            flush(b, ins, now);
+        }
+    }
+}
+
+/* The slot of an epoch counter: its own, a free one, or the oldest one evicted. NULL for a
+ * frame of an epoch already delivered. */
+static ta_bus_slot *slot_for(ta_bus *b, int ins, uint8_t counter, int64_t now)
+{
+    ta_bus_slot *sl = b->ins[ins].slot;
+    int i, pick = -1;
+    for (i = 0; i < TA_BUS_SLOTS; ++i) {
+        if (sl[i].state != SLOT_FREE && sl[i].counter == counter) {
+            if (sl[i].state == SLOT_DONE) {
+                ++b->count.duplicates;
+                return NULL;
+            }
+            return &sl[i];
+        }
+    }
+    for (i = 0; i < TA_BUS_SLOTS && pick < 0; ++i) {
+        if (sl[i].state == SLOT_FREE) {
+            pick = i;
+        }
+    }
+    for (i = 0; i < TA_BUS_SLOTS && pick < 0; ++i) { /* forget the oldest delivered epoch */
+        if (sl[i].state == SLOT_DONE) {
+            int j;
+            pick = i;
+            for (j = i + 1; j < TA_BUS_SLOTS; ++j) {
+                if (sl[j].state == SLOT_DONE && sl[j].first_rx_us < sl[pick].first_rx_us) {
+                    pick = j;
+                }
+            }
+        }
+    }
+    if (pick < 0) { /* all open or waiting: give up the oldest open epoch */
+        for (i = 0; i < TA_BUS_SLOTS; ++i) {
+            if (sl[i].state == SLOT_OPEN && (pick < 0 || older(sl[i].counter, sl[pick].counter))) {
+                pick = i;
+            }
+        }
+        ++b->count.incomplete;
+        sl[pick].state = SLOT_FREE;
+        flush(b, ins, now);
+    }
+    sl[pick].state = SLOT_OPEN;
+    sl[pick].counter = counter;
+    sl[pick].have = 0;
+    sl[pick].need = 0xFFu; /* unknown until the Time frame */
+    sl[pick].flags = 0;
+    sl[pick].first_rx_us = now;
+    return &sl[pick];
+}
+
+static void take_frame(ta_bus *b, const ta_can_frame *fr, int64_t now)
+{
+    const int ext = (fr->flags & TA_CAN_EXT) != 0;
+    ta_ins_part p;
+    ta_bus_slot *sl;
+    int ins = -1, msg = 0, i;
+    if (!(fr->flags & TA_CAN_ERR) && ext == (b->cfg.extended != 0)) {
+        for (i = 0; i < 2; ++i) {
+            if (fr->id >= b->cfg.ins_base[i] && fr->id - b->cfg.ins_base[i] < TA_BUS_MSGS) {
+                ins = i;
+                msg = (int)(fr->id - b->cfg.ins_base[i]);
+            }
+        }
+    }
+    if (ins < 0) {
+        ++b->count.foreign;
+        return;
+    }
+    if (fr->len != 8 || (fr->flags & (TA_CAN_FD | TA_CAN_RTR))) {
+        ++b->count.wrong_layout;
+        return;
+    }
+    if (ta_codec_decode_ins(msg, fr->data, &p) != 0) {
+        ++b->count.out_of_range;
+        return;
+    }
+    sl = slot_for(b, ins, p.counter, now);
+    if (sl == NULL) {
+        return;
+    }
+    if (sl->have & (1u << msg)) {
+        ++b->count.duplicates;
+        return;
+    }
+    sl->have = (uint8_t)(sl->have | (1u << msg));
+    switch (msg) {
+    case TA_MSG_TIME:
+        sl->tag = p.tag;
+        sl->flags = p.flags;
+        sl->need = (uint8_t)(NEED_CORE | ((p.flags & TA_VALID_POS) ? NEED_POS : 0u));
+        break;
+    case TA_MSG_ATTITUDE: sl->att[0] = p.v[0]; sl->att[1] = p.v[1]; break;
+    case TA_MSG_ROLL_VEL_E: sl->att[2] = p.v[0]; sl->vel[0] = p.v[1]; break;
+    case TA_MSG_VEL_NU: sl->vel[1] = p.v[0]; sl->vel[2] = p.v[1]; break;
+    case TA_MSG_LAT_ALT: sl->lat = p.v[0]; sl->alt = p.v[1]; break;
+    default: sl->lon = p.v[0]; break;
+    }
+    if (sl->state == SLOT_OPEN && (sl->have & sl->need) == sl->need) {
+        sl->state = SLOT_WAITING;
+        flush(b, ins, now);
+    }
+}
+
+/* ---- outputs ---------------------------------------------------------------------------- */
+
+static int put(ta_bus *b, int msg, const ta_out_values *v, ta_can_frame *out)
+{
+    out->id = b->cfg.out_base + (uint32_t)msg;
+    out->len = 8;
+    out->flags = b->cfg.extended ? TA_CAN_EXT : 0u;
+    memset(out->data, 0, sizeof out->data);
+    b->count.encode_clamped += (uint32_t)ta_codec_encode_out(msg, v, b->rolling[msg], out->data);
+    b->rolling[msg] = (uint8_t)((b->rolling[msg] + 1u) & 0x0Fu);
+    ++b->count.outputs;
+    return 1;
+}
+
+static int64_t next_time(int64_t due, uint32_t period, int64_t now)
+{
+    due += (int64_t)period;
+    return due <= now ? now + (int64_t)period : due;
+}
+
+static int emit(ta_bus *b, int64_t now, ta_can_frame *out)
+{
+    ta_out_values v;
+    ta_estimate est;
+    int n = 0;
+    const int due_out = b->cfg.out_period_us > 0 && now >= b->next_out_us &&
+                        b->filter.initialised;
+    const int due_status = b->cfg.status_period_us > 0 && now >= b->next_status_us;
+    if (!due_out && !due_status) {
+        return 0;
+    }
+    ta_get_estimate(&b->filter, &est);
+    memset(&v, 0, sizeof v);
+    memcpy(v.angle, est.angle, sizeof v.angle);
+    memcpy(v.sigma, est.sigma, sizeof v.sigma);
+    v.t_us = est.t_us;
+    v.flags = est.flags;
+    if (due_out) {
+        n += put(b, TA_OUT_ESTIMATE, &v, out + n);
+        n += put(b, TA_OUT_ESTIMATE_PSI, &v, out + n);
+        n += put(b, TA_OUT_SIGMA, &v, out + n);
+        if (b->have_comp &&
+            ta_compensate(&b->filter, &b->comp_ins2, &v.comp[2], &v.comp[1], &v.comp[0]) == TA_OK) {
+            n += put(b, TA_OUT_COMP_ATTITUDE, &v, out + n);
+            n += put(b, TA_OUT_COMP_ROLL, &v, out + n);
+        }
+        b->next_out_us = next_time(b->next_out_us, b->cfg.out_period_us, now);
+    }
+    if (due_status) {
+        v.ins_alive[0] = ta_bus_alive(b, 0);
+        v.ins_alive[1] = ta_bus_alive(b, 1);
+        v.model = b->filter.cfg.model == TA_MODEL_PAPER;
+        v.epochs = est.count.used;
+        v.rejected = est.count.gated + est.count.rejected_input;
+        v.latency_us = b->worst_latency_us;
+        v.host_flags = b->host_flags;
+        n += put(b, TA_OUT_STATUS, &v, out + n);
+        b->host_flags &= TA_BUS_HOST_RESUMED;
+        b->worst_latency_us = 0;
+        b->next_status_us = next_time(b->next_status_us, b->cfg.status_period_us, now);
+    }
+    return n;
+}
+
+static int64_t clock_advance(ta_bus *b, int64_t rx_us)
+{
+    if (!b->have_rx) {
+        b->have_rx = 1;
+        b->last_rx_us = rx_us;
+        b->next_out_us = rx_us;
+        b->next_status_us = rx_us;
+    } else if (rx_us > b->last_rx_us) {
+        b->last_rx_us = rx_us;
+    }
+    return b->last_rx_us;
+}
+
+int ta_bus_on_frame(ta_bus *b, const ta_can_frame *frame, int64_t rx_us, ta_can_frame *out)
+{
+    int64_t now;
+    if (b == NULL || frame == NULL || out == NULL) {
+        return -1;
+    }
+    now = clock_advance(b, rx_us);
+    ++b->count.frames;
+    expire(b, now);
+    take_frame(b, frame, now);
+    return emit(b, now, out);
+}
+
+int ta_bus_poll(ta_bus *b, int64_t rx_us, ta_can_frame *out)
+{
+    int64_t now;
+    if (b == NULL || out == NULL) {
+        return -1;
+    }
+    now = clock_advance(b, rx_us);
+    expire(b, now);
+    return emit(b, now, out);
+}

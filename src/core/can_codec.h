@@ -1,0 +1,60 @@
+/*
+ * Physical values <-> the frames of dbc/twinalign.dbc, on top of the pack/unpack code cantools
+ * generates (generated/ta_can.c). Internal to the core. The generated per-signal encode and
+ * decode helpers work in double; these convert raw integers with ta_real arithmetic instead,
+ * so that float builds carry no double emulation, and check every range before packing
+ * (the generated encode of an out-of-range value is undefined behaviour).
+ * INS2's messages have INS1's layout (tests/python/test_dbc.py holds them equal), so both
+ * are decoded with INS1's functions.
+ */
+#ifndef TWINALIGN_CAN_CODEC_H
+#define TWINALIGN_CAN_CODEC_H
+
+#include <stdint.h>
+
+#include "twinalign/bus.h"
+
+/** Message indices within an INS's six (ID = base + index). */
+enum { TA_MSG_TIME, TA_MSG_ATTITUDE, TA_MSG_ROLL_VEL_E, TA_MSG_VEL_NU, TA_MSG_LAT_ALT,
+       TA_MSG_LONGITUDE };
+
+/** Validity bits of the Time frame, as ta_ins_part.flags. */
+enum { TA_VALID_ATT = 1u, TA_VALID_VEL = 2u, TA_VALID_POS = 4u, TA_NAV_READY = 8u };
+
+/** What one INS frame carries. v[] by message: Attitude heading, pitch [rad]; RollVelE roll
+ * [rad], v_E [m/s]; VelNU v_N, v_U [m/s]; LatAlt lat [rad], alt [m]; Longitude lon [rad]. */
+typedef struct {
+    uint8_t counter;
+    uint8_t flags;   /* Time only */
+    uint64_t tag;    /* Time only: raw 48-bit microseconds */
+    ta_real v[2];
+} ta_ins_part;
+
+/** Decode message msg (TA_MSG_*) from 8 data bytes. Returns 0, or -1 if a signal is outside
+ * its DBC range. O(1). */
+int ta_codec_decode_ins(int msg, const uint8_t data[8], ta_ins_part *out);
+
+/** Encode message msg of an INS epoch (the inverse, for tests and simulators on the target).
+ * Returns 0, or 1 if a value was saturated to its range. */
+int ta_codec_encode_ins(int msg, const ta_ins_part *in, uint8_t data[8]);
+
+/** Everything the six output messages carry. */
+typedef struct {
+    ta_real angle[3], sigma[3];  /* [rad] */
+    int64_t t_us;
+    uint32_t flags;              /* TA_FLAG_* */
+    ta_real comp[3];             /* compensated heading, pitch, roll [rad] */
+    int ins_alive[2];
+    int model;
+    uint32_t epochs, rejected, latency_us, host_flags;
+} ta_out_values;
+
+/** Output message indices (ID = out_base + index). */
+enum { TA_OUT_ESTIMATE, TA_OUT_ESTIMATE_PSI, TA_OUT_SIGMA, TA_OUT_STATUS, TA_OUT_COMP_ATTITUDE,
+       TA_OUT_COMP_ROLL };
+
+/** Encode output message msg (TA_OUT_*) with the given 4-bit rolling counter. Returns the
+ * number of values saturated to their range (0 normally). O(1). */
+int ta_codec_encode_out(int msg, const ta_out_values *v, uint8_t counter, uint8_t data[8]);
+
+#endif
