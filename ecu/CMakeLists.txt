@@ -8,15 +8,25 @@ add_library(ta_sizeof_probe OBJECT sizeof_probe.c)
 target_include_directories(ta_sizeof_probe PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_compile_definitions(ta_sizeof_probe PRIVATE $<TARGET_PROPERTY:${TA_LIB},INTERFACE_COMPILE_DEFINITIONS>)
 
+# A firmware keeping every public function: its map says what of the library a firmware links.
+add_library(ta_board OBJECT startup.c)
+set(TA_LINK -T${CMAKE_CURRENT_SOURCE_DIR}/mps2.ld)
+add_executable(ta_size_probe size_probe.c $<TARGET_OBJECTS:ta_board>)
+target_link_libraries(ta_size_probe PRIVATE ${TA_LIB} m)
+target_compile_options(ta_size_probe PRIVATE ${TA_WARNINGS})
+target_link_options(ta_size_probe PRIVATE ${TA_LINK} -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/size_probe.map)
+
 # part of every build, and failing it fails the build: heap, stdio or stray symbols, a stack
 # above 2 KiB; it also prints the stack and size figures
 add_custom_target(ecu_checks ALL
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_lib.py
           --nm ${TA_NM} --size ${TA_SIZE} --lib $<TARGET_FILE:${TA_LIB}>
           --objdir ${PROJECT_BINARY_DIR}/src/core --probe $<TARGET_OBJECTS:ta_sizeof_probe>
-          --header ${PROJECT_SOURCE_DIR}/include/twinalign/twinalign.h --name ${TA_SCALAR}
+          --header ${PROJECT_SOURCE_DIR}/include/twinalign/twinalign.h
+          --header ${PROJECT_SOURCE_DIR}/include/twinalign/bus.h --name ${TA_SCALAR}
+          --map ${CMAKE_CURRENT_BINARY_DIR}/size_probe.map
   VERBATIM)
-add_dependencies(ecu_checks ${TA_LIB} ta_sizeof_probe)
+add_dependencies(ecu_checks ${TA_LIB} ta_sizeof_probe ta_size_probe)
 
 # CMocka for the target, from Debian's source package (tools/setup --ecu fetches it)
 set(TA_CMOCKA_SRC ${PROJECT_SOURCE_DIR}/.deps/cmocka-1.1.5 CACHE PATH "CMocka source tree")
@@ -28,10 +38,7 @@ target_include_directories(cmocka_target PUBLIC ${TA_CMOCKA_SRC}/include)
 target_compile_definitions(cmocka_target PRIVATE HAVE_INTTYPES_H HAVE_STRINGS_H HAVE_SIGNAL_H)
 target_compile_options(cmocka_target PRIVATE -std=gnu99 -w)
 
-add_library(ta_board OBJECT startup.c)
-set(TA_LINK -T${CMAKE_CURRENT_SOURCE_DIR}/mps2.ld)
-
-foreach(t test_rotation test_model test_ud test_filter)
+foreach(t test_rotation test_model test_ud test_filter test_bus)
   add_executable(${t} ${PROJECT_SOURCE_DIR}/tests/core/${t}.c $<TARGET_OBJECTS:ta_board>)
   target_link_libraries(${t} PRIVATE ${TA_LIB} cmocka_target m)
   target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
@@ -64,6 +71,7 @@ set_tests_properties(test_paper_ecu PROPERTIES FIXTURES_REQUIRED "paper_data;pap
 # The integration example for firmware authors builds (and runs) here too.
 add_executable(example_ecu ${PROJECT_SOURCE_DIR}/examples/ecu_integration.c $<TARGET_OBJECTS:ta_board>)
 target_link_libraries(example_ecu PRIVATE ${TA_LIB} m)
+target_include_directories(example_ecu PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
 target_compile_options(example_ecu PRIVATE ${TA_WARNINGS})
 target_link_options(example_ecu PRIVATE ${TA_LINK})
 add_test(NAME example_ecu COMMAND example_ecu)

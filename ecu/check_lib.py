@@ -4,9 +4,12 @@
            outside libm, libgcc's helpers and memset/memcpy;
   stack:   worst-case stack of every public entry point from GCC's call graph
            (-fcallgraph-info=su), at most --stack-limit bytes (no recursion allowed);
-  size:    flash (text + rodata + data) and RAM (data + bss + the caller's ta_filter).
+  size:    flash (text + rodata + data) of the library, and of what a firmware keeping every
+           public function links of it (--map of ecu/size_probe.c, linked with --gc-sections);
+           RAM (data + bss + the caller's ta_filter, or ta_bus).
 
-Usage: check_lib.py --nm NM --size SIZE --lib LIB --objdir DIR --probe PROBE.o --header H
+Usage: check_lib.py --nm NM --size SIZE --lib LIB --objdir DIR --probe PROBE.o --header H...
+                    [--map PROBE.map]
 """
 
 import argparse
@@ -16,7 +19,7 @@ import sys
 from pathlib import Path
 
 LIBM = {"sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sqrt", "floor", "fabs", "sincos",
-        "fmod", "exp", "log", "pow", "hypot"}
+        "fmod", "exp", "log", "pow", "hypot", "round", "lround"}
 ALLOWED = {"memset", "memcpy", "memmove"} | LIBM | {f + "f" for f in LIBM}
 LIBGCC = re.compile(r"^(__aeabi_|__gnu_|__gcc_|__udivmod|__divdi|__moddi|__umoddi|__udivdi|__clz|__ctz)")
 EXTERNAL_ALLOWANCE = 256    # bytes assumed for a call into libm/libgcc (not analysed here)
@@ -60,8 +63,10 @@ def public_entry_points(header):
 
 def main():
     ap = argparse.ArgumentParser()
-    for a in ("--nm", "--size", "--lib", "--objdir", "--probe", "--header"):
+    for a in ("--nm", "--size", "--lib", "--objdir", "--probe"):
         ap.add_argument(a, required=True)
+    ap.add_argument("--header", required=True, action="append", help="public header (repeatable)")
+    ap.add_argument("--map", help="map file of the size probe firmware")
     ap.add_argument("--stack-limit", type=int, default=2048)
     ap.add_argument("--name", default="ECU")
     args = ap.parse_args()
@@ -81,7 +86,8 @@ def main():
         return 1
     print(f"{args.name}: worst-case stack per public entry point (bytes; calls into libm/libgcc "
           f"counted as {EXTERNAL_ALLOWANCE}):")
-    for fn in public_entry_points(args.header):
+    public = sorted(set().union(*(public_entry_points(h) for h in args.header)))
+    for fn in public:
         if fn not in nodes:
             continue
         try:
@@ -101,9 +107,35 @@ def main():
     probe = subprocess.run([args.nm, "-S", args.probe], capture_output=True, text=True, check=True).stdout
     m = re.search(r"^\w+ (\w+) \w ta_probe_filter$", probe, re.M)
     filt = int(m.group(1), 16) if m else 0
+    m = re.search(r"^\w+ (\w+) \w ta_probe_bus$", probe, re.M)
+    whole = int(m.group(1), 16) if m else 0
     print(f"{args.name}: flash {text + data} bytes (text+rodata {text}, data {data}); "
-          f"RAM {data + bss + filt} bytes (data {data}, bss {bss}, ta_filter {filt})")
+          f"RAM {data + bss + filt} bytes with the filter alone (data {data}, bss {bss}, "
+          f"ta_filter {filt}), {data + bss + whole} with the bus layer (ta_bus {whole})")
+    if args.map:
+        kept, missing = linked_size(args.map, Path(args.lib).name, public)
+        print(f"{args.name}: flash linked into a firmware that keeps every public function "
+              f"(--gc-sections): {kept} bytes")
+        if missing:
+            print(f"{args.name}: FAIL: public functions missing from ecu/size_probe.c: "
+                  f"{' '.join(missing)}")
+            ok = False
     return 0 if ok else 1
+
+
+def linked_size(map_path, lib_name, public):
+    """Bytes of lib_name's input sections kept in the link, and public functions not kept."""
+    text = Path(map_path).read_text()
+    text = text[text.index("Linker script and memory map"):]
+    size = 0
+    kept = set()
+    pat = re.compile(r"^ (\.(?:text|rodata|data)\S*)\s+0x[0-9a-f]+\s+0x([0-9a-f]+)\s+\S*"
+                     + re.escape(lib_name) + r"\(", re.M)
+    for m in pat.finditer(text):
+        size += int(m.group(2), 16)
+        if m.group(1).startswith(".text."):
+            kept.add(m.group(1)[len(".text."):])
+    return size, sorted(set(public) - kept)
 
 
 if __name__ == "__main__":

@@ -1,4 +1,6 @@
-/* Only its symbol size matters: nm -S reports sizeof(ta_filter) for this target. */
+/* Only the symbol sizes matter: nm -S reports sizeof(ta_filter) and sizeof(ta_bus) here. */
+#include "twinalign/bus.h"
 #include "twinalign/twinalign.h"
 
 char ta_probe_filter[sizeof(ta_filter)];
+char ta_probe_bus[sizeof(ta_bus)];

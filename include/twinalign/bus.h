@@ -168,6 +168,8 @@ typedef struct {
     int have_rx;
     int64_t last_rx_us;
     int64_t next_out_us, next_status_us;
+    int have_expiry;
+    int64_t expiry_us;         /* no slot times out before this receive time */
     uint8_t rolling[TA_BUS_MSGS];
     uint32_t host_flags;       /* TA_BUS_HOST_* reported by the host until the next status */
     uint32_t worst_latency_us; /* since the last status */

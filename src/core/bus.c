@@ -292,18 +292,28 @@ static void flush(ta_bus *b, int ins, int64_t now)
 
 static void expire(ta_bus *b, int64_t now)
 {
+    const int64_t timeout = (int64_t)b->cfg.epoch_timeout_us;
     int ins, i;
+    if (!b->have_expiry || now <= b->expiry_us) {
+        return; /* the common case: one comparison per frame */
+    }
+    b->have_expiry = 0;
     for (ins = 0; ins < 2; ++ins) {
         ta_bus_slot *sl = b->ins[ins].slot;
         int freed = 0;
         for (i = 0; i < TA_BUS_SLOTS; ++i) {
-            if ((sl[i].state == SLOT_OPEN || sl[i].state == SLOT_DONE) &&
-                now - sl[i].first_rx_us > (int64_t)b->cfg.epoch_timeout_us) {
+            if (sl[i].state != SLOT_OPEN && sl[i].state != SLOT_DONE) {
+                continue;
+            }
+            if (now - sl[i].first_rx_us > timeout) {
                 if (sl[i].state == SLOT_OPEN) {
                     ++b->count.incomplete;
                     freed = 1;
                 }
                 sl[i].state = SLOT_FREE;
+            } else if (!b->have_expiry || sl[i].first_rx_us + timeout < b->expiry_us) {
+                b->have_expiry = 1;
+                b->expiry_us = sl[i].first_rx_us + timeout;
             }
         }
         if (freed) {
@@ -359,6 +369,10 @@ static ta_bus_slot *slot_for(ta_bus *b, int ins, uint8_t counter, int64_t now)
     sl[pick].need = 0xFFu; /* unknown until the Time frame */
     sl[pick].flags = 0;
     sl[pick].first_rx_us = now;
+    if (!b->have_expiry || now + (int64_t)b->cfg.epoch_timeout_us < b->expiry_us) {
+        b->have_expiry = 1;
+        b->expiry_us = now + (int64_t)b->cfg.epoch_timeout_us;
+    }
     return &sl[pick];
 }
 

@@ -3,12 +3,12 @@
 #include "generated/ta_can.h"
 
 #define DEG TA_R(0.017453292519943295)
-#define ATT_LSB (TA_R(5e-6) * DEG)       /* rad */
-#define VEL_LSB TA_R(1e-4)               /* m/s */
+#define ATT_LSB (TA_R(2.5e-6) * DEG)     /* rad */
+#define VEL_LSB TA_R(5e-5)               /* m/s */
 #define POS_LSB (TA_R(1e-7) * DEG)       /* rad */
 #define ALT_LSB TA_R(0.01)               /* m */
 #define OUT_LSB TA_R(4.84813681109536e-8) /* 0.01 arcsec in rad */
-#define ATT_MAX 18000000L                /* 90 deg in LSBs; heading 4x, roll 2x */
+#define ATT_MAX 36000000L                /* 90 deg in LSBs; heading 4x, roll 2x */
 
 static ta_real raw_to(int32_t raw, ta_real lsb)
 {
@@ -43,7 +43,7 @@ static int sat(ta_real x, ta_real lsb, int32_t lo, int32_t hi, int32_t *raw)
 static int satu(ta_real x, ta_real lsb, uint32_t hi, uint32_t *raw)
 {
     int32_t r;
-    /* hi fits in int32 for every unsigned output signal but the 27-bit heading (72e6) */
+    /* hi fits in int32 for every unsigned output signal and the 28-bit heading (144e6) */
     const int s = sat(x, lsb, 0, (int32_t)hi, &r);
     *raw = (uint32_t)r;
     return s;
@@ -143,7 +143,7 @@ int ta_codec_encode_ins(int msg, const ta_ins_part *in, uint8_t data[8])
         struct ta_can_ins1_roll_vel_e_t m;
         m.epoch_counter = in->counter;
         s += sat(in->v[0], ATT_LSB, -2 * ATT_MAX, 2 * ATT_MAX, &a);
-        s += sat(in->v[1], VEL_LSB, -(1 << 22), (1 << 22) - 1, &b);
+        s += sat(in->v[1], VEL_LSB, -(1L << 23), (1L << 23) - 1, &b);
         m.roll = a;
         m.vel_e = b;
         (void)ta_can_ins1_roll_vel_e_pack(data, &m, 8);
@@ -152,8 +152,8 @@ int ta_codec_encode_ins(int msg, const ta_ins_part *in, uint8_t data[8])
     case TA_MSG_VEL_NU: {
         struct ta_can_ins1_vel_nu_t m;
         m.epoch_counter = in->counter;
-        s += sat(in->v[0], VEL_LSB, -(1 << 22), (1 << 22) - 1, &a);
-        s += sat(in->v[1], VEL_LSB, -(1 << 22), (1 << 22) - 1, &b);
+        s += sat(in->v[0], VEL_LSB, -(1L << 23), (1L << 23) - 1, &a);
+        s += sat(in->v[1], VEL_LSB, -(1L << 23), (1L << 23) - 1, &b);
         m.vel_n = a;
         m.vel_u = b;
         (void)ta_can_ins1_vel_nu_pack(data, &m, 8);

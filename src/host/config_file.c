@@ -119,7 +119,103 @@ int ta_config_set(ta_config *cfg, const char *key, const char *value, char *err,
     return 0;
 }
 
-int ta_config_load(ta_config *cfg, const char *path, char *err, size_t errlen)
+
+typedef struct {
+    const char *name;
+    int kind; /* 0 id, 1 flag, 2 milliseconds, 3 rate [Hz] */
+    const char *help;
+} bus_key;
+
+static const bus_key BUS_KEYS[] = {
+    {"ins1_base", 0, "first ID of INS1's six messages"},
+    {"ins2_base", 0, "first ID of INS2's six messages"},
+    {"out_base", 0, "first ID of the six output messages"},
+    {"extended", 1, "1: 29-bit IDs, 0: 11-bit"},
+    {"epoch_timeout_ms", 2, "incomplete epochs dropped after [ms]"},
+    {"stream_timeout_ms", 2, "a stream silent this long is not alive [ms]"},
+    {"pos_max_age_ms", 2, "position advanced by velocity at most this long [ms]"},
+    {"pair_max_span_ms", 2, "INS2 interpolated over at most this [ms]"},
+    {"out_rate_hz", 3, "estimate output rate [Hz], 0 = none"},
+    {"status_rate_hz", 3, "status output rate [Hz], 0 = none"},
+};
+#define NBUS (sizeof BUS_KEYS / sizeof BUS_KEYS[0])
+
+static uint32_t *bus_field(ta_bus_config *c, size_t i)
+{
+    uint32_t *const f[] = {&c->ins_base[0], &c->ins_base[1], &c->out_base, NULL,
+                           &c->epoch_timeout_us, &c->stream_timeout_us, &c->pos_max_age_us,
+                           &c->pair_max_span_us, &c->out_period_us, &c->status_period_us};
+    return f[i];
+}
+
+int ta_bus_config_set(ta_bus_config *cfg, const char *key, const char *value, char *err,
+                      size_t errlen)
+{
+    static ta_bus probe; /* ta_bus_init's checks, on a scratch instance (host: not reentrant) */
+    ta_bus_config trial = *cfg;
+    ta_config fc;
+    size_t i;
+    char *end;
+    for (i = 0; i < NBUS && strcmp(BUS_KEYS[i].name, key) != 0; ++i) {
+    }
+    if (i == NBUS) {
+        snprintf(err, errlen, "bus.%s: unknown key", key);
+        return -1;
+    }
+    errno = 0;
+    if (BUS_KEYS[i].kind <= 1) {
+        const unsigned long v = strtoul(value, &end, 0);
+        if (end == value || *end != '\0' || errno != 0 || value[0] == '-' ||
+            v > (BUS_KEYS[i].kind == 1 ? 1ul : 0x1FFFFFFFul)) {
+            snprintf(err, errlen, "bus.%s: expected %s, got '%s'", key,
+                     BUS_KEYS[i].kind == 1 ? "0 or 1" : "a CAN ID (0x... allowed)", value);
+            return -1;
+        }
+        if (BUS_KEYS[i].kind == 1) {
+            trial.extended = (int)v;
+        } else {
+            *bus_field(&trial, i) = (uint32_t)v;
+        }
+    } else {
+        const double v = strtod(value, &end);
+        double us;
+        if (end == value || *end != '\0' || errno != 0 || !(v >= 0) || v > 1e6) {
+            snprintf(err, errlen, "bus.%s: expected a number >= 0, got '%s'", key, value);
+            return -1;
+        }
+        us = BUS_KEYS[i].kind == 2 ? v * 1e3 : (v > 0 ? 1e6 / v : 0);
+        if (us > 4e9 || (v > 0 && us < 1)) {
+            snprintf(err, errlen, "bus.%s: value %s out of range", key, value);
+            return -1;
+        }
+        *bus_field(&trial, i) = (uint32_t)llround(us);
+    }
+    ta_config_default(&fc);
+    if (ta_bus_init(&probe, &trial, &fc) != TA_OK) {
+        snprintf(err, errlen, "bus.%s: value %s refused (%s): IDs overlapping or beyond %s bits, "
+                 "or a zero timeout", key, value, BUS_KEYS[i].help, trial.extended ? "29" : "11");
+        return -1;
+    }
+    *cfg = trial;
+    return 0;
+}
+
+void ta_settings_default(ta_settings *s)
+{
+    ta_config_default(&s->filter);
+    ta_bus_config_default(&s->bus);
+}
+
+int ta_settings_set(ta_settings *s, const char *key, const char *value, char *err, size_t errlen)
+{
+    if (strncmp(key, "bus.", 4) == 0) {
+        return ta_bus_config_set(&s->bus, key + 4, value, err, errlen);
+    }
+    return ta_config_set(&s->filter, key, value, err, errlen);
+}
+
+int ta_settings_load(ta_settings *s, const char *path, ta_settings_extra extra, void *user,
+                     char *err, size_t errlen)
 {
     FILE *fp = fopen(path, "r");
     char line[512], msg[256];
@@ -160,7 +256,18 @@ int ta_config_load(ta_config *cfg, const char *path, char *err, size_t errlen)
         while (*val == ' ' || *val == '\t') {
             ++val;
         }
-        if (ta_config_set(cfg, key, val, msg, sizeof msg) != 0) {
+        if (extra != NULL && strncmp(key, "bus.", 4) != 0 && !ta_config_has_key(key)) {
+            const int rc = extra(user, key, val, msg, sizeof msg);
+            if (rc == 0) {
+                continue;
+            }
+            if (rc < 0) {
+                snprintf(err, errlen, "%s:%ld: %s", path, n, msg);
+                fclose(fp);
+                return -1;
+            }
+        }
+        if (ta_settings_set(s, key, val, msg, sizeof msg) != 0) {
             snprintf(err, errlen, "%s:%ld: %s", path, n, msg);
             fclose(fp);
             return -1;
@@ -170,9 +277,11 @@ int ta_config_load(ta_config *cfg, const char *path, char *err, size_t errlen)
     return 0;
 }
 
-void ta_config_print(const ta_config *cfg, void *stdio_file)
+void ta_settings_print(const ta_settings *s, void *stdio_file)
 {
     FILE *fp = (FILE *)stdio_file;
+    const ta_config *cfg = &s->filter;
+    ta_bus_config bc = s->bus;
     size_t i;
     fprintf(fp, "model = %s\n", cfg->model == TA_MODEL_PAPER ? "paper" : "dcm");
     fprintf(fp, "fuse_every = %u    # fuse the measurements averaged over this many epochs\n",
@@ -184,6 +293,15 @@ void ta_config_print(const ta_config *cfg, void *stdio_file)
             fprintf(fp, "ins2.%s = %.9g\n", KEYS[i].name, (double)v[1]);
         } else {
             fprintf(fp, "%s = %.9g    # %s\n", KEYS[i].name, (double)v[0], KEYS[i].help);
+        }
+    }
+    for (i = 0; i < NBUS; ++i) {
+        const uint32_t *v = bus_field(&bc, i);
+        switch (BUS_KEYS[i].kind) {
+        case 0: fprintf(fp, "bus.%s = 0x%X    # %s\n", BUS_KEYS[i].name, (unsigned)*v, BUS_KEYS[i].help); break;
+        case 1: fprintf(fp, "bus.%s = %d    # %s\n", BUS_KEYS[i].name, bc.extended ? 1 : 0, BUS_KEYS[i].help); break;
+        case 2: fprintf(fp, "bus.%s = %.9g    # %s\n", BUS_KEYS[i].name, *v * 1e-3, BUS_KEYS[i].help); break;
+        default: fprintf(fp, "bus.%s = %.9g    # %s\n", BUS_KEYS[i].name, *v ? 1e6 / *v : 0.0, BUS_KEYS[i].help); break;
         }
     }
 }

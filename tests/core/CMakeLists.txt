@@ -44,3 +44,12 @@ target_link_libraries(test_can_codec PRIVATE twinalign_core_double cmocka::cmock
 target_include_directories(test_can_codec PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
 target_compile_options(test_can_codec PRIVATE ${TA_WARNINGS} -Wno-missing-prototypes)
 add_test(NAME test_can_codec COMMAND test_can_codec)
+
+# The firmware integration example (examples/ecu_integration.c) on the host, in both scalars.
+foreach(scalar float double)
+  add_executable(example_ecu_${scalar} ${PROJECT_SOURCE_DIR}/examples/ecu_integration.c)
+  target_link_libraries(example_ecu_${scalar} PRIVATE twinalign_core_${scalar})
+  target_include_directories(example_ecu_${scalar} PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
+  target_compile_options(example_ecu_${scalar} PRIVATE ${TA_WARNINGS})
+  add_test(NAME example_ecu_${scalar} COMMAND example_ecu_${scalar})
+endforeach()

@@ -123,7 +123,7 @@ static void start(const ta_bus_config *cfg)
 
 static void test_codec_round_trip_resolution_and_limits(void **state)
 {
-    const double lsb_att = 5e-6 * DEG, lsb_pos = 1e-7 * DEG;
+    const double lsb_att = 2.5e-6 * DEG, lsb_pos = 1e-7 * DEG;
     ta_ins_part p, q;
     uint8_t d[8];
     (void)state;
@@ -141,11 +141,11 @@ static void test_codec_round_trip_resolution_and_limits(void **state)
     assert_int_equal(ta_codec_decode_ins(TA_MSG_ATTITUDE, d, &q), 0);
     assert_close(q.v[0], 0.0, 1e-12);
     p.v[0] = (ta_real)(-179.9999 * DEG);
-    p.v[1] = (ta_real)419.4303;
+    p.v[1] = (ta_real)419.43035;
     assert_int_equal(ta_codec_encode_ins(TA_MSG_ROLL_VEL_E, &p, d), 0);
     assert_int_equal(ta_codec_decode_ins(TA_MSG_ROLL_VEL_E, d, &q), 0);
     assert_close(q.v[0], p.v[0], 0.5 * lsb_att + 8 * TA_TEST_TOL);
-    assert_close(q.v[1], 419.4303, 5e-5 + 419.0 * TA_TEST_TOL);
+    assert_close(q.v[1], 419.43035, 2.5e-5 + 419.0 * TA_TEST_TOL);
     p.v[1] = (ta_real)419.44; /* beyond the 23-bit range */
     assert_int_equal(ta_codec_encode_ins(TA_MSG_ROLL_VEL_E, &p, d), 1);
     p.v[0] = (ta_real)(89.9999 * DEG);
@@ -164,7 +164,7 @@ static void test_codec_round_trip_resolution_and_limits(void **state)
     {
         struct ta_can_ins1_attitude_t m;
         memset(&m, 0, sizeof m);
-        m.pitch = 18000001;
+        m.pitch = 36000001;
         (void)ta_can_ins1_attitude_pack(d, &m, 8);
         assert_int_equal(ta_codec_decode_ins(TA_MSG_ATTITUDE, d, &q), -1);
     }
@@ -365,7 +365,7 @@ static void test_wrong_layout_foreign_out_of_range_invalid(void **state)
     {
         struct ta_can_ins1_attitude_t m;
         assert_int_equal(ta_can_ins1_attitude_unpack(&m, g.data, 8), 0);
-        m.pitch = 18000001; /* 90.000005 deg */
+        m.pitch = 36000001; /* 90.0000025 deg */
         (void)ta_can_ins1_attitude_pack(g.data, &m, 8);
     }
     feed(&g, 1, 0);
@@ -404,13 +404,13 @@ static void offset_case(int64_t offset_us)
     for (i = 0; i < n_seen; ++i) {
         ta_ins_sample s;
         truth((double)(seen[i].t_us - 1000000) * 1e-6, &s);
-        /* quantisation on the bus: attitude 2.5e-6 deg, velocity 5e-5 m/s */
-        assert_close(seen[i].ins2.heading, s.heading, 4.4e-8 + 16 * TA_TEST_TOL);
-        assert_close(seen[i].ins2.pitch, s.pitch, 4.4e-8 + 2 * TA_TEST_TOL);
-        assert_close(seen[i].ins2.roll, s.roll, 4.4e-8 + 2 * TA_TEST_TOL);
-        assert_close(seen[i].ins2.vel[0], s.vel[0], 5e-5 + 16 * TA_TEST_TOL);
-        assert_close(seen[i].ins2.vel[1], s.vel[1], 5e-5 + 16 * TA_TEST_TOL);
-        assert_close(seen[i].ins2.vel[2], s.vel[2], 5e-5 + 16 * TA_TEST_TOL);
+        /* quantisation on the bus: attitude 1.25e-6 deg, velocity 2.5e-5 m/s */
+        assert_close(seen[i].ins2.heading, s.heading, 2.2e-8 + 16 * TA_TEST_TOL);
+        assert_close(seen[i].ins2.pitch, s.pitch, 2.2e-8 + 2 * TA_TEST_TOL);
+        assert_close(seen[i].ins2.roll, s.roll, 2.2e-8 + 2 * TA_TEST_TOL);
+        assert_close(seen[i].ins2.vel[0], s.vel[0], 2.5e-5 + 16 * TA_TEST_TOL);
+        assert_close(seen[i].ins2.vel[1], s.vel[1], 2.5e-5 + 16 * TA_TEST_TOL);
+        assert_close(seen[i].ins2.vel[2], s.vel[2], 2.5e-5 + 16 * TA_TEST_TOL);
     }
 }
 

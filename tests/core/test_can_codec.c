@@ -12,7 +12,7 @@ static void test_attitude_round_trip_at_resolution(void **state)
 {
     struct ta_can_ins1_attitude_t a, b;
     uint8_t frame[8];
-    const double heading = 359.9999975, pitch = -89.9999975;   /* half an LSB from the ends */
+    const double heading = 359.99999875, pitch = -89.99999875;   /* half an LSB from the ends */
     (void)state;
     memset(&a, 0, sizeof a);
     a.epoch_counter = 255;
@@ -23,11 +23,11 @@ static void test_attitude_round_trip_at_resolution(void **state)
     assert_int_equal(ta_can_ins1_attitude_pack(frame, &a, sizeof frame), 8);
     assert_int_equal(ta_can_ins1_attitude_unpack(&b, frame, sizeof frame), 0);
     assert_int_equal(b.epoch_counter, 255);
-    /* within half an LSB (2.5e-6 deg = 0.009 arcsec) */
-    assert_close(ta_can_ins1_attitude_heading_decode(b.heading), heading, 2.5e-6 + 1e-12);
-    assert_close(ta_can_ins1_attitude_pitch_decode(b.pitch), pitch, 2.5e-6 + 1e-12);
+    /* within half an LSB (1.25e-6 deg = 0.0045 arcsec) */
+    assert_close(ta_can_ins1_attitude_heading_decode(b.heading), heading, 1.25e-6 + 1e-12);
+    assert_close(ta_can_ins1_attitude_pitch_decode(b.pitch), pitch, 1.25e-6 + 1e-12);
     /* outside the physical range: the raw value is refused by the range check */
-    assert_false(ta_can_ins1_attitude_pitch_is_in_range(ta_can_ins1_attitude_pitch_encode(0.0) + 18000001));
+    assert_false(ta_can_ins1_attitude_pitch_is_in_range(ta_can_ins1_attitude_pitch_encode(0.0) + 36000001));
 }
 
 static void test_velocity_and_estimate_limits(void **state)

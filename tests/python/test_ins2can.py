@@ -41,10 +41,10 @@ def test_capture_decodes_back_to_the_csv_at_resolution(short, tmp_path):
     att = got["INS2_Attitude"]
     assert len(att) == len(a["t"])
     heading = np.array([m["Heading"] for m in att])
-    assert np.max(np.abs(((heading - a["heading_deg"]) + 180) % 360 - 180)) <= 2.5e-6 + 1e-12
-    assert np.max(np.abs(np.array([m["Pitch"] for m in att]) - a["pitch_deg"])) <= 2.5e-6 + 1e-12
+    assert np.max(np.abs(((heading - a["heading_deg"]) + 180) % 360 - 180)) <= 1.25e-6 + 1e-12
+    assert np.max(np.abs(np.array([m["Pitch"] for m in att]) - a["pitch_deg"])) <= 1.25e-6 + 1e-12
     ve = np.array([m["Vel_E"] for m in got["INS2_RollVelE"]])
-    assert np.max(np.abs(ve - a["vel_e"])) <= 5e-5 + 1e-12
+    assert np.max(np.abs(ve - a["vel_e"])) <= 2.5e-5 + 1e-12
     tt = np.array([m["Time_Tag"] for m in got["INS2_Time"]])
     assert np.array_equal(tt, np.round(a["t"] * 1e6).astype(np.int64))
     counters = [m["Epoch_Counter"] for m in att]

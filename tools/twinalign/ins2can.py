@@ -22,7 +22,8 @@ def frames_for_epoch(db, ins, base, k, row, with_position):
     """(relative frame id, data) of one epoch: INS n's messages for CSV row `row` (a dict)."""
     counter = k % 256
     values = {
-        "Time": {"Epoch_Counter": counter, "Att_Valid": 1, "Vel_Valid": 1, "Pos_Valid": 1,
+        "Time": {"Epoch_Counter": counter, "Att_Valid": 1, "Vel_Valid": 1,
+                 "Pos_Valid": int(with_position),
                  "Nav_Ready": 1, "Time_Tag": int(round(row["t"] * 1e6)) % (1 << 48)},
         "Attitude": {"Epoch_Counter": counter, "Heading": row["heading_deg"] % 360.0,
                      "Pitch": row["pitch_deg"]},

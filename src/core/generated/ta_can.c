@@ -313,12 +313,12 @@ int ta_can_ins1_attitude_pack(
     dst_p[1] |= pack_left_shift_u32(src_p->heading, 0u, 0xffu);
     dst_p[2] |= pack_right_shift_u32(src_p->heading, 8u, 0xffu);
     dst_p[3] |= pack_right_shift_u32(src_p->heading, 16u, 0xffu);
-    dst_p[4] |= pack_right_shift_u32(src_p->heading, 24u, 0x07u);
+    dst_p[4] |= pack_right_shift_u32(src_p->heading, 24u, 0x0fu);
     pitch = (uint32_t)src_p->pitch;
-    dst_p[4] |= pack_left_shift_u32(pitch, 3u, 0xf8u);
-    dst_p[5] |= pack_right_shift_u32(pitch, 5u, 0xffu);
-    dst_p[6] |= pack_right_shift_u32(pitch, 13u, 0xffu);
-    dst_p[7] |= pack_right_shift_u32(pitch, 21u, 0x1fu);
+    dst_p[4] |= pack_left_shift_u32(pitch, 4u, 0xf0u);
+    dst_p[5] |= pack_right_shift_u32(pitch, 4u, 0xffu);
+    dst_p[6] |= pack_right_shift_u32(pitch, 12u, 0xffu);
+    dst_p[7] |= pack_right_shift_u32(pitch, 20u, 0x7fu);
 
     return (8);
 }
@@ -338,14 +338,14 @@ int ta_can_ins1_attitude_unpack(
     dst_p->heading = unpack_right_shift_u32(src_p[1], 0u, 0xffu);
     dst_p->heading |= unpack_left_shift_u32(src_p[2], 8u, 0xffu);
     dst_p->heading |= unpack_left_shift_u32(src_p[3], 16u, 0xffu);
-    dst_p->heading |= unpack_left_shift_u32(src_p[4], 24u, 0x07u);
-    pitch = unpack_right_shift_u32(src_p[4], 3u, 0xf8u);
-    pitch |= unpack_left_shift_u32(src_p[5], 5u, 0xffu);
-    pitch |= unpack_left_shift_u32(src_p[6], 13u, 0xffu);
-    pitch |= unpack_left_shift_u32(src_p[7], 21u, 0x1fu);
+    dst_p->heading |= unpack_left_shift_u32(src_p[4], 24u, 0x0fu);
+    pitch = unpack_right_shift_u32(src_p[4], 4u, 0xf0u);
+    pitch |= unpack_left_shift_u32(src_p[5], 4u, 0xffu);
+    pitch |= unpack_left_shift_u32(src_p[6], 12u, 0xffu);
+    pitch |= unpack_left_shift_u32(src_p[7], 20u, 0x7fu);
 
-    if ((pitch & (1u << 25)) != 0u) {
-        pitch |= 0xfc000000u;
+    if ((pitch & (1u << 26)) != 0u) {
+        pitch |= 0xf8000000u;
     }
 
     dst_p->pitch = (int32_t)pitch;
@@ -381,32 +381,32 @@ bool ta_can_ins1_attitude_epoch_counter_is_in_range(uint8_t value)
 
 uint32_t ta_can_ins1_attitude_heading_encode(double value)
 {
-    return (uint32_t)(round(value / 5e-06));
+    return (uint32_t)(round(value / 2.5e-06));
 }
 
 double ta_can_ins1_attitude_heading_decode(uint32_t value)
 {
-    return ((double)value * 5e-06);
+    return ((double)value * 2.5e-06);
 }
 
 bool ta_can_ins1_attitude_heading_is_in_range(uint32_t value)
 {
-    return (value <= 72000000u);
+    return (value <= 144000000u);
 }
 
 int32_t ta_can_ins1_attitude_pitch_encode(double value)
 {
-    return (int32_t)(round(value / 5e-06));
+    return (int32_t)(round(value / 2.5e-06));
 }
 
 double ta_can_ins1_attitude_pitch_decode(int32_t value)
 {
-    return ((double)value * 5e-06);
+    return ((double)value * 2.5e-06);
 }
 
 bool ta_can_ins1_attitude_pitch_is_in_range(int32_t value)
 {
-    return ((value >= -18000000) && (value <= 18000000));
+    return ((value >= -36000000) && (value <= 36000000));
 }
 
 int ta_can_ins1_roll_vel_e_pack(
@@ -428,12 +428,12 @@ int ta_can_ins1_roll_vel_e_pack(
     dst_p[1] |= pack_left_shift_u32(roll, 0u, 0xffu);
     dst_p[2] |= pack_right_shift_u32(roll, 8u, 0xffu);
     dst_p[3] |= pack_right_shift_u32(roll, 16u, 0xffu);
-    dst_p[4] |= pack_right_shift_u32(roll, 24u, 0x07u);
+    dst_p[4] |= pack_right_shift_u32(roll, 24u, 0x0fu);
     vel_e = (uint32_t)src_p->vel_e;
-    dst_p[4] |= pack_left_shift_u32(vel_e, 3u, 0xf8u);
-    dst_p[5] |= pack_right_shift_u32(vel_e, 5u, 0xffu);
-    dst_p[6] |= pack_right_shift_u32(vel_e, 13u, 0xffu);
-    dst_p[7] |= pack_right_shift_u32(vel_e, 21u, 0x03u);
+    dst_p[4] |= pack_left_shift_u32(vel_e, 4u, 0xf0u);
+    dst_p[5] |= pack_right_shift_u32(vel_e, 4u, 0xffu);
+    dst_p[6] |= pack_right_shift_u32(vel_e, 12u, 0xffu);
+    dst_p[7] |= pack_right_shift_u32(vel_e, 20u, 0x0fu);
 
     return (8);
 }
@@ -454,20 +454,20 @@ int ta_can_ins1_roll_vel_e_unpack(
     roll = unpack_right_shift_u32(src_p[1], 0u, 0xffu);
     roll |= unpack_left_shift_u32(src_p[2], 8u, 0xffu);
     roll |= unpack_left_shift_u32(src_p[3], 16u, 0xffu);
-    roll |= unpack_left_shift_u32(src_p[4], 24u, 0x07u);
+    roll |= unpack_left_shift_u32(src_p[4], 24u, 0x0fu);
 
-    if ((roll & (1u << 26)) != 0u) {
-        roll |= 0xf8000000u;
+    if ((roll & (1u << 27)) != 0u) {
+        roll |= 0xf0000000u;
     }
 
     dst_p->roll = (int32_t)roll;
-    vel_e = unpack_right_shift_u32(src_p[4], 3u, 0xf8u);
-    vel_e |= unpack_left_shift_u32(src_p[5], 5u, 0xffu);
-    vel_e |= unpack_left_shift_u32(src_p[6], 13u, 0xffu);
-    vel_e |= unpack_left_shift_u32(src_p[7], 21u, 0x03u);
+    vel_e = unpack_right_shift_u32(src_p[4], 4u, 0xf0u);
+    vel_e |= unpack_left_shift_u32(src_p[5], 4u, 0xffu);
+    vel_e |= unpack_left_shift_u32(src_p[6], 12u, 0xffu);
+    vel_e |= unpack_left_shift_u32(src_p[7], 20u, 0x0fu);
 
-    if ((vel_e & (1u << 22)) != 0u) {
-        vel_e |= 0xff800000u;
+    if ((vel_e & (1u << 23)) != 0u) {
+        vel_e |= 0xff000000u;
     }
 
     dst_p->vel_e = (int32_t)vel_e;
@@ -503,32 +503,32 @@ bool ta_can_ins1_roll_vel_e_epoch_counter_is_in_range(uint8_t value)
 
 int32_t ta_can_ins1_roll_vel_e_roll_encode(double value)
 {
-    return (int32_t)(round(value / 5e-06));
+    return (int32_t)(round(value / 2.5e-06));
 }
 
 double ta_can_ins1_roll_vel_e_roll_decode(int32_t value)
 {
-    return ((double)value * 5e-06);
+    return ((double)value * 2.5e-06);
 }
 
 bool ta_can_ins1_roll_vel_e_roll_is_in_range(int32_t value)
 {
-    return ((value >= -36000000) && (value <= 36000000));
+    return ((value >= -72000000) && (value <= 72000000));
 }
 
 int32_t ta_can_ins1_roll_vel_e_vel_e_encode(double value)
 {
-    return (int32_t)(round(value / 0.0001));
+    return (int32_t)(round(value / 5e-05));
 }
 
 double ta_can_ins1_roll_vel_e_vel_e_decode(int32_t value)
 {
-    return ((double)value * 0.0001);
+    return ((double)value * 5e-05);
 }
 
 bool ta_can_ins1_roll_vel_e_vel_e_is_in_range(int32_t value)
 {
-    return ((value >= -4194304) && (value <= 4194303));
+    return ((value >= -8388608) && (value <= 8388607));
 }
 
 int ta_can_ins1_vel_nu_pack(
@@ -549,12 +549,11 @@ int ta_can_ins1_vel_nu_pack(
     vel_n = (uint32_t)src_p->vel_n;
     dst_p[1] |= pack_left_shift_u32(vel_n, 0u, 0xffu);
     dst_p[2] |= pack_right_shift_u32(vel_n, 8u, 0xffu);
-    dst_p[3] |= pack_right_shift_u32(vel_n, 16u, 0x7fu);
+    dst_p[3] |= pack_right_shift_u32(vel_n, 16u, 0xffu);
     vel_u = (uint32_t)src_p->vel_u;
-    dst_p[3] |= pack_left_shift_u32(vel_u, 7u, 0x80u);
-    dst_p[4] |= pack_right_shift_u32(vel_u, 1u, 0xffu);
-    dst_p[5] |= pack_right_shift_u32(vel_u, 9u, 0xffu);
-    dst_p[6] |= pack_right_shift_u32(vel_u, 17u, 0x3fu);
+    dst_p[4] |= pack_left_shift_u32(vel_u, 0u, 0xffu);
+    dst_p[5] |= pack_right_shift_u32(vel_u, 8u, 0xffu);
+    dst_p[6] |= pack_right_shift_u32(vel_u, 16u, 0xffu);
 
     return (8);
 }
@@ -574,20 +573,19 @@ int ta_can_ins1_vel_nu_unpack(
     dst_p->epoch_counter = unpack_right_shift_u8(src_p[0], 0u, 0xffu);
     vel_n = unpack_right_shift_u32(src_p[1], 0u, 0xffu);
     vel_n |= unpack_left_shift_u32(src_p[2], 8u, 0xffu);
-    vel_n |= unpack_left_shift_u32(src_p[3], 16u, 0x7fu);
+    vel_n |= unpack_left_shift_u32(src_p[3], 16u, 0xffu);
 
-    if ((vel_n & (1u << 22)) != 0u) {
-        vel_n |= 0xff800000u;
+    if ((vel_n & (1u << 23)) != 0u) {
+        vel_n |= 0xff000000u;
     }
 
     dst_p->vel_n = (int32_t)vel_n;
-    vel_u = unpack_right_shift_u32(src_p[3], 7u, 0x80u);
-    vel_u |= unpack_left_shift_u32(src_p[4], 1u, 0xffu);
-    vel_u |= unpack_left_shift_u32(src_p[5], 9u, 0xffu);
-    vel_u |= unpack_left_shift_u32(src_p[6], 17u, 0x3fu);
+    vel_u = unpack_right_shift_u32(src_p[4], 0u, 0xffu);
+    vel_u |= unpack_left_shift_u32(src_p[5], 8u, 0xffu);
+    vel_u |= unpack_left_shift_u32(src_p[6], 16u, 0xffu);
 
-    if ((vel_u & (1u << 22)) != 0u) {
-        vel_u |= 0xff800000u;
+    if ((vel_u & (1u << 23)) != 0u) {
+        vel_u |= 0xff000000u;
     }
 
     dst_p->vel_u = (int32_t)vel_u;
@@ -623,32 +621,32 @@ bool ta_can_ins1_vel_nu_epoch_counter_is_in_range(uint8_t value)
 
 int32_t ta_can_ins1_vel_nu_vel_n_encode(double value)
 {
-    return (int32_t)(round(value / 0.0001));
+    return (int32_t)(round(value / 5e-05));
 }
 
 double ta_can_ins1_vel_nu_vel_n_decode(int32_t value)
 {
-    return ((double)value * 0.0001);
+    return ((double)value * 5e-05);
 }
 
 bool ta_can_ins1_vel_nu_vel_n_is_in_range(int32_t value)
 {
-    return ((value >= -4194304) && (value <= 4194303));
+    return ((value >= -8388608) && (value <= 8388607));
 }
 
 int32_t ta_can_ins1_vel_nu_vel_u_encode(double value)
 {
-    return (int32_t)(round(value / 0.0001));
+    return (int32_t)(round(value / 5e-05));
 }
 
 double ta_can_ins1_vel_nu_vel_u_decode(int32_t value)
 {
-    return ((double)value * 0.0001);
+    return ((double)value * 5e-05);
 }
 
 bool ta_can_ins1_vel_nu_vel_u_is_in_range(int32_t value)
 {
-    return ((value >= -4194304) && (value <= 4194303));
+    return ((value >= -8388608) && (value <= 8388607));
 }
 
 int ta_can_ins1_lat_alt_pack(
@@ -1026,12 +1024,12 @@ int ta_can_ins2_attitude_pack(
     dst_p[1] |= pack_left_shift_u32(src_p->heading, 0u, 0xffu);
     dst_p[2] |= pack_right_shift_u32(src_p->heading, 8u, 0xffu);
     dst_p[3] |= pack_right_shift_u32(src_p->heading, 16u, 0xffu);
-    dst_p[4] |= pack_right_shift_u32(src_p->heading, 24u, 0x07u);
+    dst_p[4] |= pack_right_shift_u32(src_p->heading, 24u, 0x0fu);
     pitch = (uint32_t)src_p->pitch;
-    dst_p[4] |= pack_left_shift_u32(pitch, 3u, 0xf8u);
-    dst_p[5] |= pack_right_shift_u32(pitch, 5u, 0xffu);
-    dst_p[6] |= pack_right_shift_u32(pitch, 13u, 0xffu);
-    dst_p[7] |= pack_right_shift_u32(pitch, 21u, 0x1fu);
+    dst_p[4] |= pack_left_shift_u32(pitch, 4u, 0xf0u);
+    dst_p[5] |= pack_right_shift_u32(pitch, 4u, 0xffu);
+    dst_p[6] |= pack_right_shift_u32(pitch, 12u, 0xffu);
+    dst_p[7] |= pack_right_shift_u32(pitch, 20u, 0x7fu);
 
     return (8);
 }
@@ -1051,14 +1049,14 @@ int ta_can_ins2_attitude_unpack(
     dst_p->heading = unpack_right_shift_u32(src_p[1], 0u, 0xffu);
     dst_p->heading |= unpack_left_shift_u32(src_p[2], 8u, 0xffu);
     dst_p->heading |= unpack_left_shift_u32(src_p[3], 16u, 0xffu);
-    dst_p->heading |= unpack_left_shift_u32(src_p[4], 24u, 0x07u);
-    pitch = unpack_right_shift_u32(src_p[4], 3u, 0xf8u);
-    pitch |= unpack_left_shift_u32(src_p[5], 5u, 0xffu);
-    pitch |= unpack_left_shift_u32(src_p[6], 13u, 0xffu);
-    pitch |= unpack_left_shift_u32(src_p[7], 21u, 0x1fu);
+    dst_p->heading |= unpack_left_shift_u32(src_p[4], 24u, 0x0fu);
+    pitch = unpack_right_shift_u32(src_p[4], 4u, 0xf0u);
+    pitch |= unpack_left_shift_u32(src_p[5], 4u, 0xffu);
+    pitch |= unpack_left_shift_u32(src_p[6], 12u, 0xffu);
+    pitch |= unpack_left_shift_u32(src_p[7], 20u, 0x7fu);
 
-    if ((pitch & (1u << 25)) != 0u) {
-        pitch |= 0xfc000000u;
+    if ((pitch & (1u << 26)) != 0u) {
+        pitch |= 0xf8000000u;
     }
 
     dst_p->pitch = (int32_t)pitch;
@@ -1094,32 +1092,32 @@ bool ta_can_ins2_attitude_epoch_counter_is_in_range(uint8_t value)
 
 uint32_t ta_can_ins2_attitude_heading_encode(double value)
 {
-    return (uint32_t)(round(value / 5e-06));
+    return (uint32_t)(round(value / 2.5e-06));
 }
 
 double ta_can_ins2_attitude_heading_decode(uint32_t value)
 {
-    return ((double)value * 5e-06);
+    return ((double)value * 2.5e-06);
 }
 
 bool ta_can_ins2_attitude_heading_is_in_range(uint32_t value)
 {
-    return (value <= 72000000u);
+    return (value <= 144000000u);
 }
 
 int32_t ta_can_ins2_attitude_pitch_encode(double value)
 {
-    return (int32_t)(round(value / 5e-06));
+    return (int32_t)(round(value / 2.5e-06));
 }
 
 double ta_can_ins2_attitude_pitch_decode(int32_t value)
 {
-    return ((double)value * 5e-06);
+    return ((double)value * 2.5e-06);
 }
 
 bool ta_can_ins2_attitude_pitch_is_in_range(int32_t value)
 {
-    return ((value >= -18000000) && (value <= 18000000));
+    return ((value >= -36000000) && (value <= 36000000));
 }
 
 int ta_can_ins2_roll_vel_e_pack(
@@ -1141,12 +1139,12 @@ int ta_can_ins2_roll_vel_e_pack(
     dst_p[1] |= pack_left_shift_u32(roll, 0u, 0xffu);
     dst_p[2] |= pack_right_shift_u32(roll, 8u, 0xffu);
     dst_p[3] |= pack_right_shift_u32(roll, 16u, 0xffu);
-    dst_p[4] |= pack_right_shift_u32(roll, 24u, 0x07u);
+    dst_p[4] |= pack_right_shift_u32(roll, 24u, 0x0fu);
     vel_e = (uint32_t)src_p->vel_e;
-    dst_p[4] |= pack_left_shift_u32(vel_e, 3u, 0xf8u);
-    dst_p[5] |= pack_right_shift_u32(vel_e, 5u, 0xffu);
-    dst_p[6] |= pack_right_shift_u32(vel_e, 13u, 0xffu);
-    dst_p[7] |= pack_right_shift_u32(vel_e, 21u, 0x03u);
+    dst_p[4] |= pack_left_shift_u32(vel_e, 4u, 0xf0u);
+    dst_p[5] |= pack_right_shift_u32(vel_e, 4u, 0xffu);
+    dst_p[6] |= pack_right_shift_u32(vel_e, 12u, 0xffu);
+    dst_p[7] |= pack_right_shift_u32(vel_e, 20u, 0x0fu);
 
     return (8);
 }
@@ -1167,20 +1165,20 @@ int ta_can_ins2_roll_vel_e_unpack(
     roll = unpack_right_shift_u32(src_p[1], 0u, 0xffu);
     roll |= unpack_left_shift_u32(src_p[2], 8u, 0xffu);
     roll |= unpack_left_shift_u32(src_p[3], 16u, 0xffu);
-    roll |= unpack_left_shift_u32(src_p[4], 24u, 0x07u);
+    roll |= unpack_left_shift_u32(src_p[4], 24u, 0x0fu);
 
-    if ((roll & (1u << 26)) != 0u) {
-        roll |= 0xf8000000u;
+    if ((roll & (1u << 27)) != 0u) {
+        roll |= 0xf0000000u;
     }
 
     dst_p->roll = (int32_t)roll;
-    vel_e = unpack_right_shift_u32(src_p[4], 3u, 0xf8u);
-    vel_e |= unpack_left_shift_u32(src_p[5], 5u, 0xffu);
-    vel_e |= unpack_left_shift_u32(src_p[6], 13u, 0xffu);
-    vel_e |= unpack_left_shift_u32(src_p[7], 21u, 0x03u);
+    vel_e = unpack_right_shift_u32(src_p[4], 4u, 0xf0u);
+    vel_e |= unpack_left_shift_u32(src_p[5], 4u, 0xffu);
+    vel_e |= unpack_left_shift_u32(src_p[6], 12u, 0xffu);
+    vel_e |= unpack_left_shift_u32(src_p[7], 20u, 0x0fu);
 
-    if ((vel_e & (1u << 22)) != 0u) {
-        vel_e |= 0xff800000u;
+    if ((vel_e & (1u << 23)) != 0u) {
+        vel_e |= 0xff000000u;
     }
 
     dst_p->vel_e = (int32_t)vel_e;
@@ -1216,32 +1214,32 @@ bool ta_can_ins2_roll_vel_e_epoch_counter_is_in_range(uint8_t value)
 
 int32_t ta_can_ins2_roll_vel_e_roll_encode(double value)
 {
-    return (int32_t)(round(value / 5e-06));
+    return (int32_t)(round(value / 2.5e-06));
 }
 
 double ta_can_ins2_roll_vel_e_roll_decode(int32_t value)
 {
-    return ((double)value * 5e-06);
+    return ((double)value * 2.5e-06);
 }
 
 bool ta_can_ins2_roll_vel_e_roll_is_in_range(int32_t value)
 {
-    return ((value >= -36000000) && (value <= 36000000));
+    return ((value >= -72000000) && (value <= 72000000));
 }
 
 int32_t ta_can_ins2_roll_vel_e_vel_e_encode(double value)
 {
-    return (int32_t)(round(value / 0.0001));
+    return (int32_t)(round(value / 5e-05));
 }
 
 double ta_can_ins2_roll_vel_e_vel_e_decode(int32_t value)
 {
-    return ((double)value * 0.0001);
+    return ((double)value * 5e-05);
 }
 
 bool ta_can_ins2_roll_vel_e_vel_e_is_in_range(int32_t value)
 {
-    return ((value >= -4194304) && (value <= 4194303));
+    return ((value >= -8388608) && (value <= 8388607));
 }
 
 int ta_can_ins2_vel_nu_pack(
@@ -1262,12 +1260,11 @@ int ta_can_ins2_vel_nu_pack(
     vel_n = (uint32_t)src_p->vel_n;
     dst_p[1] |= pack_left_shift_u32(vel_n, 0u, 0xffu);
     dst_p[2] |= pack_right_shift_u32(vel_n, 8u, 0xffu);
-    dst_p[3] |= pack_right_shift_u32(vel_n, 16u, 0x7fu);
+    dst_p[3] |= pack_right_shift_u32(vel_n, 16u, 0xffu);
     vel_u = (uint32_t)src_p->vel_u;
-    dst_p[3] |= pack_left_shift_u32(vel_u, 7u, 0x80u);
-    dst_p[4] |= pack_right_shift_u32(vel_u, 1u, 0xffu);
-    dst_p[5] |= pack_right_shift_u32(vel_u, 9u, 0xffu);
-    dst_p[6] |= pack_right_shift_u32(vel_u, 17u, 0x3fu);
+    dst_p[4] |= pack_left_shift_u32(vel_u, 0u, 0xffu);
+    dst_p[5] |= pack_right_shift_u32(vel_u, 8u, 0xffu);
+    dst_p[6] |= pack_right_shift_u32(vel_u, 16u, 0xffu);
 
     return (8);
 }
@@ -1287,20 +1284,19 @@ int ta_can_ins2_vel_nu_unpack(
     dst_p->epoch_counter = unpack_right_shift_u8(src_p[0], 0u, 0xffu);
     vel_n = unpack_right_shift_u32(src_p[1], 0u, 0xffu);
     vel_n |= unpack_left_shift_u32(src_p[2], 8u, 0xffu);
-    vel_n |= unpack_left_shift_u32(src_p[3], 16u, 0x7fu);
+    vel_n |= unpack_left_shift_u32(src_p[3], 16u, 0xffu);
 
-    if ((vel_n & (1u << 22)) != 0u) {
-        vel_n |= 0xff800000u;
+    if ((vel_n & (1u << 23)) != 0u) {
+        vel_n |= 0xff000000u;
     }
 
     dst_p->vel_n = (int32_t)vel_n;
-    vel_u = unpack_right_shift_u32(src_p[3], 7u, 0x80u);
-    vel_u |= unpack_left_shift_u32(src_p[4], 1u, 0xffu);
-    vel_u |= unpack_left_shift_u32(src_p[5], 9u, 0xffu);
-    vel_u |= unpack_left_shift_u32(src_p[6], 17u, 0x3fu);
+    vel_u = unpack_right_shift_u32(src_p[4], 0u, 0xffu);
+    vel_u |= unpack_left_shift_u32(src_p[5], 8u, 0xffu);
+    vel_u |= unpack_left_shift_u32(src_p[6], 16u, 0xffu);
 
-    if ((vel_u & (1u << 22)) != 0u) {
-        vel_u |= 0xff800000u;
+    if ((vel_u & (1u << 23)) != 0u) {
+        vel_u |= 0xff000000u;
     }
 
     dst_p->vel_u = (int32_t)vel_u;
@@ -1336,32 +1332,32 @@ bool ta_can_ins2_vel_nu_epoch_counter_is_in_range(uint8_t value)
 
 int32_t ta_can_ins2_vel_nu_vel_n_encode(double value)
 {
-    return (int32_t)(round(value / 0.0001));
+    return (int32_t)(round(value / 5e-05));
 }
 
 double ta_can_ins2_vel_nu_vel_n_decode(int32_t value)
 {
-    return ((double)value * 0.0001);
+    return ((double)value * 5e-05);
 }
 
 bool ta_can_ins2_vel_nu_vel_n_is_in_range(int32_t value)
 {
-    return ((value >= -4194304) && (value <= 4194303));
+    return ((value >= -8388608) && (value <= 8388607));
 }
 
 int32_t ta_can_ins2_vel_nu_vel_u_encode(double value)
 {
-    return (int32_t)(round(value / 0.0001));
+    return (int32_t)(round(value / 5e-05));
 }
 
 double ta_can_ins2_vel_nu_vel_u_decode(int32_t value)
 {
-    return ((double)value * 0.0001);
+    return ((double)value * 5e-05);
 }
 
 bool ta_can_ins2_vel_nu_vel_u_is_in_range(int32_t value)
 {
-    return ((value >= -4194304) && (value <= 4194303));
+    return ((value >= -8388608) && (value <= 8388607));
 }
 
 int ta_can_ins2_lat_alt_pack(
@@ -2248,13 +2244,12 @@ int ta_can_ta_comp_attitude_pack(
     dst_p[0] |= pack_left_shift_u32(src_p->heading, 4u, 0xf0u);
     dst_p[1] |= pack_right_shift_u32(src_p->heading, 4u, 0xffu);
     dst_p[2] |= pack_right_shift_u32(src_p->heading, 12u, 0xffu);
-    dst_p[3] |= pack_right_shift_u32(src_p->heading, 20u, 0x7fu);
+    dst_p[3] |= pack_right_shift_u32(src_p->heading, 20u, 0xffu);
     pitch = (uint32_t)src_p->pitch;
-    dst_p[3] |= pack_left_shift_u32(pitch, 7u, 0x80u);
-    dst_p[4] |= pack_right_shift_u32(pitch, 1u, 0xffu);
-    dst_p[5] |= pack_right_shift_u32(pitch, 9u, 0xffu);
-    dst_p[6] |= pack_right_shift_u32(pitch, 17u, 0xffu);
-    dst_p[7] |= pack_right_shift_u32(pitch, 25u, 0x01u);
+    dst_p[4] |= pack_left_shift_u32(pitch, 0u, 0xffu);
+    dst_p[5] |= pack_right_shift_u32(pitch, 8u, 0xffu);
+    dst_p[6] |= pack_right_shift_u32(pitch, 16u, 0xffu);
+    dst_p[7] |= pack_right_shift_u32(pitch, 24u, 0x07u);
 
     return (8);
 }
@@ -2274,15 +2269,14 @@ int ta_can_ta_comp_attitude_unpack(
     dst_p->heading = unpack_right_shift_u32(src_p[0], 4u, 0xf0u);
     dst_p->heading |= unpack_left_shift_u32(src_p[1], 4u, 0xffu);
     dst_p->heading |= unpack_left_shift_u32(src_p[2], 12u, 0xffu);
-    dst_p->heading |= unpack_left_shift_u32(src_p[3], 20u, 0x7fu);
-    pitch = unpack_right_shift_u32(src_p[3], 7u, 0x80u);
-    pitch |= unpack_left_shift_u32(src_p[4], 1u, 0xffu);
-    pitch |= unpack_left_shift_u32(src_p[5], 9u, 0xffu);
-    pitch |= unpack_left_shift_u32(src_p[6], 17u, 0xffu);
-    pitch |= unpack_left_shift_u32(src_p[7], 25u, 0x01u);
+    dst_p->heading |= unpack_left_shift_u32(src_p[3], 20u, 0xffu);
+    pitch = unpack_right_shift_u32(src_p[4], 0u, 0xffu);
+    pitch |= unpack_left_shift_u32(src_p[5], 8u, 0xffu);
+    pitch |= unpack_left_shift_u32(src_p[6], 16u, 0xffu);
+    pitch |= unpack_left_shift_u32(src_p[7], 24u, 0x07u);
 
-    if ((pitch & (1u << 25)) != 0u) {
-        pitch |= 0xfc000000u;
+    if ((pitch & (1u << 26)) != 0u) {
+        pitch |= 0xf8000000u;
     }
 
     dst_p->pitch = (int32_t)pitch;
@@ -2316,32 +2310,32 @@ bool ta_can_ta_comp_attitude_rolling_counter_is_in_range(uint8_t value)
 
 uint32_t ta_can_ta_comp_attitude_heading_encode(double value)
 {
-    return (uint32_t)(round(value / 5e-06));
+    return (uint32_t)(round(value / 2.5e-06));
 }
 
 double ta_can_ta_comp_attitude_heading_decode(uint32_t value)
 {
-    return ((double)value * 5e-06);
+    return ((double)value * 2.5e-06);
 }
 
 bool ta_can_ta_comp_attitude_heading_is_in_range(uint32_t value)
 {
-    return (value <= 72000000u);
+    return (value <= 144000000u);
 }
 
 int32_t ta_can_ta_comp_attitude_pitch_encode(double value)
 {
-    return (int32_t)(round(value / 5e-06));
+    return (int32_t)(round(value / 2.5e-06));
 }
 
 double ta_can_ta_comp_attitude_pitch_decode(int32_t value)
 {
-    return ((double)value * 5e-06);
+    return ((double)value * 2.5e-06);
 }
 
 bool ta_can_ta_comp_attitude_pitch_is_in_range(int32_t value)
 {
-    return ((value >= -18000000) && (value <= 18000000));
+    return ((value >= -36000000) && (value <= 36000000));
 }
 
 int ta_can_ta_comp_roll_pack(
@@ -2362,7 +2356,7 @@ int ta_can_ta_comp_roll_pack(
     dst_p[0] |= pack_left_shift_u32(roll, 4u, 0xf0u);
     dst_p[1] |= pack_right_shift_u32(roll, 4u, 0xffu);
     dst_p[2] |= pack_right_shift_u32(roll, 12u, 0xffu);
-    dst_p[3] |= pack_right_shift_u32(roll, 20u, 0x7fu);
+    dst_p[3] |= pack_right_shift_u32(roll, 20u, 0xffu);
 
     return (8);
 }
@@ -2382,10 +2376,10 @@ int ta_can_ta_comp_roll_unpack(
     roll = unpack_right_shift_u32(src_p[0], 4u, 0xf0u);
     roll |= unpack_left_shift_u32(src_p[1], 4u, 0xffu);
     roll |= unpack_left_shift_u32(src_p[2], 12u, 0xffu);
-    roll |= unpack_left_shift_u32(src_p[3], 20u, 0x7fu);
+    roll |= unpack_left_shift_u32(src_p[3], 20u, 0xffu);
 
-    if ((roll & (1u << 26)) != 0u) {
-        roll |= 0xf8000000u;
+    if ((roll & (1u << 27)) != 0u) {
+        roll |= 0xf0000000u;
     }
 
     dst_p->roll = (int32_t)roll;
@@ -2419,15 +2413,15 @@ bool ta_can_ta_comp_roll_rolling_counter_is_in_range(uint8_t value)
 
 int32_t ta_can_ta_comp_roll_roll_encode(double value)
 {
-    return (int32_t)(round(value / 5e-06));
+    return (int32_t)(round(value / 2.5e-06));
 }
 
 double ta_can_ta_comp_roll_roll_decode(int32_t value)
 {
-    return ((double)value * 5e-06);
+    return ((double)value * 2.5e-06);
 }
 
 bool ta_can_ta_comp_roll_roll_is_in_range(int32_t value)
 {
-    return ((value >= -36000000) && (value <= 36000000));
+    return ((value >= -72000000) && (value <= 72000000));
 }

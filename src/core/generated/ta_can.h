@@ -276,7 +276,7 @@ struct ta_can_ins1_time_t {
 /**
  * Signals in message INS1_Attitude.
  *
- * INS1: heading (clockwise from north) and pitch (nose up), 5e-6 deg = 8.7e-8 rad
+ * INS1: heading (clockwise from north) and pitch (nose up), 2.5e-6 deg = 4.4e-8 rad = 0.009 arcsec
  *
  * All signal values are as on the CAN bus.
  */
@@ -289,15 +289,15 @@ struct ta_can_ins1_attitude_t {
     uint8_t epoch_counter;
 
     /**
-     * Range: 0..72000000 (0..360 deg)
-     * Scale: 5e-06
+     * Range: 0..144000000 (0..360 deg)
+     * Scale: 2.5e-06
      * Offset: 0
      */
     uint32_t heading;
 
     /**
-     * Range: -18000000..18000000 (-90..90 deg)
-     * Scale: 5e-06
+     * Range: -36000000..36000000 (-90..90 deg)
+     * Scale: 2.5e-06
      * Offset: 0
      */
     int32_t pitch;
@@ -319,15 +319,15 @@ struct ta_can_ins1_roll_vel_e_t {
     uint8_t epoch_counter;
 
     /**
-     * Range: -36000000..36000000 (-180..180 deg)
-     * Scale: 5e-06
+     * Range: -72000000..72000000 (-180..180 deg)
+     * Scale: 2.5e-06
      * Offset: 0
      */
     int32_t roll;
 
     /**
-     * Range: -4194304..4194303 (-419.4304..419.4303 m/s)
-     * Scale: 0.0001
+     * Range: -8388608..8388607 (-419.4304..419.43035 m/s)
+     * Scale: 5e-05
      * Offset: 0
      */
     int32_t vel_e;
@@ -349,15 +349,15 @@ struct ta_can_ins1_vel_nu_t {
     uint8_t epoch_counter;
 
     /**
-     * Range: -4194304..4194303 (-419.4304..419.4303 m/s)
-     * Scale: 0.0001
+     * Range: -8388608..8388607 (-419.4304..419.43035 m/s)
+     * Scale: 5e-05
      * Offset: 0
      */
     int32_t vel_n;
 
     /**
-     * Range: -4194304..4194303 (-419.4304..419.4303 m/s)
-     * Scale: 0.0001
+     * Range: -8388608..8388607 (-419.4304..419.43035 m/s)
+     * Scale: 5e-05
      * Offset: 0
      */
     int32_t vel_u;
@@ -474,7 +474,7 @@ struct ta_can_ins2_time_t {
 /**
  * Signals in message INS2_Attitude.
  *
- * INS2: heading (clockwise from north) and pitch (nose up), 5e-6 deg = 8.7e-8 rad
+ * INS2: heading (clockwise from north) and pitch (nose up), 2.5e-6 deg = 4.4e-8 rad = 0.009 arcsec
  *
  * All signal values are as on the CAN bus.
  */
@@ -487,15 +487,15 @@ struct ta_can_ins2_attitude_t {
     uint8_t epoch_counter;
 
     /**
-     * Range: 0..72000000 (0..360 deg)
-     * Scale: 5e-06
+     * Range: 0..144000000 (0..360 deg)
+     * Scale: 2.5e-06
      * Offset: 0
      */
     uint32_t heading;
 
     /**
-     * Range: -18000000..18000000 (-90..90 deg)
-     * Scale: 5e-06
+     * Range: -36000000..36000000 (-90..90 deg)
+     * Scale: 2.5e-06
      * Offset: 0
      */
     int32_t pitch;
@@ -517,15 +517,15 @@ struct ta_can_ins2_roll_vel_e_t {
     uint8_t epoch_counter;
 
     /**
-     * Range: -36000000..36000000 (-180..180 deg)
-     * Scale: 5e-06
+     * Range: -72000000..72000000 (-180..180 deg)
+     * Scale: 2.5e-06
      * Offset: 0
      */
     int32_t roll;
 
     /**
-     * Range: -4194304..4194303 (-419.4304..419.4303 m/s)
-     * Scale: 0.0001
+     * Range: -8388608..8388607 (-419.4304..419.43035 m/s)
+     * Scale: 5e-05
      * Offset: 0
      */
     int32_t vel_e;
@@ -547,15 +547,15 @@ struct ta_can_ins2_vel_nu_t {
     uint8_t epoch_counter;
 
     /**
-     * Range: -4194304..4194303 (-419.4304..419.4303 m/s)
-     * Scale: 0.0001
+     * Range: -8388608..8388607 (-419.4304..419.43035 m/s)
+     * Scale: 5e-05
      * Offset: 0
      */
     int32_t vel_n;
 
     /**
-     * Range: -4194304..4194303 (-419.4304..419.4303 m/s)
-     * Scale: 0.0001
+     * Range: -8388608..8388607 (-419.4304..419.43035 m/s)
+     * Scale: 5e-05
      * Offset: 0
      */
     int32_t vel_u;
@@ -853,15 +853,15 @@ struct ta_can_ta_comp_attitude_t {
     uint8_t rolling_counter;
 
     /**
-     * Range: 0..72000000 (0..360 deg)
-     * Scale: 5e-06
+     * Range: 0..144000000 (0..360 deg)
+     * Scale: 2.5e-06
      * Offset: 0
      */
     uint32_t heading;
 
     /**
-     * Range: -18000000..18000000 (-90..90 deg)
-     * Scale: 5e-06
+     * Range: -36000000..36000000 (-90..90 deg)
+     * Scale: 2.5e-06
      * Offset: 0
      */
     int32_t pitch;
@@ -883,8 +883,8 @@ struct ta_can_ta_comp_roll_t {
     uint8_t rolling_counter;
 
     /**
-     * Range: -36000000..36000000 (-180..180 deg)
-     * Scale: 5e-06
+     * Range: -72000000..72000000 (-180..180 deg)
+     * Scale: 2.5e-06
      * Offset: 0
      */
     int32_t roll;

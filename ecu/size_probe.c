@@ -1,0 +1,25 @@
+/*
+ * A firmware that keeps every public function of libtwinalign.a: linked with --gc-sections,
+ * its map file tells how much of the library a firmware really carries (the library also
+ * holds the generated codec's per-signal double helpers, which nothing in the core calls).
+ * ecu/check_lib.py reads the map and fails if a public function is missing here.
+ */
+#include "twinalign/bus.h"
+#include "twinalign/twinalign.h"
+
+typedef void (*ta_any_fn)(void);
+
+/* void (*)(void) is the one function pointer type every other may be cast to and back */
+volatile ta_any_fn ta_size_probe_keep[] = {
+    (ta_any_fn)ta_config_default, (ta_any_fn)ta_init,         (ta_any_fn)ta_step,
+    (ta_any_fn)ta_get_estimate,   (ta_any_fn)ta_compensate,   (ta_any_fn)ta_blob_size,
+    (ta_any_fn)ta_save,           (ta_any_fn)ta_restore,      (ta_any_fn)ta_sample_interpolate,
+    (ta_any_fn)ta_status_str,     (ta_any_fn)ta_bus_config_default, (ta_any_fn)ta_bus_init,
+    (ta_any_fn)ta_bus_set_hook,   (ta_any_fn)ta_bus_on_frame, (ta_any_fn)ta_bus_poll,
+    (ta_any_fn)ta_bus_report,     (ta_any_fn)ta_bus_alive,
+};
+
+int main(void)
+{
+    return ta_size_probe_keep[0] != 0 ? 0 : 1;
+}
