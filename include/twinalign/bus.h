@@ -173,6 +173,8 @@ typedef struct {
     uint8_t rolling[TA_BUS_MSGS];
     uint32_t host_flags;       /* TA_BUS_HOST_* reported by the host until the next status */
     uint32_t worst_latency_us; /* since the last status */
+    ta_epoch step;             /* scratch: the epoch being stepped (off the stack for ECUs) */
+    ta_bus_epoch incoming;     /* scratch: the epoch being delivered */
     ta_bus_step_hook hook;
     void *hook_user;
     ta_bus_counters count;
@@ -199,7 +201,9 @@ ta_status ta_bus_init(ta_bus *b, const ta_bus_config *cfg, const ta_config *fcfg
 
 /**
  * Call fn(user, &b->filter, epoch, status) after every ta_step the bus makes (offline
- * runners write their estimate rows there). NULL removes it. O(1).
+ * runners write their estimate rows there). NULL removes it. O(1). fn runs inside
+ * ta_bus_on_frame / ta_bus_poll: its stack adds to theirs (ecu/check_lib.py cannot see
+ * through the pointer), and it must not call back into b.
  */
 void ta_bus_set_hook(ta_bus *b, ta_bus_step_hook fn, void *user);
 

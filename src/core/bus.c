@@ -96,24 +96,25 @@ int ta_bus_alive(const ta_bus *b, int ins)
 
 /* ---- pairing ---------------------------------------------------------------------------- */
 
-static void step_pair(ta_bus *b, const ta_bus_epoch *e1, const ta_ins_sample *s2)
+/* Step the filter with INS1's epoch e1 and INS2's sample already in b->step.ins2. The epoch
+ * lives in b, not on the stack: this sits below ta_step in the deepest call chain. */
+static void step_pair(ta_bus *b, const ta_bus_epoch *e1)
 {
-    ta_epoch e;
+    ta_epoch *e = &b->step;
     ta_status st;
-    e.t_us = e1->t_us;
-    e.ins1 = e1->s;
-    e.ins2 = *s2;
-    e.has_specific_force = 0;
-    e.f_b1[0] = e.f_b1[1] = e.f_b1[2] = 0;
-    st = ta_step(&b->filter, &e);
+    e->t_us = e1->t_us;
+    e->ins1 = e1->s;
+    e->has_specific_force = 0;
+    e->f_b1[0] = e->f_b1[1] = e->f_b1[2] = 0;
+    st = ta_step(&b->filter, e);
     if (st < 0) {
         ++b->count.step_errors;
     } else {
-        b->comp_ins2 = *s2;
+        b->comp_ins2 = e->ins2;
         b->have_comp = 1;
     }
     if (b->hook != NULL) {
-        b->hook(b->hook_user, &b->filter, &e, st);
+        b->hook(b->hook_user, &b->filter, e, st);
     }
 }
 
@@ -134,19 +135,20 @@ static void pair_process(ta_bus *b)
             break;
         }
         if (abs64(t - l->t_us) <= 1) {
-            step_pair(b, e1, &l->s);
+            b->step.ins2 = l->s;
+            step_pair(b, e1);
             use = 2;
         } else if (b->ins2_n == 2 && abs64(t - p->t_us) <= 1) {
-            step_pair(b, e1, &p->s);
+            b->step.ins2 = p->s;
+            step_pair(b, e1);
             use = 2;
         } else if (t > l->t_us) {
             break;
         } else if (b->ins2_n == 2 && p->t_us < t &&
                    l->t_us - p->t_us <= (int64_t)b->cfg.pair_max_span_us) {
-            ta_ins_sample s2;
             const ta_real w = (ta_real)(t - p->t_us) / (ta_real)(l->t_us - p->t_us);
-            (void)ta_sample_interpolate(&p->s, &l->s, w, &s2);
-            step_pair(b, e1, &s2);
+            (void)ta_sample_interpolate(&p->s, &l->s, w, &b->step.ins2);
+            step_pair(b, e1);
             ++b->count.interpolated;
             use = 2;
         } else {
@@ -222,7 +224,7 @@ static void deliver(ta_bus *b, int ins, const ta_bus_slot *sl, int64_t now)
 {
     const unsigned valid = TA_NAV_READY | TA_VALID_ATT | TA_VALID_VEL;
     ta_bus_ins *s = &b->ins[ins];
-    ta_bus_epoch e;
+    ta_bus_epoch *e = &b->incoming;
     int64_t t;
     if ((sl->flags & valid) != valid) {
         ++b->count.invalid;
@@ -244,21 +246,21 @@ static void deliver(ta_bus *b, int ins, const ta_bus_slot *sl, int64_t now)
     s->have_tag = 1;
     s->last_tag = sl->tag;
     s->last_t_us = t;
-    e.t_us = t;
-    e.s.heading = sl->att[0];
-    e.s.pitch = sl->att[1];
-    e.s.roll = sl->att[2];
-    e.s.vel[0] = sl->vel[0];
-    e.s.vel[1] = sl->vel[1];
-    e.s.vel[2] = sl->vel[2];
-    if (!epoch_position(b, s, sl, t, &e.s)) {
+    e->t_us = t;
+    e->s.heading = sl->att[0];
+    e->s.pitch = sl->att[1];
+    e->s.roll = sl->att[2];
+    e->s.vel[0] = sl->vel[0];
+    e->s.vel[1] = sl->vel[1];
+    e->s.vel[2] = sl->vel[2];
+    if (!epoch_position(b, s, sl, t, &e->s)) {
         ++b->count.no_position;
         return;
     }
     ++b->count.epochs[ins];
     s->alive = 1;
     s->last_rx_us = now;
-    pair_push(b, ins, &e);
+    pair_push(b, ins, e);
 }
 
 static int older(uint8_t a, uint8_t b)
