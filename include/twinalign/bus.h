@@ -26,7 +26,10 @@
  * epoch_timeout_us after its first frame (incomplete), an epoch with Nav_Ready, Att_Valid or
  * Vel_Valid clear (invalid), an epoch whose time tag is not after the INS's previous one
  * (late). Counter wrap is harmless: a slot lives for epoch_timeout_us, far below the 1.28 s
- * the counter takes to wrap at 200 Hz. The 48-bit time tag is unwrapped to 64 bits.
+ * the counter takes to wrap at 200 Hz. The 48-bit time tag is unwrapped to 64 bits. A tag
+ * more than 1 s behind its INS's last one is a restarted INS clock (clock_restarts): that INS's
+ * time line starts anew, the pairing is emptied and the filter re-anchored (ta_rebase), so the
+ * calibration carries on once both INSs tag on the same clock again.
  *
  * Pairing. Each INS1 epoch gets INS2 at its time tag: INS2's epoch when the tags agree within
  * 1 us, else INS2 interpolated between the two INS2 epochs around it (ta_sample_interpolate:
@@ -103,6 +106,7 @@ typedef struct {
     uint32_t invalid;          /**< epochs with validity bits clear */
     uint32_t no_position;      /**< epochs without a usable position */
     uint32_t late;             /**< epochs not after their INS's previous one */
+    uint32_t clock_restarts;   /**< time tags that went back more than 1 s */
     uint32_t epochs[2];        /**< complete epochs per INS */
     uint32_t paired;           /**< INS1 epochs paired (exact + interpolated) */
     uint32_t interpolated;     /**< of which interpolated */

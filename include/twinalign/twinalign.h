@@ -215,6 +215,7 @@ typedef struct {
     ta_real c_est[3][3];      /* derived at each fusion: exp([mu x]) C_hat */
     ta_real r_e[2];           /* measurement variances: velocity, attitude */
     int initialised;
+    int rebase;               /* ta_rebase called: the next epoch re-anchors the time */
     ta_counters count;
     ta_work work;             /* scratch */
 } ta_filter;
@@ -238,6 +239,17 @@ ta_status ta_init(ta_filter *f, const ta_config *cfg);
  * Every call counts in f->count.
  */
 ta_status ta_step(ta_filter *f, const ta_epoch *e);
+
+/**
+ * Forget the time line: the next accepted epoch, whatever its time tag, continues the
+ * calibration as after a gap (TA_GAP): the estimate and the static states (drifts, biases,
+ * misalignment) are kept, the epochs summed since the last fusion dropped, and the INS error
+ * states (velocity and platform angles) get their initial variance added, since the INSs may
+ * have moved on arbitrarily. For a resumed state (ta_restore after a restart, the INS clock
+ * on another time base) and for an INS clock that restarted. O(n^2). Counts in count.resets.
+ * Returns TA_OK, or TA_ERR_ARG on NULL. Before the first epoch it does nothing.
+ */
+ta_status ta_rebase(ta_filter *f);
 
 /** The current estimate. O(1). Before the first epoch: angles 0, flags without INITIALISED. */
 void ta_get_estimate(const ta_filter *f, ta_estimate *out);

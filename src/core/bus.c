@@ -10,6 +10,7 @@
 #define TAG_MASK 0xFFFFFFFFFFFFull /* 48-bit time tag */
 #define NEED_CORE 0x0Fu            /* Time, Attitude, RollVelE, VelNU */
 #define NEED_POS 0x30u             /* LatAlt, Longitude */
+#define CLOCK_RESTART_US 1000000   /* a tag this far back: the INS clock restarted */
 
 enum { SLOT_FREE, SLOT_OPEN, SLOT_WAITING, SLOT_DONE };
 
@@ -236,7 +237,14 @@ static void deliver(ta_bus *b, int ins, const ta_bus_slot *sl, int64_t now)
             d -= (int64_t)1 << 48;
         }
         t = s->last_t_us + d;
-        if (d <= 0) {
+        if (d < -CLOCK_RESTART_US) {
+            ++b->count.clock_restarts;
+            t = (int64_t)sl->tag;
+            b->count.unpaired += (uint32_t)b->queue_n;
+            b->queue_n = 0;
+            b->ins2_n = 0;
+            (void)ta_rebase(&b->filter);
+        } else if (d <= 0) {
             ++b->count.late;
             return;
         }

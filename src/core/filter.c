@@ -169,6 +169,39 @@ static void track_gating(ta_filter *f, int group, int gated)
     f->count.resets++;
 }
 
+static void clear_sums(ta_filter *f)
+{
+    memset(f->acc_r, 0, sizeof f->acc_r);
+    memset(f->acc_f, 0, sizeof f->acc_f);
+    memset(f->acc_v, 0, sizeof f->acc_v);
+    memset(f->acc_c1, 0, sizeof f->acc_c1);
+    f->acc_lat = f->acc_alt = 0;
+    f->acc_dt_us = 0;
+    f->n_vel = f->n_att = f->n_f = 0;
+}
+
+ta_status ta_rebase(ta_filter *f)
+{
+    int i;
+    if (f == NULL) {
+        return TA_ERR_ARG;
+    }
+    if (!f->initialised) {
+        return TA_OK;
+    }
+    clear_sums(f);
+    for (i = 0; i < 2; ++i) {
+        ta_ud_add_variance(&f->cov, TA_X_VE + i, sq(f->cfg.init_vel_sigma_mps));
+    }
+    for (i = 0; i < 3; ++i) {
+        ta_ud_add_variance(&f->cov, TA_X_PHI_E + i, sq(f->cfg.init_att_sigma_arcsec * TA_ARCSEC));
+    }
+    f->gated_run[0] = f->gated_run[1] = 0;
+    f->rebase = 1;
+    f->count.resets++;
+    return TA_OK;
+}
+
 /* This epoch's residuals against the estimate held since the last fusion, into the sums. */
 static void accumulate(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1, const ta_mat3 *c2)
 {
@@ -253,13 +286,7 @@ static void fuse(ta_filter *f, const ta_real x0[TA_NX], const ta_mat3 *c1)
         ta_quat_rotate_left(f->q_hat, &f->x[TA_X_MU_THETA]);
         f->x[TA_X_MU_THETA] = f->x[TA_X_MU_GAMMA] = f->x[TA_X_MU_PSI] = 0;
     }
-    memset(f->acc_r, 0, sizeof f->acc_r);
-    memset(f->acc_f, 0, sizeof f->acc_f);
-    memset(f->acc_v, 0, sizeof f->acc_v);
-    memset(f->acc_c1, 0, sizeof f->acc_c1);
-    f->acc_lat = f->acc_alt = 0;
-    f->acc_dt_us = 0;
-    f->n_vel = f->n_att = f->n_f = 0;
+    clear_sums(f);
     ta_refresh_derived(f);
 }
 
@@ -378,7 +405,17 @@ ta_status ta_step(ta_filter *f, const ta_epoch *e)
             }
         }
     }
-    if (f->initialised) {
+    if (f->initialised && f->rebase) {
+        /* a new time line: this epoch starts it, as after a gap of no known length */
+        f->rebase = 0;
+        f->t_fused_us = e->t_us;
+        f->t_last_us = e->t_us;
+        for (i = 0; i < 3; ++i) {
+            f->vel1_last[i] = e->ins1.vel[i];
+        }
+        f->count.gaps++;
+        result = TA_GAP;
+    } else if (f->initialised) {
         const int64_t dt_us = e->t_us - f->t_last_us;
         if (dt_us <= 0 || (ta_real)dt_us * TA_R(1e-6) * f->cfg.rate_hz < TA_R(0.5)) {
             f->count.rejected_input++;

@@ -390,6 +390,25 @@ static void test_late_epoch_dropped(void **state)
     assert_int_equal(bus.count.late, 1);
 }
 
+static void test_ins_clock_restart_reanchors(void **state)
+{
+    int k;
+    (void)state;
+    start(NULL);
+    for (k = 0; k < 300; ++k) { /* both INSs restart their clocks after 1 s */
+        const uint64_t t0 = k < 200 ? 50000000u : (uint64_t)0 - 200 * PERIOD_US + 1000000u;
+        send_epoch(0, k, t0, 0);
+        send_epoch(1, k, t0, 0);
+    }
+    assert_int_equal(bus.count.clock_restarts, 2);
+    assert_int_equal(bus.count.late, 0);
+    assert_int_equal(bus.count.step_errors, 0);
+    assert_int_equal(bus.count.paired, 299); /* INS1's first epoch of the new line is dropped */
+    assert_int_equal(bus.count.unpaired, 1);  /* when INS2's restart empties the pairing */
+    assert_int_equal(bus.filter.count.gaps, 1);
+    assert_true(bus.filter.t_last_us == 1000000 + 99 * PERIOD_US);
+}
+
 /* INS2 epochs offset by fractions of a period: INS2 at INS1's tag equals the truth there. */
 static void offset_case(int64_t offset_us)
 {
@@ -606,6 +625,7 @@ int main(void)
         cmocka_unit_test(test_counter_and_time_tag_wrap),
         cmocka_unit_test(test_wrong_layout_foreign_out_of_range_invalid),
         cmocka_unit_test(test_late_epoch_dropped),
+        cmocka_unit_test(test_ins_clock_restart_reanchors),
         cmocka_unit_test(test_interpolation_at_fractional_offsets),
         cmocka_unit_test(test_stream_silence_holds_then_resumes),
         cmocka_unit_test(test_outputs_schedule_values_and_counters),
