@@ -30,6 +30,7 @@ endif()
 set(TA_CORE_SCALARS float double)
 add_subdirectory(src/core)
 add_subdirectory(src/host)
+add_subdirectory(src/linux)
 
 if(TA_BUILD_TESTS)
   enable_testing()

@@ -42,8 +42,10 @@
  *
  * Outputs (IDs out_base + 0..5, the DBC's 0x180..0x185 by default): every out_period_us of
  * receive time TA_Estimate, TA_EstimatePsi, TA_Sigma and, once an epoch has been paired,
- * TA_CompAttitude and TA_CompRoll; every status_period_us TA_Status. Estimate frames start
- * with the first accepted epoch, status at the first call. Each message has its own 4-bit
+ * TA_CompAttitude and TA_CompRoll; every status_period_us TA_Status, and at once when a
+ * stream is lost or comes back (so the bit is on the bus within the stream timeout plus one
+ * call: the daemon polls at 200 Hz). Estimate frames start with the first accepted epoch,
+ * status at the first call. Each message has its own 4-bit
  * rolling counter. Values outside a signal's range are saturated before the generated pack
  * (counted in encode_clamped); a sigma that saturates reads 655.35 arcsec, "at least".
  */
@@ -175,6 +177,8 @@ typedef struct {
     int have_expiry;
     int64_t expiry_us;         /* no slot times out before this receive time */
     uint8_t rolling[TA_BUS_MSGS];
+    int have_status;           /* a status has gone out, with these alive bits: */
+    unsigned alive_sent;
     uint32_t host_flags;       /* TA_BUS_HOST_* reported by the host until the next status */
     uint32_t worst_latency_us; /* since the last status */
     ta_epoch step;             /* scratch: the epoch being stepped (off the stack for ECUs) */

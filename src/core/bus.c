@@ -466,7 +466,10 @@ static int emit(ta_bus *b, int64_t now, ta_can_frame *out)
     int n = 0;
     const int due_out = b->cfg.out_period_us > 0 && now >= b->next_out_us &&
                         b->filter.initialised;
-    const int due_status = b->cfg.status_period_us > 0 && now >= b->next_status_us;
+    const unsigned alive = (ta_bus_alive(b, 0) ? 1u : 0u) | (ta_bus_alive(b, 1) ? 2u : 0u);
+    /* a stream lost or back is news: the status goes out at once, not at the next second */
+    const int due_status = b->cfg.status_period_us > 0 &&
+                           (now >= b->next_status_us || (b->have_status && alive != b->alive_sent));
     if (!due_out && !due_status) {
         return 0;
     }
@@ -488,8 +491,10 @@ static int emit(ta_bus *b, int64_t now, ta_can_frame *out)
         b->next_out_us = next_time(b->next_out_us, b->cfg.out_period_us, now);
     }
     if (due_status) {
-        v.ins_alive[0] = ta_bus_alive(b, 0);
-        v.ins_alive[1] = ta_bus_alive(b, 1);
+        v.ins_alive[0] = (alive & 1u) != 0;
+        v.ins_alive[1] = (alive & 2u) != 0;
+        b->alive_sent = alive;
+        b->have_status = 1;
         v.model = b->filter.cfg.model == TA_MODEL_PAPER;
         v.epochs = est.count.used;
         v.rejected = est.count.gated + est.count.rejected_input;
@@ -498,7 +503,9 @@ static int emit(ta_bus *b, int64_t now, ta_can_frame *out)
         n += put(b, TA_OUT_STATUS, &v, out + n);
         b->host_flags &= TA_BUS_HOST_RESUMED;
         b->worst_latency_us = 0;
-        b->next_status_us = next_time(b->next_status_us, b->cfg.status_period_us, now);
+        if (now >= b->next_status_us) { /* a status for news keeps the 1 Hz schedule */
+            b->next_status_us = next_time(b->next_status_us, b->cfg.status_period_us, now);
+        }
     }
     return n;
 }

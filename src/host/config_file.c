@@ -61,6 +61,22 @@ int ta_config_has_key(const char *key)
     return strcmp(key, "model") == 0 || strcmp(key, "fuse_every") == 0 || find(key, &ins) != NULL;
 }
 
+int ta_config_equal(const ta_config *a, const ta_config *b)
+{
+    size_t i;
+    if (a->model != b->model || a->fuse_every != b->fuse_every) {
+        return 0;
+    }
+    for (i = 0; i < NKEYS; ++i) {
+        const ta_real *x = (const ta_real *)(const void *)((const char *)a + KEYS[i].offset);
+        const ta_real *y = (const ta_real *)(const void *)((const char *)b + KEYS[i].offset);
+        if (x[0] != y[0] || (KEYS[i].per_ins && x[1] != y[1])) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
 int ta_config_set(ta_config *cfg, const char *key, const char *value, char *err, size_t errlen)
 {
     const key_def *k;

@@ -51,6 +51,9 @@ int ta_settings_load(ta_settings *s, const char *path, ta_settings_extra extra, 
 /** Print every key with its current value, as a config file would hold it. */
 void ta_settings_print(const ta_settings *s, void *stdio_file);
 
+/** Nonzero if a and b hold the same value for every key. */
+int ta_config_equal(const ta_config *a, const ta_config *b);
+
 /** Nonzero if key names a configuration key (with or without an ins1./ins2. prefix). */
 int ta_config_has_key(const char *key);
 

@@ -465,6 +465,7 @@ static void test_stream_silence_holds_then_resumes(void **state)
         if (k == 110) {
             assert_false(ta_bus_alive(&bus, 1));
             assert_true(ta_bus_alive(&bus, 0));
+            assert_int_equal(bus.alive_sent, 1u); /* the status told the bus at once */
         }
     }
     assert_true(ta_bus_alive(&bus, 1));
@@ -513,7 +514,7 @@ static void test_outputs_schedule_values_and_counters(void **state)
                         struct ta_can_ta_status_t st;
                         assert_int_equal(ta_can_ta_status_unpack(&st, out[i].data, 8), 0);
                         assert_int_equal(st.rolling_counter, n_status);
-                        if (n_status == 1) {
+                        if (t >= 1000000) { /* the periodic one, after 1 s */
                             assert_true(st.ins1_alive && st.ins2_alive && st.healthy);
                             assert_int_equal(st.worst_latency, 13); /* 123 us, rounded up */
                             assert_int_equal(st.overrun, 1);
@@ -530,7 +531,8 @@ static void test_outputs_schedule_values_and_counters(void **state)
         }
     }
     assert_int_equal(n_est, 20);   /* 10 Hz over 2 s */
-    assert_int_equal(n_status, 2); /* at the start and after 1 s */
+    /* at the start, as INS1 and then INS2 come alive, and after 1 s */
+    assert_int_equal(n_status, 4);
     assert_int_equal(bus.count.encode_clamped, 0);
 }
 

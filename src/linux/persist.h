@@ -1,0 +1,21 @@
+/* The calibration state file of twinalignd: the core's CRC-checked blob (ta_save), written to
+ * a temporary file, fsync'ed and renamed over the old one, so that a crash at any moment
+ * leaves either the old state or the new one. */
+#ifndef TWINALIGN_PERSIST_H
+#define TWINALIGN_PERSIST_H
+
+#include <stddef.h>
+
+#include "twinalign/twinalign.h"
+
+/** Save f to path. Returns 0, or -1 with err set. */
+int ta_state_save(const char *path, const ta_filter *f, char *err, size_t errlen);
+
+/**
+ * Load path into f if it holds a valid state saved with the configuration cfg. Returns 1
+ * (loaded), 0 (no such file) or -1 (unreadable, truncated, corrupt, foreign, another scalar
+ * type or version, or other filter settings: why says which; f untouched).
+ */
+int ta_state_load(const char *path, const ta_config *cfg, ta_filter *f, char *why, size_t len);
+
+#endif
