@@ -14,6 +14,7 @@
 
 #include "candump.h"
 #include "config_file.h"
+#include "persist.h"
 #include "ins_csv.h"
 #include "twinalign/twinalign.h"
 
@@ -37,6 +38,7 @@ static void usage(FILE *fp)
             "  --log FILE         CAN capture in candump format ('-' for stdin)\n"
             "  --out-log FILE     with --log: write the frames twinalign transmits, candump format\n"
             "  --lenient          with --log: skip and count malformed lines instead of failing\n"
+            "  --state-out FILE   save the final calibration state (twinalignd --state-file reads it)\n"
             "  --model dcm|paper  attitude measurement model (default dcm)\n"
             "  --config FILE      filter configuration, 'key = value' lines\n"
             "  --set KEY=VALUE    one configuration key (repeatable; after --config)\n"
@@ -207,8 +209,18 @@ static int handle_out(const ta_bus *b, const ta_can_frame *out, int n, int64_t t
     return 0;
 }
 
+static int save_final(const ta_filter *f, const char *path)
+{
+    char err[512];
+    if (path != NULL && ta_state_save(path, f, err, sizeof err) != 0) {
+        fprintf(stderr, "%s: --state-out: %s\n", prog, err);
+        return 1;
+    }
+    return 0;
+}
+
 static int run_log(const ta_settings *s, const char *in, const char *out, const char *out_log,
-                   int lenient, int quiet)
+                   int lenient, int quiet, const char *state_out)
 {
     static ta_bus bus;
     static const char *axis[3] = {"dtheta", "dgamma", "dpsi"};
@@ -340,7 +352,7 @@ static int run_log(const ta_settings *s, const char *in, const char *out, const 
                     : "the INSs' time tags never meet (different time bases?)");
         return 1;
     }
-    return 0;
+    return save_final(&bus.filter, state_out);
 }
 
 int main(int argc, char **argv)
@@ -351,11 +363,11 @@ int main(int argc, char **argv)
         {"config", required_argument, 0, 'c'}, {"set", required_argument, 0, 's'},
         {"rate", required_argument, 0, 'r'}, {"print-config", no_argument, 0, 'p'},
         {"log", required_argument, 0, 'l'},  {"out-log", required_argument, 0, 'L'},
-        {"lenient", no_argument, 0, 'n'},
+        {"lenient", no_argument, 0, 'n'},  {"state-out", required_argument, 0, 'S'},
         {"quiet", no_argument, 0, 'q'},      {"help", no_argument, 0, 'h'},
         {0, 0, 0, 0}};
     const char *in1 = NULL, *in2 = NULL, *out = NULL, *model = NULL, *config = NULL;
-    const char *log = NULL, *out_log = NULL;
+    const char *log = NULL, *out_log = NULL, *state_out = NULL;
     int lenient = 0, rate_set = 0;
     const char *sets[64];
     int nsets = 0, quiet = 0, print_config = 0, c, i;
@@ -400,6 +412,7 @@ int main(int argc, char **argv)
         case 'l': log = optarg; break;
         case 'L': out_log = optarg; break;
         case 'n': lenient = 1; break;
+        case 'S': state_out = optarg; break;
         case 'q': quiet = 1; break;
         case 'h': usage(stdout); return 0;
         default: usage(stderr); return 2;
@@ -450,7 +463,7 @@ int main(int argc, char **argv)
             fprintf(stderr, "%s: --log reads both INSs from the capture: no --ins1/--ins2\n", prog);
             return 2;
         }
-        return run_log(&settings, log, out, out_log, lenient, quiet);
+        return run_log(&settings, log, out, out_log, lenient, quiet, state_out);
     }
     if (out_log != NULL || lenient) {
         fprintf(stderr, "%s: --out-log and --lenient go with --log\n", prog);
@@ -550,5 +563,5 @@ int main(int argc, char **argv)
                    (est.flags & (TA_FLAG_CONV_THETA << i)) ? "converged" : "not converged");
         }
     }
-    return 0;
+    return save_final(&f, state_out);
 }

@@ -266,25 +266,26 @@ static void log_status(const char *head)
            D.saves);
 }
 
-static void read_frames(void)
+/* Read up to max frames; returns 1 if the socket is drained. */
+static int read_frames(int max)
 {
     int k;
-    for (k = 0; k < RX_BATCH && D.fd >= 0; ++k) {
+    for (k = 0; k < max && D.fd >= 0; ++k) {
         ta_can_frame f;
         int64_t rx;
         const int rc = ta_sock_recv(D.fd, &f, &rx);
         if (rc == 0) {
-            return;
+            return 1;
         }
         if (rc < 0) {
             if (errno == ENETDOWN || errno == ENODEV || errno == ENXIO) {
                 iface_down(errno == ENETDOWN ? "interface down" : "interface gone");
-                return;
+                return 1;
             }
             if (D.rx_errors++ % 1000 == 0) {
                 ta_log(TA_LOG_WARNING, "%s: receive: %s", D.o.iface, strerror(errno));
             }
-            return;
+            return 1;
         }
         D.last_rx_us = rx;
         if (f.flags & TA_CAN_ERR) {
@@ -309,6 +310,7 @@ static void read_frames(void)
             D.missed_open = 0;
         }
     }
+    return D.fd < 0;
 }
 
 /* The 200 Hz deadline: outputs due, missed epochs, reconnection, saving, logging. */
@@ -320,7 +322,11 @@ static void tick(uint64_t expirations, int64_t period_us, int64_t *next_save, in
         D.overruns += (unsigned long)(expirations - 1);
         ta_bus_report(&D.bus, TA_BUS_HOST_OVERRUN, 0);
     }
-    send_out(ta_bus_poll(&D.bus, now, D.out));
+    /* frames waiting in the socket are older than now: they go first, or the poll would time
+     * out the epochs they complete */
+    if (read_frames(16 * RX_BATCH)) {
+        send_out(ta_bus_poll(&D.bus, now, D.out));
+    }
     /* both INSs alive, yet no epoch paired for 1.5 periods: an epoch was missed */
     if (ta_bus_alive(&D.bus, 0) && ta_bus_alive(&D.bus, 1) && D.last_step_us > 0 &&
         now - D.last_step_us > epoch_us + epoch_us / 2 && !D.missed_open) {
@@ -611,8 +617,13 @@ int main(int argc, char **argv)
                         save_state("SIGHUP");
                         continue;
                     }
-                    save_state(si.ssi_signo == SIGTERM ? "SIGTERM" : "SIGINT");
-                    log_status("stopped");
+                    {
+                        const int64_t t0 = ta_mono_us();
+                        save_state(si.ssi_signo == SIGTERM ? "SIGTERM" : "SIGINT");
+                        log_status("stopped");
+                        ta_log(TA_LOG_INFO, "stop took %ld us (state saved)",
+                               (long)(ta_mono_us() - t0));
+                    }
                     return 0;
                 }
             } else if (fd == tfd) {
@@ -627,7 +638,7 @@ int main(int argc, char **argv)
                     getsockopt(D.fd, SOL_SOCKET, SO_ERROR, &e, &l);
                     iface_down(e ? strerror(e) : "socket error");
                 } else {
-                    read_frames();
+                    (void)read_frames(RX_BATCH);
                 }
             }
         }

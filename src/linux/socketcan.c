@@ -69,6 +69,11 @@ int ta_sock_open(const char *iface, const uint32_t bases[2], int extended, char 
         goto fail;
     }
     (void)setsockopt(fd, SOL_CAN_RAW, CAN_RAW_FD_FRAMES, &on, sizeof on); /* fine if absent */
+    {
+        /* room for bursts (a slow moment of the host must not cost frames): up to rmem_max */
+        const int rcvbuf = 1 << 20;
+        (void)setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &rcvbuf, sizeof rcvbuf);
+    }
     memset(&addr, 0, sizeof addr);
     addr.can_family = AF_CAN;
     addr.can_ifindex = (int)idx;

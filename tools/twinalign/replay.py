@@ -1,7 +1,7 @@
 """twinalign-replay: a CAN capture onto any python-can interface, with its original timing.
 
 Thin on python-can: the capture is read by can.LogReader (any format it knows: .log candump,
-.asc, .blf, ...) and paced by can.MessageSync; --speed scales the capture's time (2 = twice as
+.asc, .blf, ...; read whole before sending starts) and paced by can.MessageSync; --speed scales the capture's time (2 = twice as
 fast), --loop repeats it (each pass continues the timeline; the INS time tags in the payload
 repeat, which the receiver sees as old epochs). Examples:
 
@@ -17,25 +17,30 @@ from pathlib import Path
 import can
 
 
-def scaled(path, speed, loops, skip_errors=True):
-    """Messages of the capture with timestamps scaled by 1/speed, `loops` passes (0 = forever)."""
+def load(path, skip_errors=True):
+    """The capture's messages, read whole before the replay starts: parsing a capture costs
+    more than sending it, and must not eat into the timing."""
+    with can.LogReader(str(path)) as reader:
+        msgs = [m for m in reader if not (skip_errors and m.is_error_frame)]
+    for m in msgs:
+        m.channel = None
+    return msgs
+
+
+def scaled(msgs, speed, loops):
+    """msgs with timestamps scaled by 1/speed, `loops` passes (0 = forever), each pass
+    continuing the timeline."""
+    if not msgs:
+        return
+    first, last = msgs[0].timestamp, msgs[-1].timestamp
+    rel = [(m.timestamp - first) / speed for m in msgs]
     offset = 0.0
     n = 0
     while loops == 0 or n < loops:
-        first = last = None
-        with can.LogReader(str(path)) as reader:
-            for m in reader:
-                if skip_errors and m.is_error_frame:
-                    continue
-                if first is None:
-                    first = m.timestamp
-                last = m.timestamp
-                m.timestamp = offset + (m.timestamp - first) / speed
-                m.channel = None
-                yield m
-        if first is None:
-            return
-        # the next pass starts one mean frame interval after this one ends
+        for m, r in zip(msgs, rel):
+            m.timestamp = offset + r
+            yield m
+        # the next pass starts one millisecond (of capture time) after this one ends
         offset += (last - first) / speed + 1e-3 / speed
         n += 1
 
@@ -43,7 +48,7 @@ def scaled(path, speed, loops, skip_errors=True):
 def replay(path, bus, speed=1.0, loops=1, gap=0.0001, on_message=None):
     """Send the capture on `bus` (a can.BusABC) paced by can.MessageSync. Returns frames sent."""
     sent = 0
-    for m in can.MessageSync(scaled(path, speed, loops), timestamps=True, gap=gap / speed,
+    for m in can.MessageSync(scaled(load(path), speed, loops), timestamps=True, gap=gap / speed,
                              skip=3600.0):
         bus.send(m)
         sent += 1

@@ -1,4 +1,4 @@
-/* The calibration state file of twinalignd: the core's CRC-checked blob (ta_save), written to
+/* The calibration state file (twinalignd, twinalign --state-out): the core's CRC-checked blob (ta_save), written to
  * a temporary file, fsync'ed and renamed over the old one, so that a crash at any moment
  * leaves either the old state or the new one. */
 #ifndef TWINALIGN_PERSIST_H

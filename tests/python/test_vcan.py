@@ -1,0 +1,174 @@
+"""twinalignd end to end on real SocketCAN (vcan0): the live runs of tests/vcan/scenarios.sh,
+judged here. The runs happen once per session through tools/vcan-run (directly where the kernel
+has vcan, in a virtme-ng VM where it has not); TA_NO_VCAN=1 leaves them out.
+
+r1: 300 s of the paper drive at 3x: accuracy, equal to `twinalign --log`, no output lost,
+    status bits. r2: 70 s at 1x with INS2 silent for 5 s, garbage frames on the INS IDs and the
+    interface down for 1 s. r3: r1's traffic with the daemon SIGKILLed half-way and restarted.
+r4: twinalign-replay and python-can's logger on the same bus.
+"""
+
+import os
+import re
+import subprocess
+
+import numpy as np
+import pytest
+
+from twinalign import accuracy, can2est, estimate
+
+ROOT = accuracy.ROOT
+pytestmark = pytest.mark.skipif(os.environ.get("TA_NO_VCAN") == "1", reason="TA_NO_VCAN=1")
+
+
+@pytest.fixture(scope="module")
+def runs():
+    data, out = ROOT / "build" / "vcan-data", ROOT / "build" / "vcan-out"
+    subprocess.run([str(ROOT / ".venv" / "bin" / "python"), str(ROOT / "tests" / "vcan" / "prepare.py"),
+                    str(data)], check=True)
+    if os.environ.get("TA_VCAN_REUSE") != "1" or not (out / "r4.notes").exists():
+        subprocess.run(["rm", "-rf", str(out)], check=True)
+        r = subprocess.run([str(ROOT / "tools" / "vcan-run"), "--", "sh",
+                            str(ROOT / "tests" / "vcan" / "scenarios.sh"), str(data), str(out)],
+                           capture_output=True, text=True)
+        print(r.stdout[-3000:], r.stderr[-3000:])
+        assert r.returncode == 0, r.stderr[-2000:]
+    return data, out
+
+
+def notes(out, run):
+    d = {}
+    for line in (out / f"{run}.notes").read_text().splitlines():
+        k, v = line.split()
+        d.setdefault(k, int(v))
+    return d
+
+
+def final_row(path):
+    est = estimate.read(path)
+    return np.array([est[c][-1] for c in ("dtheta_arcsec", "dgamma_arcsec", "dpsi_arcsec")])
+
+
+def last_estimate(res):
+    r = res.rows[-1]
+    return np.array([r["dtheta_arcsec"], r["dgamma_arcsec"], r["dpsi_arcsec"]])
+
+
+def truth(data):
+    return estimate.truth_angles(data / "truth.json")
+
+
+def daemon_summary(out, run):
+    text = (out / f"{run}.daemon.log").read_text()
+    stopped = [l for l in text.splitlines() if "stopped:" in l]
+    assert stopped, text[-2000:]
+    return text, stopped[-1]
+
+
+def count(summary, name):
+    return int(re.search(name + r" (\d+)", summary).group(1))
+
+
+def test_r1_accuracy_offline_equality_nothing_lost(runs):
+    data, out = runs
+    n = notes(out, "r1")
+    assert n["player_exit"] == 0 and n["daemon_exit"] == 0
+    text, _ = daemon_summary(out, "r1")
+    inner = int(re.findall(r"stop took (\d+) us", text)[-1])
+    print(f"\nr1: SIGTERM to exit {n['stop_ms']} ms seen by the shell, {inner / 1000:.1f} ms in the "
+          f"daemon (state saved){' (software-emulated VM)' if n['in_vm'] else ''}")
+    assert inner <= 100000
+    if not n["in_vm"]:          # under emulation process start-up and exit alone take longer
+        assert n["stop_ms"] <= 100
+    res = can2est.read(out / "r1.rec.log")
+    assert sum(res.lost.values()) == 0, res.lost
+    live, off = last_estimate(res), final_row(data / "offline300.csv")
+    err = live - truth_arcsec(data)
+    print(f"r1: daemon {live}, offline {off}, truth error {err} arcsec")
+    assert np.all(np.abs(live - off) <= 0.01 + 0.005 + 1e-9)
+    assert np.all(np.abs(err) <= 0.5)
+    _, summary = daemon_summary(out, "r1")
+    assert count(summary, "paired") == 60000
+    assert count(summary, "unpaired") == 0 and count(summary, "incomplete") == 0
+    # status: both alive and healthy while the traffic ran, both silent after it
+    sts = [v for _, v in res.status]
+    assert all(v["Model"] == 0 and v["Resumed"] == 0 for v in sts)
+    assert any(v["INS1_Alive"] and v["INS2_Alive"] and v["Healthy"] for v in sts)
+    assert sts[-1]["INS1_Alive"] == 0 and sts[-1]["INS2_Alive"] == 0
+
+
+def truth_arcsec(data):
+    t = truth(data)
+    return np.array([t[k] for k in ("dtheta", "dgamma", "dpsi")]) if isinstance(t, dict) else np.asarray(t)
+
+
+def frames(path):
+    import can
+    return [(m.timestamp, m.arbitration_id, bytes(m.data)) for m in can.LogReader(str(path))]
+
+
+def test_r2_one_x_faults(runs):
+    data, out = runs
+    n = notes(out, "r2")
+    assert n["player_a_exit"] == 0 and n["player_b_exit"] == 0 and n["daemon_exit"] == 0
+    rec = frames(out / "r2.rec.log")
+    t0 = rec[0][0]
+    span = rec[-1][0] - t0
+    print(f"\nr2: part a paced over {span:.1f} s")
+    assert span >= 44.0                     # 1x: 45 s of capture took 45 s of bus time
+    # INS2 silent from capture time 30 s: the status says so within 100 ms of its last frame
+    ins2 = [t for t, i, _ in rec if 0x110 <= i <= 0x115]
+    gaps = np.diff(ins2)
+    k = int(np.argmax(gaps))
+    last, back = ins2[k], ins2[k + 1]
+    assert 4.5 <= back - last <= 5.5
+    import cantools
+    db = cantools.database.load_file(str(ROOT / "dbc" / "twinalign.dbc"))
+    st = [(t, db.decode_message(0x183, d)) for t, i, d in rec if i == 0x183]
+    lost = [t for t, v in st if last < t < back and v["INS2_Alive"] == 0]
+    assert lost, "no status with INS2_Alive = 0 during the silence"
+    print(f"r2: INS2 lost reported {1000 * (lost[0] - last):.0f} ms after its last frame")
+    assert lost[0] - last <= 0.100
+    assert any(t > back and v["INS2_Alive"] == 1 for t, v in st)
+    # the estimate held during the silence and moved again after it
+    est = [(t, d) for t, i, d in rec if i == 0x180]
+    held = {d[1:] for t, d in est if last + 0.1 < t < back - 0.01}
+    assert len(held) == 1
+    # garbage on the INS IDs: counted, no crash; the interface down: reconnected, reported
+    text, summary = daemon_summary(out, "r2")
+    assert count(summary, r"wrong layout") >= 200
+    assert "reconnecting" in text and "reconnected" in text
+    rec2 = frames(out / "r2.rec2.log")
+    st2 = [db.decode_message(0x183, d) for t, i, d in rec2 if i == 0x183]
+    assert st2 and any(v["Bus_Fault"] == 1 for v in st2)
+    assert any(i == 0x180 for _, i, _ in rec2)          # outputs go on after the reconnect
+    live = np.array([db.decode_message(0x180, d)["DTheta"] for t, i, d in rec2 if i == 0x180][-1:])
+    off = final_row(data / "offline70.csv")[0]
+    print(f"r2: final dtheta live {live[0]:.2f}, offline (same traffic) {off:.2f}")
+    assert abs(live[0] - off) <= 0.5
+
+
+def test_r3_sigkill_and_resume(runs):
+    data, out = runs
+    n = notes(out, "r3")
+    assert n["player_exit"] == 0 and n["daemon_exit"] == 0
+    text, summary = daemon_summary(out, "r3")
+    assert "resumed from" in text
+    res = can2est.read(out / "r3.rec.log")
+    assert any(v["Resumed"] == 1 for _, v in res.status)
+    live = last_estimate(res)
+    err = live - truth_arcsec(data)
+    off = final_row(data / "offline300.csv")
+    print(f"\nr3: after SIGKILL and restart {live} (offline without {off}), truth error {err}")
+    assert np.all(np.abs(err) <= 0.5)
+
+
+def test_r4_python_can_tools_on_socketcan(runs):
+    data, out = runs
+    n = notes(out, "r4")
+    assert n["replay_exit"] == 0 and n["daemon_exit"] == 0
+    res = can2est.read(out / "r4.rec.log")
+    assert sum(res.lost.values()) == 0, res.lost
+    live, off = last_estimate(res), final_row(data / "offline4.csv")
+    print(f"\nr4: daemon {live}, offline {off}")
+    assert np.all(np.abs(live - off) <= 0.015 + 1e-9)

@@ -1,0 +1,64 @@
+"""Captures and offline references for the vcan end-to-end runs (tests/vcan/scenarios.sh).
+
+Made on the host before the VM boots (Python is slow under software emulation): the paper
+drive (seed 3) and its capture; the first 300 s time-scaled for a 3x replay; 70 s at 1x with
+INS2 silent from 30 to 35 s, cut at 45 s and 46 s around an interface down/up; 4 s for the
+python-can tools; and `twinalign --log` on each, the offline results the daemon must match.
+Usage: prepare.py OUT_DIR
+"""
+
+import subprocess
+import sys
+from pathlib import Path
+
+from twinalign import ins2can, scenario, sim
+
+ROOT = Path(__file__).resolve().parents[2]
+INS2 = range(0x110, 0x116)
+
+
+def lines_of(path):
+    out = []
+    for line in path.read_text().splitlines(keepends=True):
+        if line.startswith("("):
+            t = float(line[1:line.index(")")])
+            out.append((t, int(line.split()[2].split("#")[0], 16), line))
+    return out
+
+
+def write(path, rows, scale=1.0, t0=0.0):
+    with open(path, "w") as f:
+        for t, _, line in rows:
+            ts = (t - t0) / scale
+            f.write(f"({ts:.6f})" + line[line.index(")") + 1:])
+
+
+def offline(cap, est):
+    subprocess.run([str(ROOT / "build" / "twinalign"), "--log", str(cap), "--out", str(est), "-q"],
+                   check=True)
+
+
+def main(out):
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    if not (out / "cap.log").exists():
+        sim.write_outputs(sim.simulate(scenario.load("paper"), seed=3), out)
+        ins2can.convert(out / "ins1.csv", out / "ins2.csv", out / "cap.log")
+    rows = lines_of(out / "cap.log")
+    r300 = [r for r in rows if r[0] < 300.0]
+    write(out / "cap300.log", r300)
+    write(out / "cap300_x3.log", r300, scale=3.0)
+    fault = [r for r in rows if r[0] < 70.0 and not (30.0 <= r[0] < 35.0 and r[1] in INS2)]
+    write(out / "cap70_fault.log", fault)
+    write(out / "cap70_a.log", [r for r in fault if r[0] < 45.0])
+    write(out / "cap70_b.log", [r for r in fault if r[0] >= 46.0])
+    write(out / "cap4.log", [r for r in rows if r[0] < 4.0])
+    offline(out / "cap300.log", out / "offline300.csv")
+    # the 1x run loses 45..46 s to the interface down/up: its reference skips that second
+    write(out / "cap70_ref.log", [r for r in fault if not (45.0 <= r[0] < 46.0)])
+    offline(out / "cap70_ref.log", out / "offline70.csv")
+    offline(out / "cap4.log", out / "offline4.csv")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])

@@ -1,0 +1,118 @@
+#!/bin/sh
+# The live part of the vcan end-to-end tests: run with vcan0 up (tools/vcan-run), as root.
+# Usage: scenarios.sh DATA_DIR OUT_DIR   (DATA_DIR made by tests/vcan/prepare.py)
+# Each run leaves in OUT_DIR the bus recording (<run>.rec.log), the daemon's log
+# (<run>.daemon.log) and timing notes (<run>.notes); tests/python/test_vcan.py judges them.
+# Full-rate traffic is replayed with can-utils (canplayer) and recorded with candump: under
+# software emulation python-can sends about 1,500 frames/s at most, the contract needs 1,800
+# at 1x; run r4 puts twinalign-replay and python-can's logger on the bus at a pace they keep.
+set -u
+DATA=$1
+exec 9> "$2.lock"
+flock -n 9 || { echo "scenarios.sh: already running for $2" >&2; exit 1; }
+OUT=$2
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+D=$ROOT/build/twinalignd
+mkdir -p "$OUT"
+# recordings and state files on a local tmpfs where there is one: the VM's shared folders are
+# slow enough to stall a recorder (and to fsync); they are copied to OUT after each run
+STATE=$(mktemp -d /run/ta-vcan.XXXXXX 2>/dev/null || echo "$OUT")
+# a slow host (software emulation) can hold a frame back for tens of ms: epochs get 200 ms
+EXTRA=${TA_VCAN_DAEMON_ARGS:---bus.epoch_timeout_ms 200}
+# deep receive queues: under emulation python-can's logger drains ~500 frames/s and catches up later
+sysctl -q -w net.core.rmem_max=67108864 net.core.rmem_default=67108864 || true
+ms() { date +%s%3N; }
+note() { echo "$2" >> "$OUT/$1.notes"; }
+
+start_daemon() { # run extra-args...
+    run=$1; shift
+    # shellcheck disable=SC2086
+    "$D" -i vcan0 --state-file "$STATE/$run.state" --save-every-s 1 --log-every-s 10 $EXTRA "$@" \
+        2>> "$OUT/$run.daemon.log" &
+    DPID=$!
+}
+stop_daemon() { # run
+    t0=$(ms); kill -TERM "$DPID"; wait "$DPID"; rc=$?; t1=$(ms)
+    note "$1" "daemon_exit $rc"
+    note "$1" "stop_ms $((t1 - t0))"
+}
+record() { # run file
+    REC=$2
+    candump -L vcan0 >> "$STATE/$REC" 2>> "$OUT/$1.candump.err" &
+    RPID=$!
+}
+stop_record() {
+    kill -TERM "$RPID" 2>/dev/null; wait "$RPID" 2>/dev/null
+    [ "$STATE" = "$OUT" ] || mv "$STATE/$REC" "$OUT/$REC"
+}
+
+# r1: 300 s of the paper drive at 3x, no faults: accuracy, equal to offline, nothing lost
+rm -f "$OUT"/r1.*
+note r1 "in_vm ${TA_VCAN_IN_VM:-0}"
+record r1 r1.rec.log
+start_daemon r1
+sleep 1
+canplayer -I "$DATA/cap300_x3.log" vcan0=can0
+note r1 "player_exit $?"
+sleep 1
+stop_daemon r1
+stop_record
+
+# r2: 70 s at 1x: INS2 silent 30..35 s, garbage on the INS IDs from 10 s, the interface down
+# for 1 s at 45 s
+rm -f "$OUT"/r2.*
+record r2 r2.rec.log
+start_daemon r2
+sleep 1
+note r2 "start_ms $(ms)"
+(sleep 10; cangen vcan0 -I 111 -L 3 -g 20 -n 200; cangen vcan0 -I 101 -L 8 -D r -g 20 -n 200) \
+    2>> "$OUT/r2.cangen.err" &
+GPID=$!
+canplayer -I "$DATA/cap70_a.log" vcan0=can0
+note r2 "player_a_exit $?"
+note r2 "down_ms $(ms)"
+ip link set vcan0 down
+sleep 1
+ip link set vcan0 up
+note r2 "up_ms $(ms)"
+stop_record
+record r2 r2.rec2.log
+canplayer -I "$DATA/cap70_b.log" vcan0=can0
+note r2 "player_b_exit $?"
+wait "$GPID"
+sleep 1
+stop_daemon r2
+stop_record
+
+# r3: the r1 traffic, the daemon killed with SIGKILL half-way and started again
+rm -f "$OUT"/r3.*
+record r3 r3.rec.log
+start_daemon r3
+sleep 1
+canplayer -I "$DATA/cap300_x3.log" vcan0=can0 &
+PPID_=$!
+sleep 50
+kill -KILL "$DPID"; wait "$DPID" 2>/dev/null
+note r3 "killed_ms $(ms)"
+start_daemon r3
+wait "$PPID_"
+note r3 "player_exit $?"
+sleep 1
+stop_daemon r3
+stop_record
+
+# r4: the python-can tools on SocketCAN: twinalign-replay of 4 s at 0.25x, python-can's logger
+rm -f "$OUT"/r4.*
+python -m can.logger -i socketcan -c vcan0 -f "$STATE/r4.rec.log" > /dev/null 2>> "$OUT/r4.logger.err" &
+LPID=$!
+start_daemon r4
+sleep 25   # python-can's import takes ~20 s under emulation: the logger must listen first
+twinalign-replay "$DATA/cap4.log" -i socketcan -c vcan0 --speed 0.25 2>> "$OUT/r4.replay.err"
+note r4 "replay_exit $?"
+sleep 1
+stop_daemon r4
+sleep 30   # the logger catches up with its queue
+kill -TERM "$LPID"; wait "$LPID"
+note r4 "logger_exit $?"
+[ "$STATE" = "$OUT" ] || mv "$STATE/r4.rec.log" "$OUT/r4.rec.log"
+echo "scenarios done"
