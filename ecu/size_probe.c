@@ -16,7 +16,7 @@ volatile ta_any_fn ta_size_probe_keep[] = {
     (ta_any_fn)ta_save,           (ta_any_fn)ta_restore,      (ta_any_fn)ta_sample_interpolate,
     (ta_any_fn)ta_status_str,     (ta_any_fn)ta_bus_config_default, (ta_any_fn)ta_bus_init,
     (ta_any_fn)ta_bus_set_hook,   (ta_any_fn)ta_bus_on_frame, (ta_any_fn)ta_bus_poll,
-    (ta_any_fn)ta_bus_report,     (ta_any_fn)ta_bus_alive,
+    (ta_any_fn)ta_bus_report,     (ta_any_fn)ta_bus_alive,    (ta_any_fn)ta_rebase,
 };
 
 int main(void)

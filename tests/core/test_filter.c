@@ -195,6 +195,38 @@ static void test_gap_resumes(void **state)
     assert_close((double)b.angle[2] / 4.848e-6, MIS[2] / 4.848e-6, 2.0);
 }
 
+/* A resumed calibration on a new time line (an earlier one): it carries on, converged. */
+static void test_rebase_new_time_line(void **state)
+{
+    ta_config c;
+    static ta_filter f;
+    ta_epoch e;
+    ta_estimate a, b;
+    int k;
+    (void)state;
+    ta_config_default(&c);
+    ta_init(&f, &c);
+    assert_int_equal(ta_rebase(&f), TA_OK); /* before the first epoch: nothing to do */
+    assert_int_equal(f.rebase, 0);
+    run(&f, 20000, 30000);
+    ta_get_estimate(&f, &a);
+    make_epoch(100, &e); /* the INS clock started again */
+    assert_int_equal(ta_step(&f, &e), TA_ERR_TIME_ORDER);
+    assert_int_equal(ta_rebase(&f), TA_OK);
+    assert_int_equal(ta_step(&f, &e), TA_GAP);
+    ta_get_estimate(&f, &b);
+    assert_close((double)b.angle[2], (double)a.angle[2], 5 * 4.85e-6);
+    assert_int_equal(b.count.resets, a.count.resets + 1);
+    for (k = 101; k < 4000; ++k) {
+        make_epoch(k, &e);
+        assert_int_equal(ta_step(&f, &e), TA_OK);
+    }
+    ta_get_estimate(&f, &b);
+    assert_true(b.flags & TA_FLAG_HEALTHY);
+    assert_close((double)b.angle[2] / 4.848e-6, MIS[2] / 4.848e-6, 2.0);
+    assert_int_equal(ta_rebase(NULL), TA_ERR_ARG);
+}
+
 static void test_compensate(void **state)
 {
     ta_config c;
@@ -312,6 +344,7 @@ int main(void)
         cmocka_unit_test(test_bad_inputs),
         cmocka_unit_test(test_converges_on_turning_drive),
         cmocka_unit_test(test_gap_resumes),
+        cmocka_unit_test(test_rebase_new_time_line),
         cmocka_unit_test(test_compensate),
         cmocka_unit_test(test_blob_round_trip),
         cmocka_unit_test(test_blob_rejects_damage),

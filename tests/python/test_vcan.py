@@ -10,6 +10,7 @@ r4: twinalign-replay and python-can's logger on the same bus.
 
 import os
 import re
+import shutil
 import subprocess
 
 import numpy as np
@@ -28,9 +29,12 @@ def runs():
                     str(data)], check=True)
     if os.environ.get("TA_VCAN_REUSE") != "1" or not (out / "r4.notes").exists():
         subprocess.run(["rm", "-rf", str(out)], check=True)
-        r = subprocess.run([str(ROOT / "tools" / "vcan-run"), "--", "sh",
-                            str(ROOT / "tests" / "vcan" / "scenarios.sh"), str(data), str(out)],
-                           capture_output=True, text=True)
+        # sh reads a script as it runs it: run a copy, so that editing the tree cannot change it
+        script = data / "scenarios.sh"
+        shutil.copy(ROOT / "tests" / "vcan" / "scenarios.sh", script)
+        r = subprocess.run([str(ROOT / "tools" / "vcan-run"), "--", "sh", str(script),
+                            str(data), str(out)], capture_output=True, text=True,
+                           env={**os.environ, "TA_ROOT": str(ROOT)})
         print(r.stdout[-3000:], r.stderr[-3000:])
         assert r.returncode == 0, r.stderr[-2000:]
     return data, out

@@ -11,7 +11,7 @@ DATA=$1
 exec 9> "$2.lock"
 flock -n 9 || { echo "scenarios.sh: already running for $2" >&2; exit 1; }
 OUT=$2
-ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+ROOT=${TA_ROOT:-$(cd "$(dirname "$0")/../.." && pwd)}
 D=$ROOT/build/twinalignd
 mkdir -p "$OUT"
 # recordings and state files on a local tmpfs where there is one: the VM's shared folders are
