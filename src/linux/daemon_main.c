@@ -151,6 +151,7 @@ typedef struct {
     int stepped;
     int64_t last_step_us, last_rx_us;
     int missed_open;            /* the current lack of epochs is counted already */
+    int fault_pending;          /* a bus fault not yet told by a status on the bus */
     unsigned long missed, overruns, tx_errors, rx_errors, error_frames, reconnects;
     unsigned long saves, save_errors;
     uint32_t worst_latency_us;  /* over the whole run, for the log */
@@ -177,6 +178,7 @@ static void iface_down(const char *why)
     }
     ta_log(TA_LOG_WARNING, "%s: %s; reconnecting", D.o.iface, why);
     ta_bus_report(&D.bus, TA_BUS_HOST_BUS_FAULT, 0);
+    D.fault_pending = 1; /* the statuses made while down never reach the bus */
     D.backoff_us = 100000;
     D.reconnect_at = ta_mono_us() + D.backoff_us;
 }
@@ -185,7 +187,11 @@ static void send_out(int n)
 {
     int i;
     for (i = 0; i < n && D.fd >= 0; ++i) {
-        if (ta_sock_send(D.fd, &D.out[i]) != 0) {
+        if (ta_sock_send(D.fd, &D.out[i]) == 0) {
+            if (D.out[i].id == D.s.bus.out_base + 3u && (D.out[i].data[7] & 1u)) {
+                D.fault_pending = 0; /* a status with Bus_Fault set is out */
+            }
+        } else {
             if (errno == ENETDOWN || errno == ENODEV || errno == ENXIO) {
                 iface_down(strerror(errno));
                 return;
@@ -321,6 +327,9 @@ static void tick(uint64_t expirations, int64_t period_us, int64_t *next_save, in
     if (expirations > 1) {
         D.overruns += (unsigned long)(expirations - 1);
         ta_bus_report(&D.bus, TA_BUS_HOST_OVERRUN, 0);
+    }
+    if (D.fault_pending) {
+        ta_bus_report(&D.bus, TA_BUS_HOST_BUS_FAULT, 0);
     }
     /* frames waiting in the socket are older than now: they go first, or the poll would time
      * out the epochs they complete */

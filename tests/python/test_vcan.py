@@ -48,6 +48,25 @@ def notes(out, run):
     return d
 
 
+def matches_offline(res, path):
+    """Every output row of the recording against the offline row of the same epoch: the worst
+    difference of the angles and sigmas (arcsec), and how many rows were compared."""
+    est = estimate.read(path)
+    index = {int(round(t * 1000)): i for i, t in enumerate(est["t"])}
+    worst, n = 0.0, 0
+    for r in res.rows:
+        i = index.get(int(round(r["t"] * 1000)))
+        assert i is not None, f"an output at t = {r['t']} that no offline epoch has"
+        for c in ("dtheta_arcsec", "dgamma_arcsec", "dpsi_arcsec", "sigma_dtheta_arcsec",
+                  "sigma_dgamma_arcsec", "sigma_dpsi_arcsec"):
+            if c.startswith("sigma") and est[c][i] >= 655.35:
+                assert r[c] == 655.35
+                continue
+            worst = max(worst, abs(r[c] - est[c][i]))
+        n += 1
+    return worst, n
+
+
 def final_row(path):
     est = estimate.read(path)
     return np.array([est[c][-1] for c in ("dtheta_arcsec", "dgamma_arcsec", "dpsi_arcsec")])
@@ -88,8 +107,11 @@ def test_r1_accuracy_offline_equality_nothing_lost(runs):
     assert sum(res.lost.values()) == 0, res.lost
     live, off = last_estimate(res), final_row(data / "offline300.csv")
     err = live - truth_arcsec(data)
-    print(f"r1: daemon {live}, offline {off}, truth error {err} arcsec")
+    worst, rows = matches_offline(res, data / "offline300_all.csv")
+    print(f"r1: daemon {live}, offline {off}, truth error {err} arcsec; {rows} outputs equal to "
+          f"the offline epochs within {worst:.4f} arcsec")
     assert np.all(np.abs(live - off) <= 0.01 + 0.005 + 1e-9)
+    assert worst <= 0.005 + 5e-5 and rows >= 1000
     assert np.all(np.abs(err) <= 0.5)
     _, summary = daemon_summary(out, "r1")
     assert count(summary, "paired") == 60000
@@ -173,6 +195,7 @@ def test_r4_python_can_tools_on_socketcan(runs):
     assert n["replay_exit"] == 0 and n["daemon_exit"] == 0
     res = can2est.read(out / "r4.rec.log")
     assert sum(res.lost.values()) == 0, res.lost
-    live, off = last_estimate(res), final_row(data / "offline4.csv")
-    print(f"\nr4: daemon {live}, offline {off}")
-    assert np.all(np.abs(live - off) <= 0.015 + 1e-9)
+    worst, rows = matches_offline(res, data / "offline4_all.csv")
+    print(f"\nr4: {rows} outputs recorded by python-can's logger equal the offline epochs within "
+          f"{worst:.4f} arcsec")
+    assert worst <= 0.005 + 5e-5 and rows >= 100

@@ -34,8 +34,11 @@ def write(path, rows, scale=1.0, t0=0.0):
 
 
 def offline(cap, est):
-    subprocess.run([str(ROOT / "build" / "twinalign"), "--log", str(cap), "--out", str(est), "-q"],
-                   check=True)
+    """The final estimate (est) and one row per epoch (est with _all), for row-by-row checks."""
+    exe = str(ROOT / "build" / "twinalign")
+    subprocess.run([exe, "--log", str(cap), "--out", str(est), "-q"], check=True)
+    subprocess.run([exe, "--log", str(cap), "--rate", "0", "-q", "--out",
+                    str(est.with_name(est.stem + "_all.csv"))], check=True)
 
 
 def main(out):
