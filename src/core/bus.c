@@ -243,7 +243,9 @@ static void deliver(ta_bus *b, int ins, const ta_bus_slot *sl, int64_t now)
             b->count.unpaired += (uint32_t)b->queue_n;
             b->queue_n = 0;
             b->ins2_n = 0;
-            (void)ta_rebase(&b->filter);
+            if (!b->filter.rebase) { /* the other INS's restart needs no second one */
+                (void)ta_rebase(&b->filter);
+            }
         } else if (d <= 0) {
             ++b->count.late;
             return;

@@ -406,6 +406,7 @@ static void test_ins_clock_restart_reanchors(void **state)
     assert_int_equal(bus.count.paired, 299); /* INS1's first epoch of the new line is dropped */
     assert_int_equal(bus.count.unpaired, 1);  /* when INS2's restart empties the pairing */
     assert_int_equal(bus.filter.count.gaps, 1);
+    assert_int_equal(bus.filter.count.resets, 1); /* one re-anchoring for both restarts */
     assert_true(bus.filter.t_last_us == 1000000 + 99 * PERIOD_US);
 }
 
