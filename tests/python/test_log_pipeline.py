@@ -103,10 +103,13 @@ def test_can2est_of_the_output_capture_equals_the_estimate_csv(paper):
     assert r.returncode == 0, r.stderr
     assert "0 frames lost" in r.stderr
     assert len((paper / "can2est.csv").read_text().splitlines()) == len(est["t"]) + 1
-    # status at 1 Hz: both INSs alive, healthy, dcm model
+    # status at 1 Hz: both INSs alive, healthy, dcm model; when the capture ends (the runner
+    # moves the clock on by one output period) both streams are reported lost at once
     assert len(res.status) >= 600
-    last = res.status[-1][1]
-    assert (last["INS1_Alive"], last["INS2_Alive"], last["Healthy"], last["Model"]) == (1, 1, 1, 0)
+    during, end = res.status[-2][1], res.status[-1][1]
+    assert (during["INS1_Alive"], during["INS2_Alive"], during["Healthy"], during["Model"]) == \
+        (1, 1, 1, 0)
+    assert (end["INS1_Alive"], end["INS2_Alive"], end["Healthy"]) == (0, 0, 1)
 
 
 def test_extended_ids_and_other_bases(paper, tmp_path):
