@@ -4,7 +4,7 @@ has vcan, in a virtme-ng VM where it has not); TA_NO_VCAN=1 leaves them out.
 
 r1: 300 s of the paper drive at 3x: accuracy, equal to `twinalign --log`, no output lost,
     status bits. r2: 70 s at 1x with INS2 silent for 5 s, garbage frames on the INS IDs and the
-    interface down for 1 s. r3: r1's traffic with the daemon SIGKILLed half-way and restarted.
+    interface down for 1 s (one candump -D recording through it). r3: r1's traffic with the daemon SIGKILLed half-way and restarted.
 r4: twinalign-replay and python-can's logger on the same bus.
 """
 
@@ -140,8 +140,8 @@ def test_r2_one_x_faults(runs):
     rec = frames(out / "r2.rec.log")
     t0 = rec[0][0]
     span = rec[-1][0] - t0
-    print(f"\nr2: part a paced over {span:.1f} s")
-    assert span >= 44.0                     # 1x: 45 s of capture took 45 s of bus time
+    print(f"\nr2: 69 s of capture (70 s less the second lost to the down) over {span:.1f} s of bus time")
+    assert span >= 69.0                     # 1x: the capture's timing, not faster
     # INS2 silent from capture time 30 s: the status says so within 100 ms of its last frame
     ins2 = [t for t, i, _ in rec if 0x110 <= i <= 0x115]
     gaps = np.diff(ins2)
@@ -164,11 +164,11 @@ def test_r2_one_x_faults(runs):
     text, summary = daemon_summary(out, "r2")
     assert count(summary, r"wrong layout") >= 200
     assert "reconnecting" in text and "reconnected" in text
-    rec2 = frames(out / "r2.rec2.log")
-    st2 = [db.decode_message(0x183, d) for t, i, d in rec2 if i == 0x183]
-    assert st2 and any(v["Bus_Fault"] == 1 for v in st2)
-    assert any(i == 0x180 for _, i, _ in rec2)          # outputs go on after the reconnect
-    live = np.array([db.decode_message(0x180, d)["DTheta"] for t, i, d in rec2 if i == 0x180][-1:])
+    down, up = n["down_ms"] / 1000.0, n["up_ms"] / 1000.0
+    after = [(t, v) for t, v in st if t > down]
+    assert any(v["Bus_Fault"] == 1 for t, v in after), "no status with Bus_Fault after the down"
+    assert any(i == 0x180 and t > up for t, i, _ in rec)   # outputs go on after the reconnect
+    live = np.array([db.decode_message(0x180, d)["DTheta"] for t, i, d in rec if i == 0x180][-1:])
     off = final_row(data / "offline70.csv")[0]
     print(f"r2: final dtheta live {live[0]:.2f}, offline (same traffic) {off:.2f}")
     assert abs(live[0] - off) <= 0.5

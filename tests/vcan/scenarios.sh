@@ -1,6 +1,7 @@
 #!/bin/sh
 # The live part of the vcan end-to-end tests: run with vcan0 up (tools/vcan-run), as root.
-# Usage: scenarios.sh DATA_DIR OUT_DIR   (DATA_DIR made by tests/vcan/prepare.py)
+# Usage: scenarios.sh DATA_DIR OUT_DIR [RUNS]   (DATA_DIR made by tests/vcan/prepare.py;
+#        RUNS: which of "r1 r2 r3 r4", all by default)
 # Each run leaves in OUT_DIR the bus recording (<run>.rec.log), the daemon's log
 # (<run>.daemon.log) and timing notes (<run>.notes); tests/python/test_vcan.py judges them.
 # Full-rate traffic is replayed with can-utils (canplayer) and recorded with candump: under
@@ -13,6 +14,8 @@ flock -n 9 || { echo "scenarios.sh: already running for $2" >&2; exit 1; }
 OUT=$2
 ROOT=${TA_ROOT:-$(cd "$(dirname "$0")/../.." && pwd)}
 D=$ROOT/build/twinalignd
+RUNS=" ${3:-r1 r2 r3 r4} "
+want() { case "$RUNS" in *" $1 "*) return 0 ;; *) return 1 ;; esac; }
 mkdir -p "$OUT"
 # recordings and state files on a local tmpfs where there is one: the VM's shared folders are
 # slow enough to stall a recorder (and to fsync); they are copied to OUT after each run
@@ -38,7 +41,7 @@ stop_daemon() { # run
 }
 record() { # run file
     REC=$2
-    candump -L vcan0 >> "$STATE/$REC" 2>> "$OUT/$1.candump.err" &
+    candump -D -L vcan0 >> "$STATE/$REC" 2>> "$OUT/$1.candump.err" &   # -D: through a down
     RPID=$!
 }
 stop_record() {
@@ -47,6 +50,7 @@ stop_record() {
 }
 
 # r1: 300 s of the paper drive at 3x, no faults: accuracy, equal to offline, nothing lost
+if want r1; then
 rm -f "$OUT"/r1.*
 note r1 "in_vm ${TA_VCAN_IN_VM:-0}"
 record r1 r1.rec.log
@@ -57,9 +61,12 @@ note r1 "player_exit $?"
 sleep 1
 stop_daemon r1
 stop_record
+fi
+
 
 # r2: 70 s at 1x: INS2 silent 30..35 s, garbage on the INS IDs from 10 s, the interface down
 # for 1 s at 45 s
+if want r2; then
 rm -f "$OUT"/r2.*
 record r2 r2.rec.log
 start_daemon r2
@@ -75,16 +82,17 @@ ip link set vcan0 down
 sleep 1
 ip link set vcan0 up
 note r2 "up_ms $(ms)"
-stop_record
-record r2 r2.rec2.log
 canplayer -I "$DATA/cap70_b.log" vcan0=can0
 note r2 "player_b_exit $?"
 wait "$GPID"
 sleep 1
 stop_daemon r2
 stop_record
+fi
+
 
 # r3: the r1 traffic, the daemon killed with SIGKILL half-way and started again
+if want r3; then
 rm -f "$OUT"/r3.*
 record r3 r3.rec.log
 start_daemon r3
@@ -100,8 +108,11 @@ note r3 "player_exit $?"
 sleep 1
 stop_daemon r3
 stop_record
+fi
+
 
 # r4: the python-can tools on SocketCAN: twinalign-replay of 4 s at 0.25x, python-can's logger
+if want r4; then
 rm -f "$OUT"/r4.*
 python -m can.logger -i socketcan -c vcan0 -f "$STATE/r4.rec.log" > /dev/null 2>> "$OUT/r4.logger.err" &
 LPID=$!
@@ -115,4 +126,5 @@ sleep 30   # the logger catches up with its queue
 kill -TERM "$LPID"; wait "$LPID"
 note r4 "logger_exit $?"
 [ "$STATE" = "$OUT" ] || mv "$STATE/r4.rec.log" "$OUT/r4.rec.log"
+fi
 echo "scenarios done"
