@@ -78,6 +78,7 @@ def last_estimate(res):
 
 
 def truth(data):
+    """The simulated misalignment (dtheta, dgamma, dpsi) in arcsec."""
     return estimate.truth_angles(data / "truth.json")
 
 
@@ -106,7 +107,7 @@ def test_r1_accuracy_offline_equality_nothing_lost(runs):
     res = can2est.read(out / "r1.rec.log")
     assert sum(res.lost.values()) == 0, res.lost
     live, off = last_estimate(res), final_row(data / "offline300.csv")
-    err = live - truth_arcsec(data)
+    err = live - truth(data)
     worst, rows = matches_offline(res, data / "offline300_all.csv")
     print(f"r1: daemon {live}, offline {off}, truth error {err} arcsec; {rows} outputs equal to "
           f"the offline epochs within {worst:.4f} arcsec")
@@ -127,10 +128,6 @@ def test_r1_accuracy_offline_equality_nothing_lost(runs):
     assert any(v["INS1_Alive"] and v["INS2_Alive"] and v["Healthy"] for v in sts)
     assert sts[-1]["INS1_Alive"] == 0 and sts[-1]["INS2_Alive"] == 0
 
-
-def truth_arcsec(data):
-    t = truth(data)
-    return np.array([t[k] for k in ("dtheta", "dgamma", "dpsi")]) if isinstance(t, dict) else np.asarray(t)
 
 
 def frames(path):
@@ -188,7 +185,7 @@ def test_r3_sigkill_and_resume(runs):
     res = can2est.read(out / "r3.rec.log")
     assert any(v["Resumed"] == 1 for _, v in res.status)
     live = last_estimate(res)
-    err = live - truth_arcsec(data)
+    err = live - truth(data)
     off = final_row(data / "offline300.csv")
     print(f"\nr3: after SIGKILL and restart {live} (offline without {off}), truth error {err}")
     assert np.all(np.abs(err) <= 0.5)
