@@ -31,11 +31,11 @@
  * time line starts anew, the pairing is emptied and the filter re-anchored (ta_rebase), so the
  * calibration carries on once both INSs tag on the same clock again.
  *
- * Pairing. Each INS1 epoch gets INS2 at its time tag: INS2's epoch when the tags agree within
- * 1 us, else INS2 interpolated between the two INS2 epochs around it (ta_sample_interpolate:
- * linear in position and velocity, on the rotation for attitude) when they are at most
- * pair_max_span_us apart. INS1 epochs wait (up to TA_BUS_PAIR_QUEUE of them) for INS2 to pass
- * their time tag; those INS2 cannot bracket are dropped (unpaired). A stream without a complete
+ * Pairing (twinalign/pair.h, the same module the offline runner's CSV path uses): each INS1
+ * epoch gets INS2 at its time tag, exact within 1 us or interpolated on the rotation between
+ * the two INS2 epochs around it when they are at most pair_max_span_us apart; INS1 epochs wait
+ * (up to TA_BUS_PAIR_QUEUE of them) for INS2 to pass their time tag; those INS2 cannot bracket
+ * are dropped (unpaired). A stream without a complete
  * epoch for stream_timeout_us is not alive (status bit); the filter then simply gets no epochs,
  * and resumes through its gap handling (TA_GAP) when both are back: never an interpolation
  * across the silence.
@@ -55,6 +55,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "twinalign/pair.h"
 #include "twinalign/twinalign.h"
 
 #ifdef __cplusplus
@@ -81,7 +82,7 @@ typedef struct {
 
 #define TA_BUS_MSGS 6          /**< messages per INS (Time .. Longitude) and outputs */
 #define TA_BUS_SLOTS 4         /**< epochs being assembled per INS */
-#define TA_BUS_PAIR_QUEUE 16   /**< INS1 epochs waiting for INS2 (80 ms at 200 Hz) */
+#define TA_BUS_PAIR_QUEUE TA_PAIR_QUEUE /**< INS1 epochs waiting for INS2 (pair.h) */
 #define TA_BUS_MAX_OUT 6       /**< frames one call returns at most */
 
 /** Bus configuration. Fill with ta_bus_config_default(), then change what differs. */
@@ -118,11 +119,8 @@ typedef struct {
     uint32_t outputs;          /**< frames returned for transmission */
 } ta_bus_counters;
 
-/** An INS epoch as assembled (internal; here because ta_bus holds them). */
-typedef struct {
-    int64_t t_us;              /**< unwrapped time tag */
-    ta_ins_sample s;
-} ta_bus_epoch;
+/** An INS epoch as assembled: unwrapped time tag and sample (pair.h). */
+typedef ta_timed_sample ta_bus_epoch;
 
 /** An epoch being assembled (internal). */
 typedef struct {
@@ -165,10 +163,7 @@ typedef struct {
     ta_bus_config cfg;
     ta_filter filter;
     ta_bus_ins ins[2];
-    ta_bus_epoch queue[TA_BUS_PAIR_QUEUE]; /* INS1 epochs waiting for INS2 */
-    int queue_head, queue_n;
-    ta_bus_epoch ins2_prev, ins2_last;
-    int ins2_n;                /* INS2 epochs held: 0, 1 or 2 */
+    ta_pair pair;              /* INS2 brought to INS1's epochs (pair.h) */
     int have_comp;             /* an INS2 sample has been paired: comp_ins2 valid */
     ta_ins_sample comp_ins2;   /* INS2 at the last paired epoch */
     int have_rx;

@@ -5,6 +5,8 @@ set(TA_CORE_SOURCES
   earth.c
   model.c
   config.c
+  keys.c
+  pair.c
   filter.c
   estimate.c
   blob.c

@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "internal.h"
+#include "twinalign/keys.h"
 
 #define TA_BLOB_VERSION 2u
 #define HEADER 8
@@ -106,39 +107,57 @@ static void io_reals(io_t *io, ta_real *v, int n, enum check c)
     }
 }
 
+/* The configuration's persisted keys, in their blob order (keys.c, column blob): a real for
+ * each REAL value, a u32 for the others. Ranges are checked later, on the whole configuration
+ * (ta_config_problem). */
+static void walk_config(io_t *io, ta_config *cfg)
+{
+    size_t n, i;
+    const ta_key *keys = ta_keys(&n);
+    unsigned pos;
+    int ins;
+    for (pos = 1; pos <= n; ++pos) {
+        for (i = 0; i < n && keys[i].blob != pos; ++i) {
+        }
+        if (i == n) {
+            break;
+        }
+        for (ins = 0; ins <= (keys[i].per_ins ? 1 : 0); ++ins) {
+            void *p = ta_key_field(&keys[i], cfg, ins);
+            if (keys[i].kind == TA_KEY_REAL) {
+                ta_real v = *(ta_real *)p;
+                v = io_real(io, &v, ANY);
+                if (io->mode != IO_SAVE) {
+                    *(ta_real *)p = v;
+                }
+            } else if (keys[i].kind == TA_KEY_ENUM) {
+                uint32_t v = (uint32_t)*(ta_model *)p;
+                v = io_u32(io, &v, keys[i].ihi);
+                if (io->mode != IO_SAVE) {
+                    *(ta_model *)p = v <= keys[i].ihi ? (ta_model)v : TA_MODEL_DCM;
+                }
+            } else {
+                uint32_t v = *(uint32_t *)p;
+                v = io_u32(io, &v, keys[i].ihi);
+                if (io->mode != IO_SAVE) {
+                    *(uint32_t *)p = v;
+                }
+            }
+        }
+    }
+}
+
 /* Every persisted field, in blob order. cfg is f->cfg except when checking, where it is a
  * scratch copy (the configuration is validated as a whole after the walk). */
 static void walk(io_t *io, ta_filter *f, ta_config *cfg)
 {
-    uint32_t model = (uint32_t)cfg->model, init = (uint32_t)(f->initialised != 0);
-    ta_real *cfg_reals[] = {
-        &cfg->rate_hz, &cfg->max_gap_s, &cfg->gyro_bias_dph[0], &cfg->gyro_bias_dph[1],
-        &cfg->gyro_arw_dpsh[0], &cfg->gyro_arw_dpsh[1], &cfg->gyro_bias_rw_dph_sqrth,
-        &cfg->accel_bias_ug[0], &cfg->accel_bias_ug[1], &cfg->accel_vrw_ugpshz[0],
-        &cfg->accel_vrw_ugpshz[1], &cfg->accel_bias_rw_ug_sqrts, &cfg->vel_noise_mps,
-        &cfg->att_noise_arcsec, &cfg->init_vel_sigma_mps, &cfg->init_att_sigma_arcsec,
-        &cfg->init_mis_sigma_deg, &cfg->converged_sigma_arcsec, &cfg->gate_sigma,
-        &cfg->reset_after_s, &cfg->max_speed_mps};
+    uint32_t init = (uint32_t)(f->initialised != 0);
     uint32_t *counters[] = {&f->count.epochs, &f->count.used, &f->count.rejected_input,
                             &f->count.rejected_time, &f->count.gaps, &f->count.gated,
                             &f->count.att_skipped, &f->count.bounded, &f->count.resets};
     size_t i;
     int j, k;
-    for (i = 0; i < sizeof cfg_reals / sizeof cfg_reals[0]; ++i) {
-        const ta_real v = io_real(io, cfg_reals[i], ANY);   /* ranges: ta_config_valid later */
-        if (io->mode == IO_CHECK) {
-            *cfg_reals[i] = v;                /* cfg is the scratch copy here */
-        }
-    }
-    model = io_u32(io, &model, 1);
-    if (io->mode == IO_CHECK) {              /* cfg is the scratch copy here */
-        cfg->fuse_every = io_u32(io, &cfg->fuse_every, 16);
-    } else {
-        io_u32(io, &cfg->fuse_every, 16);
-    }
-    if (io->mode == IO_LOAD || io->mode == IO_CHECK) {
-        cfg->model = model == 1u ? TA_MODEL_PAPER : TA_MODEL_DCM;
-    }
+    walk_config(io, cfg);
     io_reals(io, f->x, TA_NX, FINITE);
     for (j = 0; j < TA_NX; ++j) {
         for (k = 0; k < j; ++k) {
@@ -185,14 +204,27 @@ static void walk(io_t *io, ta_filter *f, ta_config *cfg)
     }
 }
 
-/* The walk's fields, counted (tests hold it equal to what ta_save writes). */
-#define N_REALS (21 + TA_NX + TA_NX * (TA_NX - 1) / 2 + TA_NX + 4 + 3 + (TA_NX - TA_NY) + 5 + 3 + 3 + \
-                 9 + 9 + 2)
-#define N_WORDS (2 + 3 * 2 + 7 + 9)
+/* The walk's state fields, counted (tests hold the total equal to what ta_save writes); the
+ * configuration's come from the key table. */
+#define N_STATE_REALS (TA_NX + TA_NX * (TA_NX - 1) / 2 + TA_NX + 4 + 3 + (TA_NX - TA_NY) + 5 + \
+                       3 + 3 + 9 + 9 + 2)
+#define N_STATE_WORDS (3 * 2 + 7 + 9)
 
 size_t ta_blob_size(void)
 {
-    return HEADER + N_REALS * sizeof(ta_real) + 4 * N_WORDS + 4;
+    size_t n, i, reals = N_STATE_REALS, words = N_STATE_WORDS;
+    const ta_key *keys = ta_keys(&n);
+    for (i = 0; i < n; ++i) {
+        if (keys[i].blob != 0) {
+            const size_t values = keys[i].per_ins ? 2u : 1u;
+            if (keys[i].kind == TA_KEY_REAL) {
+                reals += values;
+            } else {
+                words += values;
+            }
+        }
+    }
+    return HEADER + reals * sizeof(ta_real) + 4 * words + 4;
 }
 
 uint32_t ta_crc32(const uint8_t *p, size_t n)

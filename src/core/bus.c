@@ -6,6 +6,7 @@
 #include "can_codec.h"
 #include "earth.h"
 #include "internal.h"
+#include "twinalign/keys.h"
 
 #define TAG_MASK 0xFFFFFFFFFFFFull /* 48-bit time tag */
 #define NEED_CORE 0x0Fu            /* Time, Attitude, RollVelE, VelNU */
@@ -19,42 +20,14 @@ void ta_bus_config_default(ta_bus_config *c)
     if (c == NULL) {
         return;
     }
-    c->ins_base[0] = 0x100u;
-    c->ins_base[1] = 0x110u;
-    c->out_base = 0x180u;
-    c->extended = 0;
-    c->epoch_timeout_us = 20000u;
-    c->stream_timeout_us = 50000u;
-    c->pos_max_age_us = 1000000u;
-    c->pair_max_span_us = 20000u;
-    c->out_period_us = 100000u;
-    c->status_period_us = 1000000u;
-}
-
-static int overlap(uint32_t a, uint32_t b)
-{
-    return a < b + TA_BUS_MSGS && b < a + TA_BUS_MSGS;
-}
-
-static int bus_config_valid(const ta_bus_config *c)
-{
-    const uint32_t limit = c->extended ? (1ul << 29) : (1ul << 11);
-    const uint32_t base[3] = {c->ins_base[0], c->ins_base[1], c->out_base};
-    int i;
-    for (i = 0; i < 3; ++i) {
-        if (base[i] >= limit || limit - base[i] < TA_BUS_MSGS) {
-            return 0;
-        }
-    }
-    return !overlap(base[0], base[1]) && !overlap(base[0], base[2]) && !overlap(base[1], base[2]) &&
-           c->epoch_timeout_us > 0 && c->stream_timeout_us > 0 && c->pos_max_age_us > 0 &&
-           c->pair_max_span_us > 0;
+    memset(c, 0, sizeof *c);
+    ta_keys_default(TA_KEYS_BUS, c);
 }
 
 ta_status ta_bus_init(ta_bus *b, const ta_bus_config *cfg, const ta_config *fcfg)
 {
     ta_status st;
-    if (b == NULL || cfg == NULL || fcfg == NULL || !bus_config_valid(cfg)) {
+    if (b == NULL || cfg == NULL || fcfg == NULL || ta_bus_config_problem(cfg) != NULL) {
         return TA_ERR_ARG;
     }
     st = ta_init(&b->filter, fcfg);
@@ -63,6 +36,7 @@ ta_status ta_bus_init(ta_bus *b, const ta_bus_config *cfg, const ta_config *fcfg
     }
     memset(b, 0, sizeof *b);
     b->cfg = *cfg;
+    (void)ta_pair_init(&b->pair, cfg->pair_max_span_us); /* span > 0: checked above */
     return ta_init(&b->filter, fcfg);
 }
 
@@ -97,92 +71,29 @@ int ta_bus_alive(const ta_bus *b, int ins)
 
 /* ---- pairing ---------------------------------------------------------------------------- */
 
-/* Step the filter with INS1's epoch e1 and INS2's sample already in b->step.ins2. The epoch
- * lives in b, not on the stack: this sits below ta_step in the deepest call chain. */
-static void step_pair(ta_bus *b, const ta_bus_epoch *e1)
+/* Step the filter with every epoch the pairing now has. The epoch lives in b, not on the
+ * stack: this sits below ta_step in the deepest call chain. */
+static void pair_and_step(ta_bus *b)
 {
     ta_epoch *e = &b->step;
-    ta_status st;
-    e->t_us = e1->t_us;
-    e->ins1 = e1->s;
-    e->has_specific_force = 0;
-    e->f_b1[0] = e->f_b1[1] = e->f_b1[2] = 0;
-    st = ta_step(&b->filter, e);
-    if (st < 0) {
-        ++b->count.step_errors;
-    } else {
-        b->comp_ins2 = e->ins2;
-        b->have_comp = 1;
-    }
-    if (b->hook != NULL) {
-        b->hook(b->hook_user, &b->filter, e, st);
-    }
-}
-
-static int64_t abs64(int64_t v)
-{
-    return v < 0 ? -v : v;
-}
-
-/* Pair the waiting INS1 epochs that INS2 now covers, oldest first. */
-static void pair_process(ta_bus *b)
-{
-    while (b->queue_n > 0) {
-        const ta_bus_epoch *e1 = &b->queue[b->queue_head];
-        const int64_t t = e1->t_us;
-        const ta_bus_epoch *p = &b->ins2_prev, *l = &b->ins2_last;
-        int use = 0; /* 0 wait, 1 drop, 2 paired */
-        if (b->ins2_n == 0) {
-            break;
-        }
-        if (abs64(t - l->t_us) <= 1) {
-            b->step.ins2 = l->s;
-            step_pair(b, e1);
-            use = 2;
-        } else if (b->ins2_n == 2 && abs64(t - p->t_us) <= 1) {
-            b->step.ins2 = p->s;
-            step_pair(b, e1);
-            use = 2;
-        } else if (t > l->t_us) {
-            break;
-        } else if (b->ins2_n == 2 && p->t_us < t &&
-                   l->t_us - p->t_us <= (int64_t)b->cfg.pair_max_span_us) {
-            const ta_real w = (ta_real)(t - p->t_us) / (ta_real)(l->t_us - p->t_us);
-            (void)ta_sample_interpolate(&p->s, &l->s, w, &b->step.ins2);
-            step_pair(b, e1);
-            ++b->count.interpolated;
-            use = 2;
+    while (ta_pair_next(&b->pair, e) > 0) {
+        ta_status st;
+        e->has_specific_force = 0;
+        e->f_b1[0] = e->f_b1[1] = e->f_b1[2] = 0;
+        st = ta_step(&b->filter, e);
+        if (st < 0) {
+            ++b->count.step_errors;
         } else {
-            use = 1;
+            b->comp_ins2 = e->ins2;
+            b->have_comp = 1;
         }
-        if (use == 2) {
-            ++b->count.paired;
-        } else {
-            ++b->count.unpaired;
-        }
-        b->queue_head = (b->queue_head + 1) % TA_BUS_PAIR_QUEUE;
-        --b->queue_n;
-    }
-}
-
-static void pair_push(ta_bus *b, int ins, const ta_bus_epoch *e)
-{
-    if (ins == 0) {
-        if (b->queue_n == TA_BUS_PAIR_QUEUE) {
-            b->queue_head = (b->queue_head + 1) % TA_BUS_PAIR_QUEUE;
-            --b->queue_n;
-            ++b->count.unpaired;
-        }
-        b->queue[(b->queue_head + b->queue_n) % TA_BUS_PAIR_QUEUE] = *e;
-        ++b->queue_n;
-    } else {
-        b->ins2_prev = b->ins2_last;
-        b->ins2_last = *e;
-        if (b->ins2_n < 2) {
-            ++b->ins2_n;
+        if (b->hook != NULL) {
+            b->hook(b->hook_user, &b->filter, e, st);
         }
     }
-    pair_process(b);
+    b->count.paired = b->pair.count.paired;
+    b->count.interpolated = b->pair.count.interpolated;
+    b->count.unpaired = b->pair.count.unpaired;
 }
 
 /* ---- assembly --------------------------------------------------------------------------- */
@@ -240,9 +151,8 @@ static void deliver(ta_bus *b, int ins, const ta_bus_slot *sl, int64_t now)
         if (d < -CLOCK_RESTART_US) {
             ++b->count.clock_restarts;
             t = (int64_t)sl->tag;
-            b->count.unpaired += (uint32_t)b->queue_n;
-            b->queue_n = 0;
-            b->ins2_n = 0;
+            ta_pair_reset(&b->pair);
+            b->count.unpaired = b->pair.count.unpaired;
             if (!b->filter.rebase) { /* the other INS's restart needs no second one */
                 (void)ta_rebase(&b->filter);
             }
@@ -270,7 +180,8 @@ static void deliver(ta_bus *b, int ins, const ta_bus_slot *sl, int64_t now)
     ++b->count.epochs[ins];
     s->alive = 1;
     s->last_rx_us = now;
-    pair_push(b, ins, e);
+    (void)ta_pair_push(&b->pair, ins, e);
+    pair_and_step(b);
 }
 
 static int older(uint8_t a, uint8_t b)

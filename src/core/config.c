@@ -1,8 +1,10 @@
-/* Configuration: defaults, validation, and the noise model derived from it. */
+/* Configuration: defaults and validation (from the key table, keys.c), and the noise model
+ * derived from it. */
 #include <string.h>
 
 #include "earth.h"
 #include "internal.h"
+#include "twinalign/keys.h"
 
 #define DEG (TA_PI / 180)
 #define DPH (DEG / 3600)                  /* deg/h -> rad/s */
@@ -11,32 +13,11 @@
 
 void ta_config_default(ta_config *cfg)
 {
-    int i;
     if (cfg == NULL) {
         return;
     }
     memset(cfg, 0, sizeof *cfg);
-    cfg->model = TA_MODEL_DCM;
-    cfg->rate_hz = 200;
-    cfg->max_gap_s = TA_R(0.1);
-    for (i = 0; i < 2; ++i) {
-        cfg->gyro_bias_dph[i] = TA_R(0.01);
-        cfg->gyro_arw_dpsh[i] = TA_R(0.001);
-        cfg->accel_bias_ug[i] = 50;
-        cfg->accel_vrw_ugpshz[i] = TA_R(0.2);
-    }
-    cfg->gyro_bias_rw_dph_sqrth = TA_R(0.001);
-    cfg->accel_bias_rw_ug_sqrts = TA_R(0.01);
-    cfg->vel_noise_mps = TA_R(1e-3);
-    cfg->att_noise_arcsec = 1;
-    cfg->init_vel_sigma_mps = TA_R(0.1);
-    cfg->init_att_sigma_arcsec = 600;
-    cfg->init_mis_sigma_deg = 1;
-    cfg->converged_sigma_arcsec = 2;
-    cfg->gate_sigma = 6;
-    cfg->reset_after_s = 1;
-    cfg->fuse_every = 4;
-    cfg->max_speed_mps = 300;
+    ta_keys_default(TA_KEYS_FILTER, cfg);
 }
 
 int ta_finite(ta_real v)
@@ -47,26 +28,7 @@ int ta_finite(ta_real v)
 
 int ta_config_valid(const ta_config *c)
 {
-    int i, ok = 1;
-    const ta_real *pos[] = {&c->rate_hz, &c->max_gap_s, &c->vel_noise_mps, &c->att_noise_arcsec,
-                            &c->init_vel_sigma_mps, &c->init_att_sigma_arcsec,
-                            &c->init_mis_sigma_deg, &c->converged_sigma_arcsec, &c->max_speed_mps,
-                            &c->reset_after_s};
-    const ta_real *nonneg[] = {&c->gyro_bias_dph[0], &c->gyro_bias_dph[1], &c->gyro_arw_dpsh[0],
-                               &c->gyro_arw_dpsh[1], &c->accel_bias_ug[0], &c->accel_bias_ug[1],
-                               &c->accel_vrw_ugpshz[0], &c->accel_vrw_ugpshz[1],
-                               &c->gyro_bias_rw_dph_sqrth, &c->accel_bias_rw_ug_sqrts,
-                               &c->gate_sigma};
-    for (i = 0; i < (int)(sizeof pos / sizeof pos[0]); ++i) {
-        ok &= ta_finite(*pos[i]) && *pos[i] > 0;
-    }
-    for (i = 0; i < (int)(sizeof nonneg / sizeof nonneg[0]); ++i) {
-        ok &= ta_finite(*nonneg[i]) && *nonneg[i] >= 0;
-    }
-    ok &= c->model == TA_MODEL_DCM || c->model == TA_MODEL_PAPER;
-    ok &= c->fuse_every >= 1 && c->fuse_every <= 16;
-    ok &= c->rate_hz <= 10000 && c->max_gap_s * c->rate_hz >= 1 && c->init_mis_sigma_deg <= 30;
-    return ok;
+    return ta_config_problem(c) == NULL;
 }
 
 static ta_real sq(ta_real v)

@@ -8,8 +8,11 @@
 /** Nonzero if v is neither NaN nor infinite (no isfinite(): freestanding builds). */
 int ta_finite(ta_real v);
 
-/** Nonzero if every configuration value is within its documented range. */
+/** Nonzero if every configuration value is within its documented range (ta_config_problem). */
 int ta_config_valid(const ta_config *c);
+
+/** Every key of group (ta_key_group) in cfg to its default (keys.c). */
+void ta_keys_default(int group, void *cfg);
 
 /** Initial covariance, process noise, variance bounds and measurement noise from f->cfg. */
 void ta_set_noise(ta_filter *f);

@@ -1,7 +1,8 @@
 /*
  * twinalign: the offline runner. Two INS CSVs, or a CAN capture, in; the estimate CSV out.
- * CSV mode: INS2 is paired to each INS1 epoch by time tag: used as is when the tags coincide
- * (within 1 us), interpolated between its neighbours otherwise (ta_sample_interpolate).
+ * CSV mode: the rows of both files go through the core's pairing (twinalign/pair.h), the code
+ * the bus layer pairs CAN epochs with: INS2 used as is when the tags coincide (within 1 us),
+ * interpolated between its neighbours otherwise, never across more than bus.pair_max_span_ms.
  * Capture mode (--log): every frame goes through the core's bus layer (twinalign/bus.h), the
  * code the daemon and an ECU run, with the capture's timestamps as receive times.
  */
@@ -16,6 +17,7 @@
 #include "config_file.h"
 #include "persist.h"
 #include "ins_csv.h"
+#include "twinalign/pair.h"
 #include "twinalign/twinalign.h"
 
 #define ARCSEC_PER_RAD 206264.80624709636
@@ -51,60 +53,10 @@ static void usage(FILE *fp)
             "Estimate CSV columns: t,dtheta_arcsec,dgamma_arcsec,dpsi_arcsec,\n"
             "sigma_dtheta_arcsec,sigma_dgamma_arcsec,sigma_dpsi_arcsec,converged,healthy,gated,rejected\n"
             "(converged: bit 0 dtheta, 1 dgamma, 2 dpsi). Exit status: 0 ok, 1 input error, 2 usage.\n"
-            "INS1 epochs that INS2 does not bracket within max_gap_s are skipped and counted.\n"
+            "INS1 epochs that INS2 does not bracket within bus.pair_max_span_ms are skipped and\n"
+            "counted.\n"
             "Configuration keys: --print-config lists them (bus.* for the CAN side).\n",
             prog, prog);
-}
-
-typedef struct {
-    ta_csv_reader rd;
-    int64_t t[2];
-    ta_ins_sample s[2];
-    int n;        /* rows held: 0, 1 or 2 (s[0] older) */
-    int eof;
-} ins2_window;
-
-/* Advance the INS2 window until it brackets t (or INS2 ends). Returns -1 on a read error. */
-static int window_advance(ins2_window *w, int64_t t)
-{
-    while (!w->eof && (w->n < 2 || w->t[1] < t)) {
-        int64_t tn;
-        ta_ins_sample sn;
-        const int rc = ta_csv_next(&w->rd, &tn, &sn);
-        if (rc < 0) {
-            return -1;
-        }
-        if (rc == 0) {
-            w->eof = 1;
-            break;
-        }
-        if (w->n == 2) {
-            w->t[0] = w->t[1];
-            w->s[0] = w->s[1];
-            w->n = 1;
-        }
-        w->t[w->n] = tn;
-        w->s[w->n] = sn;
-        w->n++;
-    }
-    return 0;
-}
-
-/* INS2 at time t: 1 exact, 2 interpolated, 0 not available. */
-static int window_sample(const ins2_window *w, int64_t t, int64_t max_span_us, ta_ins_sample *out)
-{
-    int i;
-    for (i = 0; i < w->n; ++i) {
-        if (llabs(w->t[i] - t) <= 1) {
-            *out = w->s[i];
-            return 1;
-        }
-    }
-    if (w->n == 2 && w->t[0] < t && t < w->t[1] && w->t[1] - w->t[0] <= max_span_us) {
-        const ta_real a = (ta_real)((double)(t - w->t[0]) / (double)(w->t[1] - w->t[0]));
-        return ta_sample_interpolate(&w->s[0], &w->s[1], a, out) == TA_OK ? 2 : 0;
-    }
-    return 0;
 }
 
 static void write_row(FILE *fp, const ta_estimate *e)
@@ -219,143 +171,326 @@ static int save_final(const ta_filter *f, const char *path)
     return 0;
 }
 
-static int run_log(const ta_settings *s, const char *in, const char *out, const char *out_log,
-                   int lenient, int quiet, const char *state_out)
+/* What the command line asked for. */
+typedef struct {
+    const char *in1, *in2, *out, *model, *config, *log, *out_log, *state_out;
+    const char *sets[64];
+    int nsets, lenient, quiet, print_config, rate_set;
+    double rate; /* estimate rows per second, CSV mode */
+} options;
+
+#define EST_HEADER "t,dtheta_arcsec,dgamma_arcsec,dpsi_arcsec,sigma_dtheta_arcsec," \
+                   "sigma_dgamma_arcsec,sigma_dpsi_arcsec,converged,healthy,gated,rejected\n"
+
+/* The estimate CSV: stdout for "-"; NULL with a message if it cannot be written. */
+static FILE *open_estimate(const char *out)
 {
-    static ta_bus bus;
+    FILE *fo = strcmp(out, "-") == 0 ? stdout : fopen(out, "w");
+    if (fo == NULL) {
+        fprintf(stderr, "%s: %s: cannot write: %s\n", prog, out, strerror(errno));
+        return NULL;
+    }
+    fputs(EST_HEADER, fo);
+    return fo;
+}
+
+static int close_output(FILE *fp, const char *path)
+{
+    if (fp != NULL && fp != stdout && fclose(fp) != 0) {
+        fprintf(stderr, "%s: %s: write failed: %s\n", prog, path, strerror(errno));
+        return 1;
+    }
+    return 0;
+}
+
+/* The summary's last lines: model, health, the three angles. */
+static void print_estimate(const ta_settings *s, const ta_estimate *est)
+{
     static const char *axis[3] = {"dtheta", "dgamma", "dpsi"};
-    FILE *fi = strcmp(in, "-") == 0 ? stdin : fopen(in, "r");
-    FILE *flog = NULL;
-    static line_reader rd;
-    char iface[32] = "twinalign", err[128];
-    unsigned long lineno = 0, skipped = 0, frames = 0;
-    int64_t t_last = 0;
-    ta_can_frame out_frames[TA_BUS_MAX_OUT];
-    log_rows rows;
-    ta_estimate est;
     int i;
-    memset(&rows, 0, sizeof rows);
-    if (fi == NULL) {
-        fprintf(stderr, "%s: %s: cannot open: %s\n", prog, in, strerror(errno));
-        return 1;
+    printf("model %s, %s\n", s->filter.model == TA_MODEL_PAPER ? "paper" : "dcm",
+           (est->flags & TA_FLAG_HEALTHY) ? "healthy" : "NOT healthy");
+    for (i = 0; i < 3; ++i) {
+        printf("%-7s %12.4f arcsec  sigma %8.4f  %s\n", axis[i],
+               (double)est->angle[i] * ARCSEC_PER_RAD, (double)est->sigma[i] * ARCSEC_PER_RAD,
+               (est->flags & (TA_FLAG_CONV_THETA << i)) ? "converged" : "not converged");
     }
-    if (ta_bus_init(&bus, &s->bus, &s->filter) != TA_OK) {
-        fprintf(stderr, "%s: invalid configuration\n", prog);
-        return 2;
-    }
-    rows.every = s->bus.out_period_us == 0;
-    ta_bus_set_hook(&bus, on_step, &rows);
-    if (out != NULL) {
-        rows.fo = strcmp(out, "-") == 0 ? stdout : fopen(out, "w");
-        if (rows.fo == NULL) {
-            fprintf(stderr, "%s: %s: cannot write: %s\n", prog, out, strerror(errno));
-            return 1;
-        }
-        fprintf(rows.fo, "t,dtheta_arcsec,dgamma_arcsec,dpsi_arcsec,sigma_dtheta_arcsec,"
-                         "sigma_dgamma_arcsec,sigma_dpsi_arcsec,converged,healthy,gated,rejected\n");
-    }
-    if (out_log != NULL && (flog = fopen(out_log, "w")) == NULL) {
-        fprintf(stderr, "%s: %s: cannot write: %s\n", prog, out_log, strerror(errno));
-        return 1;
-    }
-    rd.fp = fi;
-    rd.pos = rd.end = 0;
-    rd.eof = 0;
+}
+
+/* ---- capture mode -------------------------------------------------------------------- */
+
+typedef struct {
+    ta_bus bus;
+    line_reader rd;
+    FILE *fi, *flog;
+    log_rows rows;
+    char iface[32];
+    unsigned long lineno, skipped, frames;
+    int64_t t_last;
+} log_run;
+
+/* Every line of the capture through the bus layer. Returns 0, or an exit status. */
+static int feed_capture(log_run *r, const options *o)
+{
+    ta_can_frame out_frames[TA_BUS_MAX_OUT];
+    char err[128];
     for (;;) {
         ta_can_frame f;
         int64_t t;
         int rc, n, too_long;
-        char *line = next_line(&rd, &too_long);
+        char *line = next_line(&r->rd, &too_long);
         if (line == NULL) {
             break;
         }
-        ++lineno;
+        ++r->lineno;
         if (too_long) {
             rc = -1;
-            snprintf(err, sizeof err, "line longer than %d characters", (int)sizeof rd.buf - 2);
+            snprintf(err, sizeof err, "line longer than %d characters", (int)sizeof r->rd.buf - 2);
         } else {
-            rc = ta_candump_parse(line, &t, iface, sizeof iface, &f, err, sizeof err);
+            rc = ta_candump_parse(line, &t, r->iface, sizeof r->iface, &f, err, sizeof err);
         }
         if (rc < 0) {
-            if (!lenient) {
-                fprintf(stderr, "%s: %s:%lu: %s (--lenient skips such lines)\n", prog, in, lineno,
-                        err);
+            if (!o->lenient) {
+                fprintf(stderr, "%s: %s:%lu: %s (--lenient skips such lines)\n", prog, o->log,
+                        r->lineno, err);
                 return 1;
             }
-            ++skipped;
+            ++r->skipped;
             continue;
         }
         if (rc == 0) {
             continue;
         }
-        ++frames;
-        t_last = t;
-        n = ta_bus_on_frame(&bus, &f, t, out_frames);
-        if (handle_out(&bus, out_frames, n, t, iface, flog, &rows) != 0) {
-            fprintf(stderr, "%s: %s: write failed: %s\n", prog, out_log, strerror(errno));
+        ++r->frames;
+        r->t_last = t;
+        n = ta_bus_on_frame(&r->bus, &f, t, out_frames);
+        if (handle_out(&r->bus, out_frames, n, t, r->iface, r->flog, &r->rows) != 0) {
+            fprintf(stderr, "%s: %s: write failed: %s\n", prog, o->out_log, strerror(errno));
             return 1;
         }
     }
-    if (ferror(fi)) {
-        fprintf(stderr, "%s: %s: read failed: %s\n", prog, in, strerror(errno));
+    if (ferror(r->fi)) {
+        fprintf(stderr, "%s: %s: read failed: %s\n", prog, o->log, strerror(errno));
         return 1;
+    }
+    return 0;
+}
+
+static void print_log_summary(const log_run *r, const ta_settings *s, const ta_estimate *est)
+{
+    const ta_bus_counters *c = &r->bus.count;
+    printf("frames: %lu (%lu malformed lines skipped), %lu foreign, %lu wrong layout, "
+           "%lu out of range, %lu duplicates\n",
+           r->frames, r->skipped, (unsigned long)c->foreign, (unsigned long)c->wrong_layout,
+           (unsigned long)c->out_of_range, (unsigned long)c->duplicates);
+    printf("epochs: %lu INS1, %lu INS2 (%lu incomplete, %lu invalid, %lu late, %lu without "
+           "position); %lu paired (%lu interpolated), %lu unpaired\n",
+           (unsigned long)c->epochs[0], (unsigned long)c->epochs[1],
+           (unsigned long)c->incomplete, (unsigned long)c->invalid, (unsigned long)c->late,
+           (unsigned long)c->no_position, (unsigned long)c->paired,
+           (unsigned long)c->interpolated, (unsigned long)c->unpaired);
+    printf("filter: %lu steps, %lu rejected, %lu gaps, %lu updates gated; %lu frames out\n",
+           r->rows.steps, r->rows.step_errors, r->rows.gaps, (unsigned long)est->count.gated,
+           (unsigned long)c->outputs);
+    print_estimate(s, est);
+}
+
+static int run_log(const ta_settings *s, const options *o)
+{
+    static log_run r;
+    ta_estimate est;
+    int rc;
+    memset(&r, 0, sizeof r);
+    snprintf(r.iface, sizeof r.iface, "twinalign");
+    r.fi = strcmp(o->log, "-") == 0 ? stdin : fopen(o->log, "r");
+    if (r.fi == NULL) {
+        fprintf(stderr, "%s: %s: cannot open: %s\n", prog, o->log, strerror(errno));
+        return 1;
+    }
+    if (ta_bus_init(&r.bus, &s->bus, &s->filter) != TA_OK) {
+        fprintf(stderr, "%s: invalid configuration\n", prog);
+        return 2;
+    }
+    r.rows.every = s->bus.out_period_us == 0;
+    ta_bus_set_hook(&r.bus, on_step, &r.rows);
+    if (o->out != NULL && (r.rows.fo = open_estimate(o->out)) == NULL) {
+        return 1;
+    }
+    if (o->out_log != NULL && (r.flog = fopen(o->out_log, "w")) == NULL) {
+        fprintf(stderr, "%s: %s: cannot write: %s\n", prog, o->out_log, strerror(errno));
+        return 1;
+    }
+    r.rd.fp = r.fi;
+    if ((rc = feed_capture(&r, o)) != 0) {
+        return rc;
     }
     /* the final estimate goes out too: the receive clock moves on by one output period */
-    if (s->bus.out_period_us > 0 && bus.filter.initialised) {
-        const int64_t t_end = t_last + (int64_t)s->bus.out_period_us;
-        const int n = ta_bus_poll(&bus, t_end, out_frames);
-        if (handle_out(&bus, out_frames, n, t_end, iface, flog, &rows) != 0) {
-            fprintf(stderr, "%s: %s: write failed: %s\n", prog, out_log, strerror(errno));
+    if (s->bus.out_period_us > 0 && r.bus.filter.initialised) {
+        ta_can_frame out_frames[TA_BUS_MAX_OUT];
+        const int64_t t_end = r.t_last + (int64_t)s->bus.out_period_us;
+        const int n = ta_bus_poll(&r.bus, t_end, out_frames);
+        if (handle_out(&r.bus, out_frames, n, t_end, r.iface, r.flog, &r.rows) != 0) {
+            fprintf(stderr, "%s: %s: write failed: %s\n", prog, o->out_log, strerror(errno));
             return 1;
         }
     }
-    if (fi != stdin) {
-        fclose(fi);
+    if (r.fi != stdin) {
+        fclose(r.fi);
     }
-    if (flog != NULL && fclose(flog) != 0) {
-        fprintf(stderr, "%s: %s: write failed: %s\n", prog, out_log, strerror(errno));
+    if (close_output(r.flog, o->out_log) != 0 || close_output(r.rows.fo, o->out) != 0) {
         return 1;
     }
-    if (rows.fo != NULL && rows.fo != stdout && fclose(rows.fo) != 0) {
-        fprintf(stderr, "%s: %s: write failed: %s\n", prog, out, strerror(errno));
-        return 1;
+    ta_get_estimate(&r.bus.filter, &est);
+    if (!o->quiet) {
+        print_log_summary(&r, s, &est);
     }
-    ta_get_estimate(&bus.filter, &est);
-    if (!quiet) {
-        const ta_bus_counters *c = &bus.count;
-        printf("frames: %lu (%lu malformed lines skipped), %lu foreign, %lu wrong layout, "
-               "%lu out of range, %lu duplicates\n",
-               frames, skipped, (unsigned long)c->foreign, (unsigned long)c->wrong_layout,
-               (unsigned long)c->out_of_range, (unsigned long)c->duplicates);
-        printf("epochs: %lu INS1, %lu INS2 (%lu incomplete, %lu invalid, %lu late, %lu without "
-               "position); %lu paired (%lu interpolated), %lu unpaired\n",
-               (unsigned long)c->epochs[0], (unsigned long)c->epochs[1],
-               (unsigned long)c->incomplete, (unsigned long)c->invalid, (unsigned long)c->late,
-               (unsigned long)c->no_position, (unsigned long)c->paired,
-               (unsigned long)c->interpolated, (unsigned long)c->unpaired);
-        printf("filter: %lu steps, %lu rejected, %lu gaps, %lu updates gated; %lu frames out\n",
-               rows.steps, rows.step_errors, rows.gaps, (unsigned long)est.count.gated,
-               (unsigned long)c->outputs);
-        printf("model %s, %s\n", s->filter.model == TA_MODEL_PAPER ? "paper" : "dcm",
-               (est.flags & TA_FLAG_HEALTHY) ? "healthy" : "NOT healthy");
-        for (i = 0; i < 3; ++i) {
-            printf("%-7s %12.4f arcsec  sigma %8.4f  %s\n", axis[i],
-                   (double)est.angle[i] * ARCSEC_PER_RAD, (double)est.sigma[i] * ARCSEC_PER_RAD,
-                   (est.flags & (TA_FLAG_CONV_THETA << i)) ? "converged" : "not converged");
-        }
-    }
-    if (bus.count.paired == 0) {
-        fprintf(stderr, "%s: %s: no paired epoch: %s\n", prog, in,
-                bus.count.epochs[0] == 0 || bus.count.epochs[1] == 0
+    if (r.bus.count.paired == 0) {
+        fprintf(stderr, "%s: %s: no paired epoch: %s\n", prog, o->log,
+                r.bus.count.epochs[0] == 0 || r.bus.count.epochs[1] == 0
                     ? "no complete epoch of INS1 or INS2 (IDs: bus.ins1_base, bus.ins2_base, "
                       "bus.extended)"
                     : "the INSs' time tags never meet (different time bases?)");
         return 1;
     }
-    return save_final(&bus.filter, state_out);
+    return save_final(&r.bus.filter, o->state_out);
 }
 
-int main(int argc, char **argv)
+/* ---- CSV mode ------------------------------------------------------------------------ */
+
+typedef struct {
+    ta_filter f;
+    ta_pair pair;
+    ta_csv_reader r1, r2;
+    int eof2, have2;
+    int64_t last2_t;       /* time tag of the newest INS2 row pushed */
+    FILE *fo;
+    int64_t period_us, next_out;
+    int have_out;
+    unsigned long n1, rejected, gaps;
+} csv_run;
+
+/* Push INS2 rows into the pairing until one is at or after t (or INS2 ends). */
+static int feed_ins2(csv_run *r, int64_t t)
+{
+    while (!r->eof2 && (!r->have2 || r->last2_t < t)) {
+        ta_timed_sample e;
+        const int rc = ta_csv_next(&r->r2, &e.t_us, &e.s);
+        if (rc < 0) {
+            fprintf(stderr, "%s: %s\n", prog, r->r2.err);
+            return -1;
+        }
+        if (rc == 0) {
+            r->eof2 = 1;
+            break;
+        }
+        (void)ta_pair_push(&r->pair, 1, &e);
+        r->have2 = 1;
+        r->last2_t = e.t_us;
+    }
+    return 0;
+}
+
+/* Step the filter with every paired epoch; a row every period (the first one too). */
+static void step_pairs(csv_run *r)
+{
+    ta_epoch e;
+    while (ta_pair_next(&r->pair, &e) > 0) {
+        ta_status st;
+        e.has_specific_force = 0;
+        st = ta_step(&r->f, &e);
+        if (st < 0) {
+            ++r->rejected;
+            continue;
+        }
+        r->gaps += st == TA_GAP;
+        if (!r->have_out || r->period_us == 0 || e.t_us >= r->next_out) {
+            ta_estimate est;
+            ta_get_estimate(&r->f, &est);
+            write_row(r->fo, &est);
+            r->next_out = (r->have_out ? r->next_out : e.t_us) + r->period_us;
+            while (r->period_us > 0 && r->next_out <= e.t_us) {
+                r->next_out += r->period_us;
+            }
+            r->have_out = 1;
+        }
+    }
+}
+
+static void print_csv_summary(const csv_run *r, const ta_settings *s, const ta_estimate *est)
+{
+    const ta_pair_counters *c = &r->pair.count;
+    printf("epochs: %lu INS1, %lu paired (%lu exact, %lu interpolated), %lu unpaired, "
+           "%lu rejected, %lu gaps, %lu updates gated\n",
+           r->n1, (unsigned long)c->paired, (unsigned long)(c->paired - c->interpolated),
+           (unsigned long)c->interpolated, (unsigned long)c->unpaired, r->rejected, r->gaps,
+           (unsigned long)est->count.gated);
+    print_estimate(s, est);
+}
+
+static int run_csv(const ta_settings *s, const options *o)
+{
+    static csv_run r;
+    ta_estimate est;
+    memset(&r, 0, sizeof r);
+    if (ta_init(&r.f, &s->filter) != TA_OK ||
+        ta_pair_init(&r.pair, s->bus.pair_max_span_us) != TA_OK) {
+        fprintf(stderr, "%s: invalid configuration\n", prog);
+        return 2;
+    }
+    if (ta_csv_open(&r.r1, o->in1) != 0) {
+        fprintf(stderr, "%s: %s\n", prog, r.r1.err);
+        return 1;
+    }
+    if (ta_csv_open(&r.r2, o->in2) != 0) {
+        fprintf(stderr, "%s: %s\n", prog, r.r2.err);
+        return 1;
+    }
+    if ((r.fo = open_estimate(o->out)) == NULL) {
+        return 1;
+    }
+    r.period_us = o->rate > 0 ? (int64_t)llround(1e6 / o->rate) : 0;
+    for (;;) {
+        ta_timed_sample e1;
+        const int rc = ta_csv_next(&r.r1, &e1.t_us, &e1.s);
+        if (rc < 0) {
+            fprintf(stderr, "%s: %s\n", prog, r.r1.err);
+            return 1;
+        }
+        if (rc == 0) {
+            break;
+        }
+        ++r.n1;
+        if (feed_ins2(&r, e1.t_us) != 0) {
+            return 1;
+        }
+        (void)ta_pair_push(&r.pair, 0, &e1);
+        step_pairs(&r);
+    }
+    ta_pair_flush(&r.pair);
+    ta_get_estimate(&r.f, &est);
+    if (r.have_out && est.t_us != 0 && r.period_us > 0 && r.next_out - r.period_us != est.t_us) {
+        write_row(r.fo, &est);   /* the final estimate always ends the file */
+    }
+    if (close_output(r.fo, o->out) != 0) {
+        return 1;
+    }
+    ta_csv_close(&r.r1);
+    ta_csv_close(&r.r2);
+    if (r.pair.count.paired == 0) {
+        fprintf(stderr, "%s: no INS1 epoch has an INS2 epoch at or around its time: "
+                "different time bases?\n", prog);
+        return 1;
+    }
+    if (!o->quiet) {
+        print_csv_summary(&r, s, &est);
+    }
+    return save_final(&r.f, o->state_out);
+}
+
+/* ---- set-up ---------------------------------------------------------------------------- */
+
+/* Returns -1 to go on, or the exit status. */
+static int parse_cli(int argc, char **argv, options *o)
 {
     static const struct option opts[] = {
         {"ins1", required_argument, 0, '1'}, {"ins2", required_argument, 0, '2'},
@@ -366,54 +501,40 @@ int main(int argc, char **argv)
         {"lenient", no_argument, 0, 'n'},  {"state-out", required_argument, 0, 'S'},
         {"quiet", no_argument, 0, 'q'},      {"help", no_argument, 0, 'h'},
         {0, 0, 0, 0}};
-    const char *in1 = NULL, *in2 = NULL, *out = NULL, *model = NULL, *config = NULL;
-    const char *log = NULL, *out_log = NULL, *state_out = NULL;
-    int lenient = 0, rate_set = 0;
-    const char *sets[64];
-    int nsets = 0, quiet = 0, print_config = 0, c, i;
-    double rate = 10.0;
-    char err[512];
-    ta_settings settings;
-    ta_config cfg;
-    static ta_filter f;
-    ta_csv_reader r1;
-    ins2_window w;
-    FILE *fo;
-    unsigned long n1 = 0, exact = 0, interp = 0, unpaired = 0, rejected = 0, gaps = 0;
-    int64_t next_out = 0, period_us;
-    int have_out = 0;
-    ta_estimate est;
-
+    int c;
+    memset(o, 0, sizeof *o);
+    o->rate = 10.0;
     while ((c = getopt_long(argc, argv, "qh", opts, NULL)) != -1) {
         switch (c) {
-        case '1': in1 = optarg; break;
-        case '2': in2 = optarg; break;
-        case 'o': out = optarg; break;
-        case 'm': model = optarg; break;
-        case 'c': config = optarg; break;
+        case '1': o->in1 = optarg; break;
+        case '2': o->in2 = optarg; break;
+        case 'o': o->out = optarg; break;
+        case 'm': o->model = optarg; break;
+        case 'c': o->config = optarg; break;
         case 's':
-            if (nsets == 64) {
+            if (o->nsets == 64) {
                 fprintf(stderr, "%s: too many --set options\n", prog);
                 return 2;
             }
-            sets[nsets++] = optarg;
+            o->sets[o->nsets++] = optarg;
             break;
         case 'r': {
             char *end;
-            rate = strtod(optarg, &end);
-            if (end == optarg || *end != '\0' || !(rate >= 0) || rate > 1e6) {
-                fprintf(stderr, "%s: --rate: expected a number >= 0, got '%s'\n", prog, optarg);
+            o->rate = strtod(optarg, &end);
+            if (end == optarg || *end != '\0' || !(o->rate == 0 || (o->rate >= 1e-3 && o->rate <= 1e6))) {
+                fprintf(stderr, "%s: --rate: expected 0 or a number in [0.001, 1e6], got '%s'\n",
+                        prog, optarg);
                 return 2;
             }
-            rate_set = 1;
+            o->rate_set = 1;
             break;
         }
-        case 'p': print_config = 1; break;
-        case 'l': log = optarg; break;
-        case 'L': out_log = optarg; break;
-        case 'n': lenient = 1; break;
-        case 'S': state_out = optarg; break;
-        case 'q': quiet = 1; break;
+        case 'p': o->print_config = 1; break;
+        case 'l': o->log = optarg; break;
+        case 'L': o->out_log = optarg; break;
+        case 'n': o->lenient = 1; break;
+        case 'S': o->state_out = optarg; break;
+        case 'q': o->quiet = 1; break;
         case 'h': usage(stdout); return 0;
         default: usage(stderr); return 2;
         }
@@ -422,146 +543,82 @@ int main(int argc, char **argv)
         fprintf(stderr, "%s: unexpected argument '%s' (see --help)\n", prog, argv[optind]);
         return 2;
     }
-    ta_settings_default(&settings);
-    if (config != NULL && ta_settings_load(&settings, config, NULL, NULL, err, sizeof err) != 0) {
+    return -1;
+}
+
+/* Defaults, then --config, --set, --model and --rate, then the whole is checked. Returns -1
+ * to go on, or the exit status. */
+static int load_settings(const options *o, ta_settings *s)
+{
+    char err[512];
+    int i;
+    ta_settings_default(s);
+    if (o->config != NULL && ta_settings_load(s, o->config, NULL, NULL, err, sizeof err) != 0) {
         fprintf(stderr, "%s: %s\n", prog, err);
         return 1;
     }
-    for (i = 0; i < nsets; ++i) {
+    for (i = 0; i < o->nsets; ++i) {
         char key[128];
-        const char *eq = strchr(sets[i], '=');
-        if (eq == NULL || (size_t)(eq - sets[i]) >= sizeof key) {
-            fprintf(stderr, "%s: --set: expected KEY=VALUE, got '%s'\n", prog, sets[i]);
+        const char *eq = strchr(o->sets[i], '=');
+        if (eq == NULL || (size_t)(eq - o->sets[i]) >= sizeof key) {
+            fprintf(stderr, "%s: --set: expected KEY=VALUE, got '%s'\n", prog, o->sets[i]);
             return 2;
         }
-        memcpy(key, sets[i], (size_t)(eq - sets[i]));
-        key[eq - sets[i]] = '\0';
-        if (ta_settings_set(&settings, key, eq + 1, err, sizeof err) != 0) {
+        memcpy(key, o->sets[i], (size_t)(eq - o->sets[i]));
+        key[eq - o->sets[i]] = '\0';
+        if (ta_settings_set(s, key, eq + 1, err, sizeof err) != 0) {
             fprintf(stderr, "%s: --set: %s\n", prog, err);
             return 2;
         }
     }
-    if (model != NULL && ta_settings_set(&settings, "model", model, err, sizeof err) != 0) {
+    if (o->model != NULL && ta_settings_set(s, "model", o->model, err, sizeof err) != 0) {
         fprintf(stderr, "%s: --%s\n", prog, err);
         return 2;
     }
-    if (rate_set && log != NULL) {
+    if (o->rate_set && o->log != NULL) {
         char v[32];
-        snprintf(v, sizeof v, "%.17g", rate);
-        if (ta_settings_set(&settings, "bus.out_rate_hz", v, err, sizeof err) != 0) {
+        snprintf(v, sizeof v, "%.17g", o->rate);
+        if (ta_settings_set(s, "bus.out_rate_hz", v, err, sizeof err) != 0) {
             fprintf(stderr, "%s: --rate: %s\n", prog, err);
             return 2;
         }
     }
-    if (print_config) {
+    if (ta_settings_check(s, err, sizeof err) != 0) {
+        fprintf(stderr, "%s: configuration: %s\n", prog, err);
+        return 2;
+    }
+    return -1;
+}
+
+int main(int argc, char **argv)
+{
+    options o;
+    ta_settings settings;
+    int rc = parse_cli(argc, argv, &o);
+    if (rc >= 0) {
+        return rc;
+    }
+    if ((rc = load_settings(&o, &settings)) >= 0) {
+        return rc;
+    }
+    if (o.print_config) {
         ta_settings_print(&settings, stdout);
         return 0;
     }
-    cfg = settings.filter;
-    if (log != NULL) {
-        if (in1 != NULL || in2 != NULL) {
+    if (o.log != NULL) {
+        if (o.in1 != NULL || o.in2 != NULL) {
             fprintf(stderr, "%s: --log reads both INSs from the capture: no --ins1/--ins2\n", prog);
             return 2;
         }
-        return run_log(&settings, log, out, out_log, lenient, quiet, state_out);
+        return run_log(&settings, &o);
     }
-    if (out_log != NULL || lenient) {
+    if (o.out_log != NULL || o.lenient) {
         fprintf(stderr, "%s: --out-log and --lenient go with --log\n", prog);
         return 2;
     }
-    if (in1 == NULL || in2 == NULL || out == NULL) {
+    if (o.in1 == NULL || o.in2 == NULL || o.out == NULL) {
         fprintf(stderr, "%s: --ins1, --ins2 and --out are required (see --help)\n", prog);
         return 2;
     }
-    if (ta_init(&f, &cfg) != TA_OK) {
-        fprintf(stderr, "%s: invalid configuration\n", prog);
-        return 2;
-    }
-    if (ta_csv_open(&r1, in1) != 0) {
-        fprintf(stderr, "%s: %s\n", prog, r1.err);
-        return 1;
-    }
-    memset(&w, 0, sizeof w);
-    if (ta_csv_open(&w.rd, in2) != 0) {
-        fprintf(stderr, "%s: %s\n", prog, w.rd.err);
-        return 1;
-    }
-    fo = strcmp(out, "-") == 0 ? stdout : fopen(out, "w");
-    if (fo == NULL) {
-        fprintf(stderr, "%s: %s: cannot write: %s\n", prog, out, strerror(errno));
-        return 1;
-    }
-    fprintf(fo, "t,dtheta_arcsec,dgamma_arcsec,dpsi_arcsec,sigma_dtheta_arcsec,"
-                "sigma_dgamma_arcsec,sigma_dpsi_arcsec,converged,healthy,gated,rejected\n");
-    period_us = rate > 0 ? (int64_t)llround(1e6 / rate) : 0;
-    for (;;) {
-        ta_epoch e;
-        int rc = ta_csv_next(&r1, &e.t_us, &e.ins1), got;
-        ta_status st;
-        if (rc < 0) {
-            fprintf(stderr, "%s: %s\n", prog, r1.err);
-            return 1;
-        }
-        if (rc == 0) {
-            break;
-        }
-        ++n1;
-        if (window_advance(&w, e.t_us) != 0) {
-            fprintf(stderr, "%s: %s\n", prog, w.rd.err);
-            return 1;
-        }
-        got = window_sample(&w, e.t_us, (int64_t)llround((double)cfg.max_gap_s * 1e6), &e.ins2);
-        if (got == 0) {
-            ++unpaired;
-            continue;
-        }
-        exact += got == 1;
-        interp += got == 2;
-        e.has_specific_force = 0;
-        st = ta_step(&f, &e);
-        if (st < 0) {
-            ++rejected;
-            continue;
-        }
-        gaps += st == TA_GAP;
-        if (!have_out || period_us == 0 || e.t_us >= next_out) {
-            ta_get_estimate(&f, &est);
-            write_row(fo, &est);
-            next_out = (have_out ? next_out : e.t_us) + period_us;
-            while (period_us > 0 && next_out <= e.t_us) {
-                next_out += period_us;
-            }
-            have_out = 1;
-        }
-    }
-    ta_get_estimate(&f, &est);
-    if (have_out && est.t_us != 0 && period_us > 0 && next_out - period_us != est.t_us) {
-        write_row(fo, &est);   /* the final estimate always ends the file */
-    }
-    if (fo != stdout && fclose(fo) != 0) {
-        fprintf(stderr, "%s: %s: write failed: %s\n", prog, out, strerror(errno));
-        return 1;
-    }
-    ta_csv_close(&r1);
-    ta_csv_close(&w.rd);
-    if (n1 - unpaired == 0) {
-        fprintf(stderr, "%s: no INS1 epoch has an INS2 epoch at or around its time: "
-                "different time bases?\n", prog);
-        return 1;
-    }
-    if (!quiet) {
-        static const char *axis[3] = {"dtheta", "dgamma", "dpsi"};
-        printf("epochs: %lu INS1, %lu paired (%lu exact, %lu interpolated), %lu unpaired, "
-               "%lu rejected, %lu gaps, %lu updates gated\n",
-               n1, exact + interp, exact, interp, unpaired, rejected, gaps,
-               (unsigned long)est.count.gated);
-        printf("model %s, %s\n", cfg.model == TA_MODEL_PAPER ? "paper" : "dcm",
-               (est.flags & TA_FLAG_HEALTHY) ? "healthy" : "NOT healthy");
-        for (i = 0; i < 3; ++i) {
-            printf("%-7s %12.4f arcsec  sigma %8.4f  %s\n", axis[i],
-                   (double)est.angle[i] * ARCSEC_PER_RAD, (double)est.sigma[i] * ARCSEC_PER_RAD,
-                   (est.flags & (TA_FLAG_CONV_THETA << i)) ? "converged" : "not converged");
-        }
-    }
-    return save_final(&f, state_out);
+    return run_csv(&settings, &o);
 }

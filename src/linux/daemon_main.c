@@ -468,7 +468,7 @@ static int parse_args(int argc, char **argv, int *reset, int *print_config)
             }
             rc = daemon_key(&D.o, key, val, err, sizeof err);
             if (rc == 1) {
-                if (strncmp(key, "bus.", 4) != 0 && !ta_config_has_key(key)) {
+                if (!ta_config_has_key(key)) {
                     fprintf(stderr, "%s: unknown option '--%s' (see --help; --print-config lists "
                             "the keys)\n", prog, key);
                     return 2;
@@ -500,6 +500,10 @@ int main(int argc, char **argv)
     rc = parse_args(argc, argv, &reset, &print_config);
     if (rc != 0) {
         return rc;
+    }
+    if (ta_settings_check(&D.s, why, sizeof why) != 0) {
+        fprintf(stderr, "%s: configuration: %s\n", prog, why);
+        return 2;
     }
     if (print_config) {
         printf("iface = %s\nstate_file = %s\nsave_every_s = %g\nrealtime = %d\nrt_priority = %d\n"

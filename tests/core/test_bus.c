@@ -272,8 +272,8 @@ static void test_frames_reordered_within_and_across_epochs(void **state)
     feed(mix, na + nb, 100000);
     assert_int_equal(bus.count.epochs[0], 2);
     assert_int_equal(bus.count.late, 0);
-    assert_true(bus.queue_n == 2 && bus.queue[bus.queue_head].t_us == 1000 &&
-                bus.queue[(bus.queue_head + 1) % TA_BUS_PAIR_QUEUE].t_us == 6000);
+    assert_true(ta_pair_waiting(&bus.pair) == 2 && ta_pair_waiting_t(&bus.pair, 0) == 1000 &&
+                ta_pair_waiting_t(&bus.pair, 1) == 6000);
 }
 
 static void test_duplicates_dropped(void **state)

@@ -1,0 +1,277 @@
+/* The configuration keys (twinalign/keys.h): the one table, and what walks it. */
+#include <string.h>
+
+#include "internal.h"
+#include "twinalign/keys.h"
+
+#define F(field) ((uint16_t)offsetof(ta_config, field))
+#define B(field) ((uint16_t)offsetof(ta_bus_config, field))
+
+/* name, group, kind, per_ins, blob, offset, unit, def, lo, hi, idef, ilo, ihi, names, help */
+#define REAL(name, per, blob, unit, def, lo, hi, help) \
+    {#name, TA_KEYS_FILTER, TA_KEY_REAL, per, blob, F(name), unit, TA_R(def), TA_R(lo), TA_R(hi), \
+     0, 0, 0, NULL, help}
+#define BUSKEY(name, kind, field, unit, idef, ilo, ihi, help) \
+    {"bus." name, TA_KEYS_BUS, kind, 0, 0, field, unit, 0, 0, 0, idef, ilo, ihi, NULL, help}
+
+static const ta_key KEYS[] = {
+    {"model", TA_KEYS_FILTER, TA_KEY_ENUM, 0, 18, F(model), "", 0, 0, 0, TA_MODEL_DCM,
+     TA_MODEL_DCM, TA_MODEL_PAPER, "dcm|paper", "attitude measurement model: dcm or paper"},
+    {"fuse_every", TA_KEYS_FILTER, TA_KEY_UINT, 0, 19, F(fuse_every), "epochs", 0, 0, 0, 4, 1,
+     16, NULL, "fuse the measurements averaged over this many epochs"},
+    REAL(rate_hz, 0, 1, "Hz", 200, 1, 10000, "nominal epoch rate [Hz]"),
+    REAL(max_gap_s, 0, 2, "s", 0.1, 1e-4, 3600, "longer steps are gaps [s]"),
+    REAL(gyro_bias_dph, 1, 3, "deg/h", 0.01, 0, 1e4, "gyro constant drift, 1 sigma [deg/h]"),
+    REAL(gyro_arw_dpsh, 1, 4, "deg/sqrt(h)", 0.001, 0, 100, "gyro angle random walk [deg/sqrt(h)]"),
+    REAL(gyro_bias_rw_dph_sqrth, 0, 5, "deg/h/sqrt(h)", 0.001, 0, 1000,
+         "relative drift random walk [deg/h/sqrt(h)]"),
+    REAL(accel_bias_ug, 1, 6, "ug", 50, 0, 1e5, "accelerometer constant bias, 1 sigma [ug]"),
+    REAL(accel_vrw_ugpshz, 1, 7, "ug/sqrt(Hz)", 0.2, 0, 1e5,
+         "accelerometer velocity random walk [ug/sqrt(Hz)]"),
+    REAL(accel_bias_rw_ug_sqrts, 0, 8, "ug/sqrt(s)", 0.01, 0, 1e4,
+         "relative bias random walk [ug/sqrt(s)]"),
+    REAL(vel_noise_mps, 0, 9, "m/s", 1e-3, 1e-6, 10, "velocity-difference noise [m/s]"),
+    REAL(att_noise_arcsec, 0, 10, "arcsec", 1, 1e-3, 3600, "attitude-difference noise [arcsec]"),
+    REAL(init_vel_sigma_mps, 0, 11, "m/s", 0.1, 1e-4, 100,
+         "initial velocity-difference sigma [m/s]"),
+    REAL(init_att_sigma_arcsec, 0, 12, "arcsec", 600, 1e-2, 36000,
+         "initial platform-angle sigma [arcsec]"),
+    REAL(init_mis_sigma_deg, 0, 13, "deg", 1, 1e-4, 30, "initial misalignment sigma [deg]"),
+    REAL(converged_sigma_arcsec, 0, 14, "arcsec", 2, 1e-3, 3600,
+         "converged below this sigma [arcsec]"),
+    REAL(gate_sigma, 0, 15, "sigma", 6, 0, 1000, "innovation gate [sigmas], 0 = off"),
+    REAL(reset_after_s, 0, 16, "s", 1, 1e-2, 3600,
+         "re-open INS error states after this long gated [s]"),
+    REAL(max_speed_mps, 0, 17, "m/s", 300, 1, 3000,
+         "input validation: largest velocity component [m/s]"),
+    BUSKEY("ins1_base", TA_KEY_ID, B(ins_base[0]), "", 0x100u, 0, 0x1FFFFFFFu,
+           "first ID of INS1's six messages"),
+    BUSKEY("ins2_base", TA_KEY_ID, B(ins_base[1]), "", 0x110u, 0, 0x1FFFFFFFu,
+           "first ID of INS2's six messages"),
+    BUSKEY("out_base", TA_KEY_ID, B(out_base), "", 0x180u, 0, 0x1FFFFFFFu,
+           "first ID of the six output messages"),
+    BUSKEY("extended", TA_KEY_FLAG, B(extended), "", 0, 0, 1, "1: 29-bit IDs, 0: 11-bit"),
+    BUSKEY("epoch_timeout_ms", TA_KEY_MS, B(epoch_timeout_us), "ms", 20000u, 1, 1000000000u,
+           "incomplete epochs dropped after [ms]"),
+    BUSKEY("stream_timeout_ms", TA_KEY_MS, B(stream_timeout_us), "ms", 50000u, 1, 1000000000u,
+           "a stream silent this long is not alive [ms]"),
+    BUSKEY("pos_max_age_ms", TA_KEY_MS, B(pos_max_age_us), "ms", 1000000u, 1, 1000000000u,
+           "position advanced by velocity at most this long [ms]"),
+    BUSKEY("pair_max_span_ms", TA_KEY_MS, B(pair_max_span_us), "ms", 20000u, 1, 1000000000u,
+           "INS2 interpolated over at most this [ms]"),
+    BUSKEY("out_rate_hz", TA_KEY_HZ, B(out_period_us), "Hz", 100000u, 1, 4000000000u,
+           "estimate output rate [Hz], 0 = none"),
+    BUSKEY("status_rate_hz", TA_KEY_HZ, B(status_period_us), "Hz", 1000000u, 1, 4000000000u,
+           "status output rate [Hz], 0 = none"),
+};
+#undef REAL
+#undef BUSKEY
+#undef F
+#undef B
+
+#define NKEYS (sizeof KEYS / sizeof KEYS[0])
+
+const ta_key *ta_keys(size_t *n)
+{
+    if (n != NULL) {
+        *n = NKEYS;
+    }
+    return KEYS;
+}
+
+const ta_key *ta_key_find(const char *name, int *ins)
+{
+    size_t i;
+    int which = -1;
+    if (name == NULL) {
+        return NULL;
+    }
+    if (strncmp(name, "ins1.", 5) == 0 || strncmp(name, "ins2.", 5) == 0) {
+        which = name[3] - '1';
+        name += 5;
+    }
+    if (ins != NULL) {
+        *ins = which;
+    }
+    for (i = 0; i < NKEYS; ++i) {
+        if (strcmp(KEYS[i].name, name) == 0) {
+            return which >= 0 && !KEYS[i].per_ins ? NULL : &KEYS[i];
+        }
+    }
+    return NULL;
+}
+
+static size_t value_size(const ta_key *k)
+{
+    switch (k->kind) {
+    case TA_KEY_REAL: return sizeof(ta_real);
+    case TA_KEY_ENUM: return sizeof(ta_model);
+    case TA_KEY_FLAG: return sizeof(int);
+    default: return sizeof(uint32_t);
+    }
+}
+
+const void *ta_key_field_const(const ta_key *k, const void *cfg, int ins)
+{
+    if (k == NULL || cfg == NULL) {
+        return NULL;
+    }
+    return (const char *)cfg + k->offset + (k->per_ins && ins > 0 ? value_size(k) : 0u);
+}
+
+void *ta_key_field(const ta_key *k, void *cfg, int ins)
+{
+    if (k == NULL || cfg == NULL) {
+        return NULL;
+    }
+    return (char *)cfg + k->offset + (k->per_ins && ins > 0 ? value_size(k) : 0u);
+}
+
+/* The value of an integer-like key as uint32_t (negative enums and flags read as huge). */
+static uint32_t get_u32(const ta_key *k, const void *p)
+{
+    switch (k->kind) {
+    case TA_KEY_ENUM: {
+        const ta_model m = *(const ta_model *)p;
+        return (int)m < 0 ? 0xFFFFFFFFu : (uint32_t)m;
+    }
+    case TA_KEY_FLAG: {
+        const int v = *(const int *)p;
+        return v < 0 ? 0xFFFFFFFFu : (uint32_t)v;
+    }
+    default: return *(const uint32_t *)p;
+    }
+}
+
+int ta_key_in_range(const ta_key *k, const void *cfg, int ins)
+{
+    const void *p = ta_key_field_const(k, cfg, ins);
+    if (p == NULL) {
+        return 0;
+    }
+    if (k->kind == TA_KEY_REAL) {
+        const ta_real v = *(const ta_real *)p;
+        return ta_finite(v) && v >= k->lo && v <= k->hi;
+    } else {
+        const uint32_t v = get_u32(k, p);
+        return (k->kind == TA_KEY_HZ && v == 0) || (v >= k->ilo && v <= k->ihi);
+    }
+}
+
+/* Every key of one group to its default. */
+void ta_keys_default(int group, void *cfg)
+{
+    size_t i;
+    int ins;
+    for (i = 0; i < NKEYS; ++i) {
+        const ta_key *k = &KEYS[i];
+        if (k->group != group) {
+            continue;
+        }
+        for (ins = 0; ins <= (k->per_ins ? 1 : 0); ++ins) {
+            void *p = ta_key_field(k, cfg, ins);
+            switch (k->kind) {
+            case TA_KEY_REAL: *(ta_real *)p = k->def; break;
+            case TA_KEY_ENUM: *(ta_model *)p = (ta_model)k->idef; break;
+            case TA_KEY_FLAG: *(int *)p = (int)k->idef; break;
+            default: *(uint32_t *)p = k->idef; break;
+            }
+        }
+    }
+}
+
+int ta_keys_equal(int group, const void *a, const void *b)
+{
+    size_t i;
+    int ins;
+    if (a == NULL || b == NULL) {
+        return 0;
+    }
+    for (i = 0; i < NKEYS; ++i) {
+        const ta_key *k = &KEYS[i];
+        if (k->group != group) {
+            continue;
+        }
+        for (ins = 0; ins <= (k->per_ins ? 1 : 0); ++ins) {
+            const void *x = ta_key_field_const(k, a, ins), *y = ta_key_field_const(k, b, ins);
+            if (k->kind == TA_KEY_REAL ? *(const ta_real *)x != *(const ta_real *)y
+                                       : get_u32(k, x) != get_u32(k, y)) {
+                return 0;
+            }
+        }
+    }
+    return 1;
+}
+
+static const char *first_out_of_range(int group, const void *cfg)
+{
+    size_t i;
+    int ins;
+    for (i = 0; i < NKEYS; ++i) {
+        if (KEYS[i].group != group) {
+            continue;
+        }
+        for (ins = 0; ins <= (KEYS[i].per_ins ? 1 : 0); ++ins) {
+            if (!ta_key_in_range(&KEYS[i], cfg, ins)) {
+                return KEYS[i].name;
+            }
+        }
+    }
+    return NULL;
+}
+
+const char *ta_config_problem(const ta_config *c)
+{
+    const char *bad;
+    if (c == NULL) {
+        return "no configuration";
+    }
+    if ((bad = first_out_of_range(TA_KEYS_FILTER, c)) != NULL) {
+        return bad;
+    }
+    if (c->max_gap_s * c->rate_hz < 1) {
+        return "max_gap_s, rate_hz: max_gap_s is shorter than one epoch (1 / rate_hz)";
+    }
+    return NULL;
+}
+
+static int overlap(uint32_t a, uint32_t b)
+{
+    return a < b + TA_BUS_MSGS && b < a + TA_BUS_MSGS;
+}
+
+const char *ta_bus_config_problem(const ta_bus_config *c)
+{
+    static const char *const beyond[3] = {
+        "bus.ins1_base, bus.extended: INS1's six IDs do not fit in the ID width",
+        "bus.ins2_base, bus.extended: INS2's six IDs do not fit in the ID width",
+        "bus.out_base, bus.extended: the six output IDs do not fit in the ID width"};
+    const char *bad;
+    uint32_t limit;
+    int i;
+    if (c == NULL) {
+        return "no configuration";
+    }
+    if ((bad = first_out_of_range(TA_KEYS_BUS, c)) != NULL) {
+        return bad;
+    }
+    limit = c->extended ? (1ul << 29) : (1ul << 11);
+    {
+        const uint32_t base[3] = {c->ins_base[0], c->ins_base[1], c->out_base};
+        for (i = 0; i < 3; ++i) {
+            if (base[i] >= limit || limit - base[i] < TA_BUS_MSGS) {
+                return beyond[i];
+            }
+        }
+    }
+    if (overlap(c->ins_base[0], c->ins_base[1])) {
+        return "bus.ins1_base, bus.ins2_base: INS1's and INS2's six IDs overlap";
+    }
+    if (overlap(c->ins_base[0], c->out_base)) {
+        return "bus.ins1_base, bus.out_base: INS1's and the output IDs overlap";
+    }
+    if (overlap(c->ins_base[1], c->out_base)) {
+        return "bus.ins2_base, bus.out_base: INS2's and the output IDs overlap";
+    }
+    return NULL;
+}
