@@ -13,6 +13,7 @@ endif()
 set(TA_SCALAR "double" CACHE STRING "Scalar type of the core used by the programs: float or double")
 set_property(CACHE TA_SCALAR PROPERTY STRINGS float double)
 option(TA_BUILD_TESTS "Build the CMocka unit tests" ON)
+option(TA_ENABLE_ASSERT "Check the core's invariants (TA_ASSERT; tools/setup turns it on)" OFF)
 
 set(TA_WARNINGS -Wall -Wextra -Wpedantic -Werror -Wshadow -Wstrict-prototypes
     -Wmissing-prototypes -Wdouble-promotion -Wfloat-conversion -Wcast-qual -Wvla)

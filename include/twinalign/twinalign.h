@@ -27,6 +27,16 @@
  * C_b^n = Rz(-heading) Rx(pitch) Ry(roll), C_b2^b1 = Rz(dpsi) Rx(dtheta) Ry(dgamma).
  *
  * Scalar type: ta_real is float or double (twinalign/scalar.h), chosen at build time.
+ *
+ * Errors, across the whole API (this header, bus.h, pair.h, keys.h): a function that can fail
+ * returns a ta_status (negative = error, and then nothing was changed); one that returns a
+ * count returns it (>= 0) or a negative ta_status (TA_ERR_ARG for NULL arguments); ta_save,
+ * whose count is a size_t, returns 0 on error; a void function ignores NULL arguments.
+ *
+ * Invariants. The core checks the conditions its code relies on with TA_ASSERT (internal.h):
+ * off by default; a build that defines TA_ENABLE_ASSERT=1 calls
+ * void ta_assert_failed(const char *file, int line, const char *expr), which the integrator
+ * provides (the host build and its tests: src/host/assert_fail.c, which aborts).
  */
 #ifndef TWINALIGN_H
 #define TWINALIGN_H
@@ -53,6 +63,16 @@ enum {
     TA_X_EPS_X, TA_X_EPS_Y, TA_X_EPS_Z,
     TA_X_NAB_X, TA_X_NAB_Y, TA_X_NAB_Z,
     TA_X_MU_THETA, TA_X_MU_GAMMA, TA_X_MU_PSI
+};
+
+/** State groups: first index (TA_X_*) and size (TA_N_*). */
+enum {
+    TA_X_VEL = TA_X_VE, TA_N_VEL = 2,        /**< velocity difference dV_E, dV_N */
+    TA_X_PHI = TA_X_PHI_E, TA_N_PHI = 3,     /**< platform angles */
+    TA_X_POS = TA_X_DLON, TA_N_POS = 2,      /**< position difference */
+    TA_X_EPS = TA_X_EPS_X, TA_N_EPS = 3,     /**< relative gyro drift */
+    TA_X_NAB = TA_X_NAB_X, TA_N_NAB = 3,     /**< relative accelerometer bias */
+    TA_X_MU = TA_X_MU_THETA, TA_N_MU = 3     /**< misalignment error */
 };
 
 /** Result of every call. Negative values are errors; the filter state is then untouched. */
@@ -250,6 +270,15 @@ ta_status ta_step(ta_filter *f, const ta_epoch *e);
  * Returns TA_OK, or TA_ERR_ARG on NULL. Before the first epoch it does nothing.
  */
 ta_status ta_rebase(ta_filter *f);
+
+/** Nonzero once an epoch has been accepted (ta_init clears it). O(1). NULL gives 0. */
+int ta_initialised(const ta_filter *f);
+
+/** Nonzero between ta_rebase and the epoch that starts the new time line. O(1). NULL: 0. */
+int ta_rebase_pending(const ta_filter *f);
+
+/** The configuration the filter runs with. O(1). NULL for a NULL f. */
+const ta_config *ta_filter_config(const ta_filter *f);
 
 /** The current estimate. O(1). Before the first epoch: angles 0, flags without INITIALISED. */
 void ta_get_estimate(const ta_filter *f, ta_estimate *out);

@@ -8,6 +8,7 @@ set(TA_CORE_SOURCES
   keys.c
   pair.c
   filter.c
+  measurement.c
   estimate.c
   blob.c
   interp.c
@@ -17,6 +18,12 @@ set(TA_CORE_SOURCES
   generated/ta_can.c
 )
 
+if(TA_ENABLE_ASSERT)
+  add_library(twinalign_assert STATIC ${PROJECT_SOURCE_DIR}/src/host/assert_fail.c)
+  target_compile_options(twinalign_assert PRIVATE ${TA_WARNINGS})
+  set_target_properties(twinalign_assert PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()
+
 foreach(scalar ${TA_CORE_SCALARS})
   add_library(twinalign_core_${scalar} STATIC ${TA_CORE_SOURCES})
   target_include_directories(twinalign_core_${scalar}
@@ -25,6 +32,11 @@ foreach(scalar ${TA_CORE_SCALARS})
   target_compile_options(twinalign_core_${scalar} PRIVATE ${TA_WARNINGS})
   if(scalar STREQUAL "float")
     target_compile_definitions(twinalign_core_${scalar} PUBLIC TA_USE_FLOAT=1)
+  endif()
+  if(TA_ENABLE_ASSERT)
+    # invariants checked (twinalign.h, "Invariants"); the host's hook aborts
+    target_compile_definitions(twinalign_core_${scalar} PRIVATE TA_ENABLE_ASSERT=1)
+    target_link_libraries(twinalign_core_${scalar} PUBLIC twinalign_assert)
   endif()
   if(CMAKE_CROSSCOMPILING)
     # what firmware links: libtwinalign.a; the stack analysis reads the call graph GCC writes

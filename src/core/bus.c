@@ -153,7 +153,7 @@ static void deliver(ta_bus *b, int ins, const ta_bus_slot *sl, int64_t now)
             t = (int64_t)sl->tag;
             ta_pair_reset(&b->pair);
             b->count.unpaired = b->pair.count.unpaired;
-            if (!b->filter.rebase) { /* the other INS's restart needs no second one */
+            if (!ta_rebase_pending(&b->filter)) { /* the other INS's restart needs no second one */
                 (void)ta_rebase(&b->filter);
             }
         } else if (d <= 0) {
@@ -282,6 +282,8 @@ static ta_bus_slot *slot_for(ta_bus *b, int ins, uint8_t counter, int64_t now)
                 pick = i;
             }
         }
+        TA_ASSERT(pick >= 0); /* every slot is open or waiting, and a waiting one needs an open
+                                 older one: some slot is open */
         ++b->count.incomplete;
         sl[pick].state = SLOT_FREE;
         flush(b, ins, now);
@@ -378,7 +380,7 @@ static int emit(ta_bus *b, int64_t now, ta_can_frame *out)
     ta_estimate est;
     int n = 0;
     const int due_out = b->cfg.out_period_us > 0 && now >= b->next_out_us &&
-                        b->filter.initialised;
+                        ta_initialised(&b->filter);
     const unsigned alive = (ta_bus_alive(b, 0) ? 1u : 0u) | (ta_bus_alive(b, 1) ? 2u : 0u);
     /* a stream lost or back is news: the status goes out at once, not at the next second */
     const int due_status = b->cfg.status_period_us > 0 &&
@@ -408,7 +410,7 @@ static int emit(ta_bus *b, int64_t now, ta_can_frame *out)
         v.ins_alive[1] = (alive & 2u) != 0;
         b->alive_sent = alive;
         b->have_status = 1;
-        v.model = b->filter.cfg.model == TA_MODEL_PAPER;
+        v.model = ta_filter_config(&b->filter)->model == TA_MODEL_PAPER;
         v.epochs = est.count.used;
         v.rejected = est.count.gated + est.count.rejected_input;
         v.latency_us = b->worst_latency_us;

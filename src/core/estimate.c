@@ -22,6 +22,21 @@ static int covariance_healthy(const ta_filter *f)
     return 1;
 }
 
+int ta_initialised(const ta_filter *f)
+{
+    return f != NULL && f->initialised;
+}
+
+int ta_rebase_pending(const ta_filter *f)
+{
+    return f != NULL && f->rebase;
+}
+
+const ta_config *ta_filter_config(const ta_filter *f)
+{
+    return f == NULL ? NULL : &f->cfg;
+}
+
 void ta_get_estimate(const ta_filter *f, ta_estimate *out)
 {
     ta_mat3 chat;

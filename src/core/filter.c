@@ -103,12 +103,13 @@ static void add_pending_noise(ta_filter *f)
  * innov is the residual against the prior, corrected here for the part of this epoch's update
  * already applied (dx). Returns 0, or 1 if the innovation gate rejected it.
  */
-static int scalar_update(ta_filter *f, const int *idx, const ta_real *val, int m, ta_real innov,
-                         ta_real r, ta_real dx[TA_NX])
+int ta_scalar_update(ta_filter *f, const int *idx, const ta_real *val, int m, ta_real innov,
+                     ta_real r, ta_real dx[TA_NX])
 {
     ta_real kg[TA_NX];
     ta_ud_meas z;
     int i, k;
+    TA_ASSERT(m > 0 && m <= TA_NX);
     for (k = 0; k < m; ++k) {
         innov -= val[k] * dx[idx[k]];
     }
@@ -202,16 +203,13 @@ ta_status ta_rebase(ta_filter *f)
     return TA_OK;
 }
 
-/* This epoch's residuals against the estimate held since the last fusion, into the sums. */
+/* This epoch's residuals against the estimate held since the last fusion, into the sums, with
+ * the INS1 quantities the propagation to their mean time needs. */
 static void accumulate(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1, const ta_mat3 *c2)
 {
-    ta_real r[3];
-    ta_mat3 chat, ephi;
-    int i;
-    int k;
-    for (i = 0; i < 2; ++i) {
-        f->acc_r[i] += (e->ins2.vel[i] - e->ins1.vel[i]) - f->x[TA_X_VE + i];
-    }
+    int i, k;
+    ta_velocity_residual(f, e);
+    ta_attitude_residual_sum(f, c1, c2);
     f->acc_dt_us += e->t_us - f->t_fused_us;
     for (i = 0; i < 3; ++i) {
         f->acc_v[i] += e->ins1.vel[i];
@@ -222,16 +220,6 @@ static void accumulate(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1, const
     f->acc_lat += e->ins1.lat;
     f->acc_alt += e->ins1.alt;
     f->n_vel++;
-    memcpy(chat.m, f->c_est, sizeof chat.m);
-    memcpy(ephi.m, f->e_phi, sizeof ephi.m);
-    if (ta_attitude_residual(f->cfg.model, c1, c2, &ephi, &chat, r, f->jac) != 0) {
-        f->count.att_skipped++;
-    } else {
-        for (i = 0; i < 3; ++i) {
-            f->acc_r[2 + i] += r[i];
-        }
-        f->n_att++;
-    }
     if (e->has_specific_force) {
         for (i = 0; i < 3; ++i) {
             f->acc_f[i] += c1->m[i][0] * e->f_b1[0] + c1->m[i][1] * e->f_b1[1] + c1->m[i][2] * e->f_b1[2];
@@ -248,34 +236,14 @@ static void accumulate(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1, const
 static void fuse(ta_filter *f, const ta_real x0[TA_NX], const ta_mat3 *c1)
 {
     ta_real dx[TA_NX];
-    int i, k, gated = 0;
+    int i;
     for (i = 0; i < TA_NX; ++i) {
         dx[i] = f->x[i] - x0[i];
         f->x[i] = x0[i];
     }
-    for (i = 0; i < 2 && f->n_vel > 0; ++i) {
-        const int idx = TA_X_VE + i;
-        const ta_real one = 1;
-        gated |= scalar_update(f, &idx, &one, 1, f->acc_r[i] / (ta_real)f->n_vel,
-                               f->r_e[0] / (ta_real)f->n_vel, dx);
-    }
-    track_gating(f, 0, gated);
-    gated = 0;
-    for (i = 0; i < 3 && f->n_att > 0; ++i) {
-        int idx[6];
-        ta_real val[6];
-        const ta_real (*jac)[3] = (const ta_real (*)[3])f->jac;
-        for (k = 0; k < 3; ++k) {       /* h = J [-I | C_b1^n] on (phi, mu) */
-            idx[k] = TA_X_PHI_E + k;
-            val[k] = -jac[i][k];
-            idx[3 + k] = TA_X_MU_THETA + k;
-            val[3 + k] = jac[i][0] * c1->m[0][k] + jac[i][1] * c1->m[1][k] + jac[i][2] * c1->m[2][k];
-        }
-        gated |= scalar_update(f, idx, val, 6, f->acc_r[2 + i] / (ta_real)f->n_att,
-                               f->r_e[1] / (ta_real)f->n_att, dx);
-    }
+    track_gating(f, 0, ta_velocity_fuse(f, dx));
     if (f->n_att > 0) {
-        track_gating(f, 1, gated);
+        track_gating(f, 1, ta_attitude_fuse(f, c1, dx));
     }
     for (i = 0; i < TA_NX; ++i) {
         f->x[i] += dx[i];
@@ -342,6 +310,7 @@ static void propagate_and_fuse(ta_filter *f, int gap)
     const ta_real dt = (ta_real)(t_mean - f->t_fused_us) * TA_R(1e-6);
     ta_mat3 c1;
     int i, k;
+    TA_ASSERT(f->n_vel > 0); /* every epoch is in the sums before a fusion */
     for (i = 0; i < 3; ++i) {
         vmean[i] = f->acc_v[i] / n;
         for (k = 0; k < 3; ++k) {

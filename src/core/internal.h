@@ -5,6 +5,15 @@
 #include "rotation.h"
 #include "twinalign/twinalign.h"
 
+/* TA_ASSERT(cond): an invariant the code relies on (twinalign.h, "Invariants"). */
+#if defined(TA_ENABLE_ASSERT) && TA_ENABLE_ASSERT
+void ta_assert_failed(const char *file, int line, const char *expr);
+#define TA_ASSERT(c) ((c) ? (void)0 : ta_assert_failed(__FILE__, __LINE__, #c))
+#else
+#define TA_ASSERT(c) ((void)0)
+#endif
+#include "twinalign/twinalign.h"
+
 /** Nonzero if v is neither NaN nor infinite (no isfinite(): freestanding builds). */
 int ta_finite(ta_real v);
 
@@ -31,5 +40,21 @@ void ta_refresh_derived(ta_filter *f);
 
 /** CRC-32 (zlib's polynomial, reflected, init and final xor 0xFFFFFFFF) of n bytes. */
 uint32_t ta_crc32(const uint8_t *p, size_t n);
+
+/**
+ * One scalar measurement z = h x + v, var(v) = r, h given by its m nonzeros (idx, val):
+ * Bierman's update of the factors, innovation gate (cfg.gate_sigma), the state correction
+ * summed into dx. innov is the residual against the prior; the part of this fusion already in
+ * dx is taken off it here. Returns 0, or 1 if the gate rejected it (counted). O(n^2).
+ */
+int ta_scalar_update(ta_filter *f, const int *idx, const ta_real *val, int m, ta_real innov,
+                     ta_real r, ta_real dx[TA_NX]);
+
+/* The measurements (measurement.c): a residual into the sums at every epoch, a fusion of the
+ * averages at every fusion (each returns nonzero if an update was gated). */
+void ta_velocity_residual(ta_filter *f, const ta_epoch *e);
+int ta_velocity_fuse(ta_filter *f, ta_real dx[TA_NX]);
+void ta_attitude_residual_sum(ta_filter *f, const ta_mat3 *c1, const ta_mat3 *c2);
+int ta_attitude_fuse(ta_filter *f, const ta_mat3 *c1, ta_real dx[TA_NX]);
 
 #endif

@@ -1,6 +1,7 @@
 /* Pairing of INS2 with INS1 epochs by time tag (twinalign/pair.h). */
 #include <string.h>
 
+#include "internal.h"
 #include "twinalign/pair.h"
 
 ta_status ta_pair_init(ta_pair *p, uint32_t max_span_us)
@@ -64,6 +65,7 @@ int ta_pair_next(ta_pair *p, ta_epoch *out)
     if (p == NULL || out == NULL) {
         return -1;
     }
+    TA_ASSERT(p->n >= 0 && p->n <= TA_PAIR_QUEUE && p->n2 >= 0 && p->n2 <= 2);
     while (p->n > 0 && p->n2 > 0) {
         const ta_timed_sample *e1 = &p->queue[p->head];
         const ta_timed_sample *a = &p->prev, *b = &p->last;

@@ -325,7 +325,7 @@ static int run_log(const ta_settings *s, const options *o)
         return rc;
     }
     /* the final estimate goes out too: the receive clock moves on by one output period */
-    if (s->bus.out_period_us > 0 && r.bus.filter.initialised) {
+    if (s->bus.out_period_us > 0 && ta_initialised(&r.bus.filter)) {
         ta_can_frame out_frames[TA_BUS_MAX_OUT];
         const int64_t t_end = r.t_last + (int64_t)s->bus.out_period_us;
         const int n = ta_bus_poll(&r.bus, t_end, out_frames);

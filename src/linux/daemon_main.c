@@ -232,7 +232,7 @@ static void try_connect(int64_t now)
 static void save_state(const char *when)
 {
     char err[512];
-    if (D.o.state_file[0] == '\0' || !D.bus.filter.initialised) {
+    if (D.o.state_file[0] == '\0' || !ta_initialised(&D.bus.filter)) {
         return; /* nothing learnt yet: keep whatever the file holds */
     }
     if (ta_state_save(D.o.state_file, &D.bus.filter, err, sizeof err) != 0) {
@@ -348,7 +348,7 @@ static void tick(uint64_t expirations, int64_t period_us, int64_t *next_save, in
     } else if (now - D.last_rx_us > 1000000 && !ta_iface_up(D.o.iface)) {
         iface_down("interface down");
     }
-    if (D.o.state_file[0] != '\0' && now >= *next_save && D.bus.filter.initialised) {
+    if (D.o.state_file[0] != '\0' && now >= *next_save && ta_initialised(&D.bus.filter)) {
         save_state("periodic");
         *next_save = now + (int64_t)(D.o.save_every_s * 1e6);
     }
