@@ -191,12 +191,20 @@ typedef struct {
     ta_real val[TA_F_MAX];
 } ta_sparse;
 
+/** A scalar measurement projected onto the factors (internal; ta_work holds one). */
+typedef struct {
+    ta_real f[TA_NX], v[TA_NX];
+    ta_real r, s;
+} ta_ud_meas;
+
 /** Scratch of a fusion: not state, never saved, meaningless between calls. It lives in the
  * filter rather than on the stack so that an ECU's stack stays small. */
 typedef struct {
     ta_real rows[TA_NY][TA_NX];          /* F's dynamic rows, dense */
     ta_sparse F;                         /* the same, as nonzeros */
     ta_real a[TA_NY][TA_NX], b[TA_NY][TA_NX], w[TA_NY][2 * TA_NY]; /* time update */
+    ta_ud_meas z;                        /* scalar update: the projected measurement, */
+    ta_real kg[TA_NX];                   /* and its gain */
 } ta_work;
 
 /** Covariance factors P = U D U^T, U unit upper triangular, stored by columns:
@@ -208,7 +216,7 @@ typedef struct {
 
 /**
  * The filter. Treat as opaque: its layout may change between versions; persist it only
- * through ta_save / ta_restore. 3560 bytes in double, 1824 in float (x86-64).
+ * through ta_save / ta_restore. 7928 bytes in double, 4056 in float (x86-64).
  */
 typedef struct {
     ta_config cfg;

@@ -27,7 +27,7 @@ endif()
 foreach(scalar ${TA_CORE_SCALARS})
   add_library(twinalign_core_${scalar} STATIC ${TA_CORE_SOURCES})
   target_include_directories(twinalign_core_${scalar}
-    PUBLIC ${PROJECT_SOURCE_DIR}/include
+    PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(twinalign_core_${scalar} PRIVATE ${TA_WARNINGS})
   if(scalar STREQUAL "float")
@@ -41,13 +41,11 @@ foreach(scalar ${TA_CORE_SCALARS})
   if(CMAKE_CROSSCOMPILING)
     # what firmware links: libtwinalign.a; the stack analysis reads the call graph GCC writes
     set_target_properties(twinalign_core_${scalar} PROPERTIES OUTPUT_NAME twinalign)
+    target_compile_definitions(twinalign_core_${scalar} PRIVATE TA_KEYS_NO_HELP=1)
     target_compile_options(twinalign_core_${scalar} PRIVATE -fstack-usage -fcallgraph-info=su)
     target_link_libraries(twinalign_core_${scalar} PUBLIC m)
   else()
-    find_library(TA_LIBM m)
-    if(TA_LIBM)
-      target_link_libraries(twinalign_core_${scalar} PUBLIC ${TA_LIBM})
-    endif()
+    target_link_libraries(twinalign_core_${scalar} PUBLIC m)
   endif()
 endforeach()
 
@@ -55,3 +53,34 @@ if(NOT TA_SCALAR MATCHES "^(float|double)$")
   message(FATAL_ERROR "TA_SCALAR must be float or double, got '${TA_SCALAR}'")
 endif()
 add_library(twinalign::core ALIAS twinalign_core_${TA_SCALAR})
+add_library(twinalign::twinalign ALIAS twinalign_core_${TA_SCALAR})
+
+# cmake --install: headers, libtwinalign.a (the core of TA_SCALAR: on a host as on each ECU
+# preset), the CMake package (find_package(twinalign) -> twinalign::twinalign) and twinalign.pc.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set_target_properties(twinalign_core_${TA_SCALAR} PROPERTIES OUTPUT_NAME twinalign EXPORT_NAME twinalign)
+set(TA_INSTALL_TARGETS twinalign_core_${TA_SCALAR})
+if(TA_ENABLE_ASSERT)
+  list(APPEND TA_INSTALL_TARGETS twinalign_assert)
+endif()
+install(TARGETS ${TA_INSTALL_TARGETS} EXPORT twinalignTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/twinalign DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT twinalignTargets NAMESPACE twinalign:: FILE twinalignTargets.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/twinalign)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/twinalignConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/twinalignConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/twinalign)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/twinalignConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/twinalignConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/twinalignConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/twinalign)
+if(TA_SCALAR STREQUAL "float")
+  set(TA_PC_CFLAGS "-DTA_USE_FLOAT=1")
+else()
+  set(TA_PC_CFLAGS "")
+endif()
+configure_file(${PROJECT_SOURCE_DIR}/cmake/twinalign.pc.in ${CMAKE_CURRENT_BINARY_DIR}/twinalign.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/twinalign.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

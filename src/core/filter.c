@@ -106,19 +106,19 @@ static void add_pending_noise(ta_filter *f)
 int ta_scalar_update(ta_filter *f, const int *idx, const ta_real *val, int m, ta_real innov,
                      ta_real r, ta_real dx[TA_NX])
 {
-    ta_real kg[TA_NX];
-    ta_ud_meas z;
+    ta_ud_meas *z = &f->work.z;
+    ta_real *kg = f->work.kg;
     int i, k;
     TA_ASSERT(m > 0 && m <= TA_NX);
     for (k = 0; k < m; ++k) {
         innov -= val[k] * dx[idx[k]];
     }
-    ta_ud_prepare(&f->cov, idx, val, m, r, &z);
-    if (f->cfg.gate_sigma > 0 && innov * innov > sq(f->cfg.gate_sigma) * z.s) {
+    ta_ud_prepare(&f->cov, idx, val, m, r, z);
+    if (f->cfg.gate_sigma > 0 && innov * innov > sq(f->cfg.gate_sigma) * z->s) {
         f->count.gated++;
         return 1;
     }
-    ta_ud_update(&f->cov, &z, kg);
+    ta_ud_update(&f->cov, z, kg);
     for (i = 0; i < TA_NX; ++i) {
         dx[i] += kg[i] * innov;
     }

@@ -1,5 +1,4 @@
 /* The configuration keys (twinalign/keys.h): the one table, and what walks it. */
-#include <string.h>
 
 #include "internal.h"
 #include "twinalign/keys.h"
@@ -7,18 +6,25 @@
 #define F(field) ((uint16_t)offsetof(ta_config, field))
 #define B(field) ((uint16_t)offsetof(ta_bus_config, field))
 
+/* An ECU build (TA_KEYS_NO_HELP) keeps the names and drops the help lines from its flash. */
+#if defined(TA_KEYS_NO_HELP) && TA_KEYS_NO_HELP
+#define HELP(s) ""
+#else
+#define HELP(s) s
+#endif
+
 /* name, group, kind, per_ins, blob, offset, unit, def, lo, hi, idef, ilo, ihi, names, help */
 #define REAL(name, per, blob, unit, def, lo, hi, help) \
     {#name, TA_KEYS_FILTER, TA_KEY_REAL, per, blob, F(name), unit, TA_R(def), TA_R(lo), TA_R(hi), \
-     0, 0, 0, NULL, help}
+     0, 0, 0, NULL, HELP(help)}
 #define BUSKEY(name, kind, field, unit, idef, ilo, ihi, help) \
-    {"bus." name, TA_KEYS_BUS, kind, 0, 0, field, unit, 0, 0, 0, idef, ilo, ihi, NULL, help}
+    {"bus." name, TA_KEYS_BUS, kind, 0, 0, field, unit, 0, 0, 0, idef, ilo, ihi, NULL, HELP(help)}
 
 static const ta_key KEYS[] = {
     {"model", TA_KEYS_FILTER, TA_KEY_ENUM, 0, 18, F(model), "", 0, 0, 0, TA_MODEL_DCM,
-     TA_MODEL_DCM, TA_MODEL_PAPER, "dcm|paper", "attitude measurement model: dcm or paper"},
+     TA_MODEL_DCM, TA_MODEL_PAPER, "dcm|paper", HELP("attitude measurement model: dcm or paper")},
     {"fuse_every", TA_KEYS_FILTER, TA_KEY_UINT, 0, 19, F(fuse_every), "epochs", 0, 0, 0, 4, 1,
-     16, NULL, "fuse the measurements averaged over this many epochs"},
+     16, NULL, HELP("fuse the measurements averaged over this many epochs")},
     REAL(rate_hz, 0, 1, "Hz", 200, 1, 10000, "nominal epoch rate [Hz]"),
     REAL(max_gap_s, 0, 2, "s", 0.1, 1e-4, 3600, "longer steps are gaps [s]"),
     REAL(gyro_bias_dph, 1, 3, "deg/h", 0.01, 0, 1e4, "gyro constant drift, 1 sigma [deg/h]"),
@@ -64,6 +70,7 @@ static const ta_key KEYS[] = {
     BUSKEY("status_rate_hz", TA_KEY_HZ, B(status_period_us), "Hz", 1000000u, 1, 4000000000u,
            "status output rate [Hz], 0 = none"),
 };
+#undef HELP
 #undef REAL
 #undef BUSKEY
 #undef F
@@ -79,6 +86,16 @@ const ta_key *ta_keys(size_t *n)
     return KEYS;
 }
 
+/* No strcmp: an ECU's library may use nothing of libc but memset and memcpy. */
+static int same(const char *a, const char *b)
+{
+    while (*a != '\0' && *a == *b) {
+        ++a;
+        ++b;
+    }
+    return *a == *b;
+}
+
 const ta_key *ta_key_find(const char *name, int *ins)
 {
     size_t i;
@@ -86,7 +103,8 @@ const ta_key *ta_key_find(const char *name, int *ins)
     if (name == NULL) {
         return NULL;
     }
-    if (strncmp(name, "ins1.", 5) == 0 || strncmp(name, "ins2.", 5) == 0) {
+    if (name[0] == 'i' && name[1] == 'n' && name[2] == 's' && (name[3] == '1' || name[3] == '2') &&
+        name[4] == '.') {
         which = name[3] - '1';
         name += 5;
     }
@@ -94,7 +112,7 @@ const ta_key *ta_key_find(const char *name, int *ins)
         *ins = which;
     }
     for (i = 0; i < NKEYS; ++i) {
-        if (strcmp(KEYS[i].name, name) == 0) {
+        if (same(KEYS[i].name, name)) {
             return which >= 0 && !KEYS[i].per_ins ? NULL : &KEYS[i];
         }
     }
@@ -131,10 +149,8 @@ void *ta_key_field(const ta_key *k, void *cfg, int ins)
 static uint32_t get_u32(const ta_key *k, const void *p)
 {
     switch (k->kind) {
-    case TA_KEY_ENUM: {
-        const ta_model m = *(const ta_model *)p;
-        return (int)m < 0 ? 0xFFFFFFFFu : (uint32_t)m;
-    }
+    case TA_KEY_ENUM: /* a negative value (where enums are signed) becomes out of range */
+        return (uint32_t)*(const ta_model *)p;
     case TA_KEY_FLAG: {
         const int v = *(const int *)p;
         return v < 0 ? 0xFFFFFFFFu : (uint32_t)v;

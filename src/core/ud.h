@@ -26,10 +26,6 @@ void ta_ud_time_update(ta_ud *p, ta_work *wk, const ta_sparse *F, ta_real dt,
                        const ta_real qdt[TA_NY]);
 
 /** A scalar measurement projected on the factors: f = U^T h^T, v = D f, s = h P h^T + r. */
-typedef struct {
-    ta_real f[TA_NX], v[TA_NX];
-    ta_real r, s;
-} ta_ud_meas;
 
 /**
  * Project the measurement h x + v, var(v) = r, h sparse (idx, val, m nonzeros), onto the

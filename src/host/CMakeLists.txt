@@ -27,3 +27,7 @@ target_include_directories(twinalign_model PRIVATE ${PROJECT_SOURCE_DIR}/src/cor
 target_compile_options(twinalign_model PRIVATE ${TA_WARNINGS} -Wno-missing-prototypes)
 set_target_properties(twinalign_model PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 set_target_properties(twinalign_core_double PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+include(GNUInstallDirs)
+install(TARGETS twinalign twinalign_model RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

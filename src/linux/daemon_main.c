@@ -484,33 +484,34 @@ static int parse_args(int argc, char **argv, int *reset, int *print_config)
     return 0;
 }
 
-int main(int argc, char **argv)
+static void print_config(void)
 {
-    int reset = 0, print_config = 0, rc, tfd, sfd;
-    struct epoll_event ev;
-    struct itimerspec its;
-    sigset_t sigs;
-    int64_t period_us, next_save, next_log;
-    char why[512];
+    printf("iface = %s\nstate_file = %s\nsave_every_s = %g\nrealtime = %d\nrt_priority = %d\n"
+           "tick_hz = %g\nlog_every_s = %g\nreconnect_max_s = %g\n",
+           D.o.iface, D.o.state_file, D.o.save_every_s, D.o.realtime, D.o.rt_priority,
+           D.o.tick_hz, D.o.log_every_s, D.o.reconnect_max_s);
+    ta_settings_print(&D.s, stdout);
+}
 
+/* Options, configuration file and flags, checked as a whole. Returns -1 to go on, or the
+ * exit status. */
+static int configure(int argc, char **argv, int *reset)
+{
+    char why[512];
+    int print = 0, rc;
     opts_default(&D.o);
     ta_settings_default(&D.s);
     D.fd = -1;
     D.in_epoll = -1;
-    rc = parse_args(argc, argv, &reset, &print_config);
-    if (rc != 0) {
+    if ((rc = parse_args(argc, argv, reset, &print)) != 0) {
         return rc;
     }
     if (ta_settings_check(&D.s, why, sizeof why) != 0) {
         fprintf(stderr, "%s: configuration: %s\n", prog, why);
         return 2;
     }
-    if (print_config) {
-        printf("iface = %s\nstate_file = %s\nsave_every_s = %g\nrealtime = %d\nrt_priority = %d\n"
-               "tick_hz = %g\nlog_every_s = %g\nreconnect_max_s = %g\n",
-               D.o.iface, D.o.state_file, D.o.save_every_s, D.o.realtime, D.o.rt_priority,
-               D.o.tick_hz, D.o.log_every_s, D.o.reconnect_max_s);
-        ta_settings_print(&D.s, stdout);
+    if (print) {
+        print_config();
         return 0;
     }
     if (D.o.iface[0] == '\0') {
@@ -523,93 +524,134 @@ int main(int argc, char **argv)
         return 2;
     }
     ta_bus_set_hook(&D.bus, on_step, NULL);
-    if (D.o.state_file[0] != '\0') {
-        if (reset) {
-            ta_log(TA_LOG_NOTICE, "--reset: calibrating from scratch (%s will be overwritten)",
-                   D.o.state_file);
-        } else {
-            const int got = ta_state_load(D.o.state_file, &D.s.filter, &D.bus.filter, why, sizeof why);
-            if (got > 0) {
-                ta_estimate e;
-                (void)ta_rebase(&D.bus.filter);
-                ta_bus_report(&D.bus, TA_BUS_HOST_RESUMED, 0);
-                ta_get_estimate(&D.bus.filter, &e);
-                ta_log(TA_LOG_NOTICE, "resumed from %s: dtheta %.2f dgamma %.2f dpsi %.2f arcsec, "
-                       "sigma %.2f %.2f %.2f", D.o.state_file, (double)e.angle[0] * ARCSEC_PER_RAD,
-                       (double)e.angle[1] * ARCSEC_PER_RAD, (double)e.angle[2] * ARCSEC_PER_RAD,
-                       (double)e.sigma[0] * ARCSEC_PER_RAD, (double)e.sigma[1] * ARCSEC_PER_RAD,
-                       (double)e.sigma[2] * ARCSEC_PER_RAD);
-            } else if (got == 0) {
-                ta_log(TA_LOG_NOTICE, "no saved state at %s: calibrating from scratch", D.o.state_file);
-            } else {
-                ta_log(TA_LOG_WARNING, "state file %s ignored: %s; calibrating from scratch",
-                       D.o.state_file, why);
-            }
-        }
-        if (access(D.o.state_file, F_OK) != 0) {
-            /* find out now, not at the first save, whether the state can be written at all */
-            char dir[1024];
-            const char *slash = strrchr(D.o.state_file, '/');
-            snprintf(dir, sizeof dir, "%.*s", slash == NULL ? 1 : (int)(slash - D.o.state_file),
-                     slash == NULL ? "." : (slash == D.o.state_file ? "/" : D.o.state_file));
-            if (access(dir, W_OK) != 0) {
-                ta_log(TA_LOG_ERR, "state directory %s not writable (%s): the calibration will "
-                       "not survive a restart (--state-file, or StateDirectory= in the unit)",
-                       dir, strerror(errno));
-            }
-        }
-    } else {
-        ta_log(TA_LOG_NOTICE, "no state file: the calibration starts from scratch at every start");
-    }
-    if (D.o.realtime) {
-        go_realtime();
-    }
+    return -1;
+}
 
+/* The saved calibration, unless --reset: resumed on a new time line, or reported and ignored. */
+static void resume_state(int reset)
+{
+    char why[512];
+    int got;
+    if (reset) {
+        ta_log(TA_LOG_NOTICE, "--reset: calibrating from scratch (%s will be overwritten)",
+               D.o.state_file);
+        return;
+    }
+    got = ta_state_load(D.o.state_file, &D.s.filter, &D.bus.filter, why, sizeof why);
+    if (got > 0) {
+        ta_estimate e;
+        (void)ta_rebase(&D.bus.filter);
+        ta_bus_report(&D.bus, TA_BUS_HOST_RESUMED, 0);
+        ta_get_estimate(&D.bus.filter, &e);
+        ta_log(TA_LOG_NOTICE, "resumed from %s: dtheta %.2f dgamma %.2f dpsi %.2f arcsec, "
+               "sigma %.2f %.2f %.2f", D.o.state_file, (double)e.angle[0] * ARCSEC_PER_RAD,
+               (double)e.angle[1] * ARCSEC_PER_RAD, (double)e.angle[2] * ARCSEC_PER_RAD,
+               (double)e.sigma[0] * ARCSEC_PER_RAD, (double)e.sigma[1] * ARCSEC_PER_RAD,
+               (double)e.sigma[2] * ARCSEC_PER_RAD);
+    } else if (got == 0) {
+        ta_log(TA_LOG_NOTICE, "no saved state at %s: calibrating from scratch", D.o.state_file);
+    } else {
+        ta_log(TA_LOG_WARNING, "state file %s ignored: %s; calibrating from scratch",
+               D.o.state_file, why);
+    }
+}
+
+/* Find out now, not at the first save, whether the state can be written at all. */
+static void check_state_dir(void)
+{
+    char dir[1024];
+    const char *slash = strrchr(D.o.state_file, '/');
+    if (access(D.o.state_file, F_OK) == 0) {
+        return;
+    }
+    snprintf(dir, sizeof dir, "%.*s", slash == NULL ? 1 : (int)(slash - D.o.state_file),
+             slash == NULL ? "." : (slash == D.o.state_file ? "/" : D.o.state_file));
+    if (access(dir, W_OK) != 0) {
+        ta_log(TA_LOG_ERR, "state directory %s not writable (%s): the calibration will "
+               "not survive a restart (--state-file, or StateDirectory= in the unit)",
+               dir, strerror(errno));
+    }
+}
+
+/* Signals as a file descriptor, the deadline timer, the epoll set. Returns 0, or -1 (logged). */
+static int setup_loop(int *sfd, int *tfd, int64_t *period_us)
+{
+    struct epoll_event ev;
+    struct itimerspec its;
+    sigset_t sigs;
     sigemptyset(&sigs);
     sigaddset(&sigs, SIGTERM);
     sigaddset(&sigs, SIGINT);
     sigaddset(&sigs, SIGHUP);
     signal(SIGPIPE, SIG_IGN);
     if (sigprocmask(SIG_BLOCK, &sigs, NULL) != 0 ||
-        (sfd = signalfd(-1, &sigs, SFD_NONBLOCK | SFD_CLOEXEC)) < 0 ||
-        (tfd = timerfd_create(CLOCK_MONOTONIC, TFD_NONBLOCK | TFD_CLOEXEC)) < 0 ||
+        (*sfd = signalfd(-1, &sigs, SFD_NONBLOCK | SFD_CLOEXEC)) < 0 ||
+        (*tfd = timerfd_create(CLOCK_MONOTONIC, TFD_NONBLOCK | TFD_CLOEXEC)) < 0 ||
         (D.ep = epoll_create1(EPOLL_CLOEXEC)) < 0) {
         ta_log(TA_LOG_ERR, "cannot set up the loop: %s", strerror(errno));
-        return 1;
+        return -1;
     }
-    period_us = (int64_t)(1e6 / D.o.tick_hz);
+    *period_us = (int64_t)(1e6 / D.o.tick_hz);
     memset(&its, 0, sizeof its);
-    its.it_interval.tv_sec = (time_t)(period_us / 1000000);
-    its.it_interval.tv_nsec = (long)(period_us % 1000000) * 1000;
+    its.it_interval.tv_sec = (time_t)(*period_us / 1000000);
+    its.it_interval.tv_nsec = (long)(*period_us % 1000000) * 1000;
     its.it_value = its.it_interval;
-    if (timerfd_settime(tfd, 0, &its, NULL) != 0) {
+    if (timerfd_settime(*tfd, 0, &its, NULL) != 0) {
         ta_log(TA_LOG_ERR, "timerfd_settime: %s", strerror(errno));
-        return 1;
+        return -1;
     }
     memset(&ev, 0, sizeof ev);
     ev.events = EPOLLIN;
-    ev.data.fd = tfd;
-    epoll_ctl(D.ep, EPOLL_CTL_ADD, tfd, &ev);
-    ev.data.fd = sfd;
-    epoll_ctl(D.ep, EPOLL_CTL_ADD, sfd, &ev);
-    D.reconnect_at = 0;
-    D.backoff_us = 100000;
-    D.last_rx_us = ta_mono_us();
-    try_connect(ta_mono_us());
-    if (D.fd < 0) {
-        ta_log(TA_LOG_WARNING, "%s: not up yet; retrying every %g s at most", D.o.iface,
-               D.o.reconnect_max_s);
-    }
-    next_save = ta_mono_us() + (int64_t)(D.o.save_every_s * 1e6);
-    next_log = ta_mono_us() + (int64_t)(D.o.log_every_s * 1e6);
-    ta_log(TA_LOG_INFO, "running on %s: INS1 0x%X, INS2 0x%X, outputs 0x%X (%s IDs), %g Hz deadline",
-           D.o.iface, (unsigned)D.s.bus.ins_base[0], (unsigned)D.s.bus.ins_base[1],
-           (unsigned)D.s.bus.out_base, D.s.bus.extended ? "29-bit" : "11-bit", D.o.tick_hz);
+    ev.data.fd = *tfd;
+    epoll_ctl(D.ep, EPOLL_CTL_ADD, *tfd, &ev);
+    ev.data.fd = *sfd;
+    epoll_ctl(D.ep, EPOLL_CTL_ADD, *sfd, &ev);
+    return 0;
+}
 
+/* Pending signals: SIGHUP saves; SIGTERM/SIGINT save and return 1 (stop). */
+static int on_signals(int sfd)
+{
+    struct signalfd_siginfo si;
+    while (read(sfd, &si, sizeof si) == (ssize_t)sizeof si) {
+        int64_t t0;
+        if (si.ssi_signo == SIGHUP) {
+            save_state("SIGHUP");
+            continue;
+        }
+        t0 = ta_mono_us();
+        save_state(si.ssi_signo == SIGTERM ? "SIGTERM" : "SIGINT");
+        log_status("stopped");
+        ta_log(TA_LOG_INFO, "stop took %ld us (state saved)", (long)(ta_mono_us() - t0));
+        return 1;
+    }
+    return 0;
+}
+
+/* The socket reported an event: frames, or an error that takes the interface down. */
+static void on_socket(uint32_t events)
+{
+    if (events & (EPOLLERR | EPOLLHUP) && !(events & EPOLLIN)) {
+        int e = 0;
+        socklen_t l = sizeof e;
+        getsockopt(D.fd, SOL_SOCKET, SO_ERROR, &e, &l);
+        iface_down(e ? strerror(e) : "socket error");
+    } else {
+        (void)read_frames(RX_BATCH);
+    }
+}
+
+/* The loop until SIGTERM/SIGINT (returns 0) or a broken epoll (1). */
+static int run_loop(int sfd, int tfd, int64_t period_us)
+{
+    int64_t next_save = ta_mono_us() + (int64_t)(D.o.save_every_s * 1e6);
+    int64_t next_log = ta_mono_us() + (int64_t)(D.o.log_every_s * 1e6);
     for (;;) {
         struct epoll_event evs[4];
         int n, i;
         if (D.fd >= 0 && D.in_epoll != D.fd) {
+            struct epoll_event ev;
+            memset(&ev, 0, sizeof ev);
             ev.events = EPOLLIN;
             ev.data.fd = D.fd;
             if (epoll_ctl(D.ep, EPOLL_CTL_ADD, D.fd, &ev) == 0) {
@@ -624,19 +666,7 @@ int main(int argc, char **argv)
         for (i = 0; i < n; ++i) {
             const int fd = evs[i].data.fd;
             if (fd == sfd) {
-                struct signalfd_siginfo si;
-                while (read(sfd, &si, sizeof si) == (ssize_t)sizeof si) {
-                    if (si.ssi_signo == SIGHUP) {
-                        save_state("SIGHUP");
-                        continue;
-                    }
-                    {
-                        const int64_t t0 = ta_mono_us();
-                        save_state(si.ssi_signo == SIGTERM ? "SIGTERM" : "SIGINT");
-                        log_status("stopped");
-                        ta_log(TA_LOG_INFO, "stop took %ld us (state saved)",
-                               (long)(ta_mono_us() - t0));
-                    }
+                if (on_signals(sfd)) {
                     return 0;
                 }
             } else if (fd == tfd) {
@@ -645,15 +675,41 @@ int main(int argc, char **argv)
                     tick(exp, period_us, &next_save, &next_log);
                 }
             } else if (fd == D.fd) {
-                if (evs[i].events & (EPOLLERR | EPOLLHUP) && !(evs[i].events & EPOLLIN)) {
-                    int e = 0;
-                    socklen_t l = sizeof e;
-                    getsockopt(D.fd, SOL_SOCKET, SO_ERROR, &e, &l);
-                    iface_down(e ? strerror(e) : "socket error");
-                } else {
-                    (void)read_frames(RX_BATCH);
-                }
+                on_socket(evs[i].events);
             }
         }
     }
+}
+
+int main(int argc, char **argv)
+{
+    int reset = 0, rc, tfd = -1, sfd = -1;
+    int64_t period_us;
+    if ((rc = configure(argc, argv, &reset)) >= 0) {
+        return rc;
+    }
+    if (D.o.state_file[0] != '\0') {
+        resume_state(reset);
+        check_state_dir();
+    } else {
+        ta_log(TA_LOG_NOTICE, "no state file: the calibration starts from scratch at every start");
+    }
+    if (D.o.realtime) {
+        go_realtime();
+    }
+    if (setup_loop(&sfd, &tfd, &period_us) != 0) {
+        return 1;
+    }
+    D.reconnect_at = 0;
+    D.backoff_us = 100000;
+    D.last_rx_us = ta_mono_us();
+    try_connect(ta_mono_us());
+    if (D.fd < 0) {
+        ta_log(TA_LOG_WARNING, "%s: not up yet; retrying every %g s at most", D.o.iface,
+               D.o.reconnect_max_s);
+    }
+    ta_log(TA_LOG_INFO, "running on %s: INS1 0x%X, INS2 0x%X, outputs 0x%X (%s IDs), %g Hz deadline",
+           D.o.iface, (unsigned)D.s.bus.ins_base[0], (unsigned)D.s.bus.ins_base[1],
+           (unsigned)D.s.bus.out_base, D.s.bus.extended ? "29-bit" : "11-bit", D.o.tick_hz);
+    return run_loop(sfd, tfd, period_us);
 }

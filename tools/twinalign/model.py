@@ -1,10 +1,15 @@
 """The C core's error model (F) and measurement matrix (H), through libtwinalign_model.so.
 
 The observability analysis must use exactly the matrices the filter uses; rather than a
-second implementation, this loads them from the core (built by tools/setup into build/).
+second implementation, this loads them from the core: the library named by the environment
+variable TWINALIGN_MODEL_LIB, else the one tools/setup builds into build/, else an installed
+one (`cmake --install` puts it in <prefix>/lib; found beside this Python or by the loader).
 """
 
 import ctypes
+import ctypes.util
+import os
+import sys
 from functools import lru_cache
 from pathlib import Path
 
@@ -17,12 +22,31 @@ MU = (13, 14, 15)
 MODELS = {"dcm": 0, "paper": 1}
 
 
+LIB_NAME = "libtwinalign_model.so"
+
+
+def library_path():
+    """Where the model library is: $TWINALIGN_MODEL_LIB, build/, or an installed copy."""
+    env = os.environ.get("TWINALIGN_MODEL_LIB")
+    if env:
+        if not Path(env).is_file():
+            raise FileNotFoundError(f"TWINALIGN_MODEL_LIB={env}: no such file")
+        return str(env)
+    places = [ROOT / "build" / LIB_NAME, Path(sys.prefix) / "lib" / LIB_NAME,
+              Path("/usr/local/lib") / LIB_NAME, Path("/usr/lib") / LIB_NAME]
+    for p in places:
+        if p.is_file():
+            return str(p)
+    found = ctypes.util.find_library("twinalign_model")
+    if found:
+        return found
+    raise FileNotFoundError(f"{LIB_NAME} not found (TWINALIGN_MODEL_LIB, {places[0]}, an installed "
+                            "copy): build first (tools/setup) or cmake --install")
+
+
 @lru_cache(maxsize=1)
 def _lib():
-    path = ROOT / "build" / "libtwinalign_model.so"
-    if not path.is_file():
-        raise FileNotFoundError(f"{path} is missing: build first (tools/setup)")
-    lib = ctypes.CDLL(str(path))
+    lib = ctypes.CDLL(library_path())
     dp = np.ctypeslib.ndpointer(dtype=np.float64, flags="C_CONTIGUOUS")
     lib.ta_export_F.argtypes = [ctypes.c_double, ctypes.c_double, dp, dp, dp, dp]
     lib.ta_export_H.argtypes = [ctypes.c_int, dp, dp, dp, dp]
