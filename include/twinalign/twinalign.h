@@ -205,6 +205,7 @@ typedef struct {
     ta_real a[TA_NY][TA_NX], b[TA_NY][TA_NX], w[TA_NY][2 * TA_NY]; /* time update */
     ta_ud_meas z;                        /* scalar update: the projected measurement, */
     ta_real kg[TA_NX];                   /* and its gain */
+    ta_real dx[TA_NX], half[TA_NX];      /* state propagation; a fusion's correction (dx) */
 } ta_work;
 
 /** Covariance factors P = U D U^T, U unit upper triangular, stored by columns:

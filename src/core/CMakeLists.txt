@@ -29,7 +29,8 @@ foreach(scalar ${TA_CORE_SCALARS})
   target_include_directories(twinalign_core_${scalar}
     PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_options(twinalign_core_${scalar} PRIVATE ${TA_WARNINGS})
+  # the core also keeps every implicit conversion that may change a value or sign explicit
+  target_compile_options(twinalign_core_${scalar} PRIVATE ${TA_WARNINGS} -Wconversion -Wsign-conversion)
   if(scalar STREQUAL "float")
     target_compile_definitions(twinalign_core_${scalar} PUBLIC TA_USE_FLOAT=1)
   endif()

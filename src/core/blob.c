@@ -244,7 +244,7 @@ uint32_t ta_crc32(const uint8_t *p, size_t n)
 size_t ta_save(const ta_filter *f, uint8_t *buf, size_t cap)
 {
     /* the walk takes a non-const filter for loading; in IO_SAVE it only reads it */
-    ta_filter *src = (ta_filter *)(uintptr_t)f;
+    ta_filter *src = (ta_filter *)(uintptr_t)f; /* NOLINT(performance-no-int-to-ptr) */
     io_t io;
     uint32_t crc;
     int i;

@@ -76,7 +76,7 @@ void ta_get_estimate(const ta_filter *f, ta_estimate *out)
     out->flags = TA_FLAG_INITIALISED;
     for (i = 0; i < 3; ++i) {
         if (out->sigma[i] < f->cfg.converged_sigma_arcsec * TA_ARCSEC) {
-            out->flags |= TA_FLAG_CONV_THETA << i;
+            out->flags |= (uint32_t)TA_FLAG_CONV_THETA << i;
         }
     }
     if (covariance_healthy(f)) {

@@ -62,8 +62,9 @@ void ta_attitude_dcm(const ta_ins_sample *s, ta_mat3 *c)
 /* x <- Phi x;  P <- Phi P Phi^T + Q dt with Phi = I + dt F (I + dt/2 F). */
 static void propagate(ta_filter *f, const ta_sparse *F, ta_real dt)
 {
-    ta_real dx[TA_NX] = {0}, half[TA_NX], qdt[TA_NY];
+    ta_real *dx = f->work.dx, *half = f->work.half, qdt[TA_NY];
     int k, i;
+    memset(dx, 0, sizeof f->work.dx);
     for (k = 0; k < F->n; ++k) {
         dx[F->row[k]] += F->val[k] * f->x[F->col[k]];
     }
@@ -235,7 +236,7 @@ static void accumulate(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1, const
  */
 static void fuse(ta_filter *f, const ta_real x0[TA_NX], const ta_mat3 *c1)
 {
-    ta_real dx[TA_NX];
+    ta_real *dx = f->work.dx;
     int i;
     for (i = 0; i < TA_NX; ++i) {
         dx[i] = f->x[i] - x0[i];
