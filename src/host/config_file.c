@@ -276,10 +276,50 @@ int ta_settings_load(ta_settings *s, const char *path, ta_settings_extra extra, 
     return 0;
 }
 
+/* Significant digits of the integer part of |v| (1 below 1): %g then needs no exponent. */
+static int int_digits(double v)
+{
+    int d = 1;
+    v = fabs(v);
+    while (v >= 10 && d < 17) {
+        v /= 10;
+        ++d;
+    }
+    return d;
+}
+
+/* The shortest decimal that reads back as v (the scalar type's own rounding). */
+static void print_real(FILE *fp, ta_real v)
+{
+    char buf[40];
+    int p;
+    for (p = int_digits((double)v); p <= 17; ++p) {
+        snprintf(buf, sizeof buf, "%.*g", p, (double)v);
+        if ((ta_real)strtod(buf, NULL) == v) {
+            break;
+        }
+    }
+    fputs(buf, fp);
+}
+
+/* The shortest rate in Hz whose period rounds back to period_us. */
+static void print_rate(FILE *fp, uint32_t period_us)
+{
+    char buf[40];
+    int p;
+    for (p = int_digits(1e6 / period_us); p <= 17; ++p) {
+        snprintf(buf, sizeof buf, "%.*g", p, 1e6 / period_us);
+        if (llround(1e6 / strtod(buf, NULL)) == (long long)period_us) {
+            break;
+        }
+    }
+    fputs(buf, fp);
+}
+
 static void print_value(FILE *fp, const ta_key *k, const void *p)
 {
     switch (k->kind) {
-    case TA_KEY_REAL: fprintf(fp, "%.9g", (double)*(const ta_real *)p); break;
+    case TA_KEY_REAL: print_real(fp, *(const ta_real *)p); break;
     case TA_KEY_ENUM: {
         const char *n = k->names;
         int i = (int)*(const ta_model *)p;
@@ -294,7 +334,11 @@ static void print_value(FILE *fp, const ta_key *k, const void *p)
     case TA_KEY_MS: fprintf(fp, "%.9g", *(const uint32_t *)p * 1e-3); break;
     case TA_KEY_HZ: {
         const uint32_t v = *(const uint32_t *)p;
-        fprintf(fp, "%.9g", v ? 1e6 / v : 0.0);
+        if (v == 0) {
+            fputs("0", fp);
+        } else {
+            print_rate(fp, v);
+        }
         break;
     }
     default: fprintf(fp, "%u", (unsigned)*(const uint32_t *)p); break;

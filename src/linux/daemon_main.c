@@ -72,7 +72,7 @@ static int daemon_key(void *user, const char *key, const char *v, char *err, siz
     daemon_opts *o = (daemon_opts *)user;
     double x;
     if (strcmp(key, "iface") == 0) {
-        if (strlen(v) >= sizeof o->iface || v[0] == '\0') {
+        if (strlen(v) >= sizeof o->iface) { /* '' leaves it unset, as --print-config shows it */
             snprintf(err, errlen, "iface: expected an interface name, got '%s'", v);
             return -1;
         }

@@ -5,6 +5,8 @@ set(TA_CORE_TESTS
   test_ud
   test_filter
   test_bus
+  test_keys
+  test_pair
 )
 
 foreach(scalar float double)

@@ -195,6 +195,43 @@ static void test_gap_resumes(void **state)
     assert_close((double)b.angle[2] / 4.848e-6, MIS[2] / 4.848e-6, 2.0);
 }
 
+/* The innovation gate: a 0.5 m/s jump of INS2's velocity is refused (counted), the estimate
+ * held; once it persists for reset_after_s the velocity states are re-opened and the filter
+ * follows the new level instead of rejecting it for ever. */
+static void test_gate_and_reset(void **state)
+{
+    ta_config c;
+    static ta_filter f;
+    ta_epoch e;
+    ta_estimate a, b;
+    int k;
+    (void)state;
+    ta_config_default(&c);
+    ta_init(&f, &c);
+    run(&f, 0, 4000);
+    ta_get_estimate(&f, &a);
+    assert_int_equal(a.count.gated, 0);
+    for (k = 4000; k < 4100; ++k) { /* 0.5 s of the jump: gated, held */
+        make_epoch(k, &e);
+        e.ins2.vel[0] += TA_R(0.5);
+        assert_int_equal(ta_step(&f, &e), TA_OK);
+    }
+    ta_get_estimate(&f, &b);
+    assert_true(b.count.gated >= 24);           /* the east row, at the 50 Hz fusions */
+    assert_int_equal(b.count.resets, a.count.resets);
+    assert_close((double)b.angle[2], (double)a.angle[2], 0.5 * 4.85e-6);
+    for (k = 4100; k < 5000; ++k) { /* it persists: the INS jumped, the states re-open */
+        make_epoch(k, &e);
+        e.ins2.vel[0] += TA_R(0.5);
+        assert_int_equal(ta_step(&f, &e), TA_OK);
+    }
+    ta_get_estimate(&f, &b);
+    assert_true(b.count.resets >= a.count.resets + 1);
+    assert_true(b.flags & TA_FLAG_HEALTHY);
+    assert_close((double)f.x[TA_X_VE], 0.5, 0.05);   /* the new offset is now a velocity error */
+    assert_close((double)b.angle[2] / 4.848e-6, MIS[2] / 4.848e-6, 2.0);
+}
+
 /* A resumed calibration on a new time line (an earlier one): it carries on, converged. */
 static void test_rebase_new_time_line(void **state)
 {
@@ -342,6 +379,7 @@ int main(void)
         cmocka_unit_test(test_config),
         cmocka_unit_test(test_estimate_before_first_epoch),
         cmocka_unit_test(test_bad_inputs),
+        cmocka_unit_test(test_gate_and_reset),
         cmocka_unit_test(test_converges_on_turning_drive),
         cmocka_unit_test(test_gap_resumes),
         cmocka_unit_test(test_rebase_new_time_line),

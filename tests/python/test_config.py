@@ -1,0 +1,114 @@
+"""Configuration text (src/host/config_file.c on the core's key table): keys in any order, the
+whole configuration checked once, and whatever --print-config prints is read back."""
+
+import subprocess
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+RUNNER = ROOT / "build" / "twinalign"
+DAEMON = ROOT / "build" / "twinalignd"
+FINDINGS = ROOT.parent / "shared" / "fuzz-findings"
+
+
+def run(*args, prog=RUNNER):
+    return subprocess.run([str(prog), *map(str, args)], capture_output=True, text=True)
+
+
+def keys_of(text):
+    out = {}
+    for line in text.splitlines():
+        line = line.split("#")[0].strip()
+        if " = " in line:
+            k, v = line.split(" = ", 1)
+            out[k] = v
+    return out
+
+
+NON_DEFAULT = ("model = paper\nfuse_every = 2\nrate_hz = 5\nmax_gap_s = 0.5\n"
+               "ins2.gyro_bias_dph = 0.05\naccel_bias_ug = 80\nbus.ins1_base = 0x110\n"
+               "bus.ins2_base = 0x100\nbus.extended = 1\nbus.out_base = 0x18FF0300\n"
+               "bus.out_rate_hz = 3\nbus.status_rate_hz = 0\nbus.pair_max_span_ms = 150\n")
+
+
+@pytest.mark.parametrize("prog", [RUNNER, DAEMON])
+def test_print_config_reads_back_identically(tmp_path, prog):
+    conf = tmp_path / "a.conf"
+    conf.write_text(NON_DEFAULT)
+    first = run("--config", conf, "--print-config", prog=prog)
+    assert first.returncode == 0, first.stderr
+    printed = tmp_path / "printed.conf"
+    printed.write_text(first.stdout)
+    second = run("--config", printed, "--print-config", prog=prog)
+    assert second.returncode == 0, second.stderr
+    assert second.stdout == first.stdout
+    k = keys_of(first.stdout)
+    assert k["model"] == "paper" and k["rate_hz"] == "5" and k["ins1.gyro_bias_dph"] == "0.01"
+    assert k["ins2.gyro_bias_dph"] == "0.05" and k["ins1.accel_bias_ug"] == "80"
+    assert k["bus.ins1_base"] == "0x110" and k["bus.out_rate_hz"] == "3"
+    assert k["bus.status_rate_hz"] == "0" and k["bus.pair_max_span_ms"] == "150"
+
+
+@pytest.mark.parametrize("text", [
+    "bus.ins1_base = 0x110\nbus.ins2_base = 0x100\n",     # each line alone overlaps the default
+    "bus.ins2_base = 0x100\nbus.ins1_base = 0x110\n",
+    "rate_hz = 5\nmax_gap_s = 0.5\n",                     # rate alone is refused with 0.1 s gaps
+    "max_gap_s = 0.5\nrate_hz = 5\n",
+])
+def test_keys_in_any_order(tmp_path, text):
+    conf = tmp_path / "o.conf"
+    conf.write_text(text)
+    r = run("--config", conf, "--print-config")
+    assert r.returncode == 0, r.stderr
+    for line in text.splitlines():
+        k, v = line.split(" = ")
+        assert keys_of(r.stdout)[k] == v
+
+
+def test_the_whole_is_checked_and_the_rule_named(tmp_path):
+    conf = tmp_path / "bad.conf"
+    conf.write_text("rate_hz = 5\n")
+    r = run("--config", conf, "--print-config")
+    assert r.returncode == 2 and "max_gap_s, rate_hz" in r.stderr, r.stderr
+    r = run("--set", "bus.ins2_base=0x103", "--print-config")
+    assert r.returncode == 2 and "bus.ins1_base, bus.ins2_base" in r.stderr
+    r = run("--bus.ins2_base", "0x103", "--print-config", prog=DAEMON)
+    assert r.returncode == 2 and "bus.ins1_base, bus.ins2_base" in r.stderr
+    r = run("--set", "bus.out_base=0x7FC", "--print-config")
+    assert r.returncode == 2 and "bus.out_base, bus.extended" in r.stderr
+    # a per-key range names the key, its range and unit
+    r = run("--set", "vel_noise_mps=1e-160", "--print-config")
+    assert r.returncode == 2 and "vel_noise_mps: value 1e-160 out of range [1e-06, 10] m/s" in r.stderr
+    r = run("--set", "bus.epoch_timeout_ms=0", "--print-config")
+    assert r.returncode == 2 and "bus.epoch_timeout_ms: value 0 out of range" in r.stderr
+    r = run("--set", "ins1.rate_hz=5", "--print-config")
+    assert r.returncode == 2 and "ins1.rate_hz: unknown key" in r.stderr
+    r = run("--rate", "1e-13", "--print-config")
+    assert r.returncode == 2 and "--rate" in r.stderr
+
+
+def test_long_lines_and_line_numbers(tmp_path):
+    conf = tmp_path / "long.conf"
+    conf.write_text("# " + "x" * 600 + " rate_hz = 50\n" + "# " + "y" * 1000 + "\n" + "rate_hz = 100\n")
+    r = run("--config", conf, "--print-config")
+    assert r.returncode == 0 and keys_of(r.stdout)["rate_hz"] == "100", r.stderr
+    conf.write_text("model = paper\n# " + "z" * 1100 + "\n")
+    r = run("--config", conf, "--print-config")
+    assert r.returncode == 1 and f"{conf}:2: line longer than 1024 characters" in r.stderr
+    conf.write_text("# " + "w" * 900 + "\nmodel = paper\nrate_hz = fast\n")
+    r = run("--config", conf, "--print-config")
+    assert r.returncode == 1 and f"{conf}:3: rate_hz: expected a number" in r.stderr
+
+
+@pytest.mark.skipif(not FINDINGS.is_dir(), reason="no shared/fuzz-findings beside this checkout")
+@pytest.mark.parametrize("name", ["config/ids_moved.conf", "config/rate_printed.conf",
+                                  "cli/long_comment_applied.conf"])
+def test_shared_config_findings(name):
+    r = run("--config", FINDINGS / name, "--print-config")
+    assert r.returncode == 0, r.stderr
+    k = keys_of(r.stdout)
+    if name.endswith("long_comment_applied.conf"):
+        assert k["rate_hz"] != "50"
+    if name.endswith("rate_printed.conf"):
+        assert k["rate_hz"] == "5" and k["max_gap_s"] == "0.5"
