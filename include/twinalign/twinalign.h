@@ -75,14 +75,24 @@ enum {
     TA_X_MU = TA_X_MU_THETA, TA_N_MU = 3     /**< misalignment error */
 };
 
+/** Time tags [us] are valid within +-TA_T_MAX_US (2^61 us, 73,000 years): every difference
+ * of two of them fits in 64 bits. ta_step refuses others (TA_ERR_RANGE). */
+#define TA_T_MAX_US ((int64_t)1 << 61)
+
+/** A gap up to this long [s] is propagated (in at most 100 sub-steps); after a longer one the
+ * INS error states are re-opened, as on a new time line (ta_rebase), the static states and the
+ * estimate kept. */
+#define TA_GAP_PROPAGATE_MAX_S 600
+
 /** Result of every call. Negative values are errors; the filter state is then untouched. */
 typedef enum {
     TA_OK = 0,
     TA_GAP = 1,              /**< epoch after a gap > max_gap_s: estimate held, time re-anchored,
+                                  INS errors propagated (or re-opened past TA_GAP_PROPAGATE_MAX_S),
                                   covariance grown for the gap; the next epoch resumes */
     TA_ERR_ARG = -1,         /**< NULL pointer or invalid configuration value */
     TA_ERR_NOT_FINITE = -2,  /**< a NaN or Inf in the epoch */
-    TA_ERR_RANGE = -3,       /**< latitude, attitude or velocity outside its valid range */
+    TA_ERR_RANGE = -3,       /**< latitude, attitude, velocity or time tag outside its range */
     TA_ERR_TIME_ORDER = -4,  /**< time tag not after the last accepted epoch */
     TA_ERR_TIME_STEP = -5,   /**< time step below half the nominal period */
     TA_ERR_BLOB_SIZE = -6,   /**< state blob buffer too small, or blob truncated */
@@ -289,7 +299,10 @@ int ta_rebase_pending(const ta_filter *f);
 /** The configuration the filter runs with. O(1). NULL for a NULL f. */
 const ta_config *ta_filter_config(const ta_filter *f);
 
-/** The current estimate. O(1). Before the first epoch: angles 0, flags without INITIALISED. */
+/** The current estimate. O(n^2) (the health check). Before the first epoch: angles 0, flags
+ * without INITIALISED.
+ * Never NaN or Inf: a state that is not finite reads as angles 0, sigma pi, flags
+ * INITIALISED only (not healthy, not converged); the next fusion restarts the calibration. */
 void ta_get_estimate(const ta_filter *f, ta_estimate *out);
 
 /**
@@ -307,7 +320,8 @@ size_t ta_blob_size(void);
 /**
  * Serialise the whole filter (configuration, state, covariance, estimate, counters) into buf:
  * little-endian, versioned, ending in a CRC-32 (zlib's). O(n^2).
- * Returns the number of bytes written, or 0 if buf is NULL or cap < ta_blob_size().
+ * Returns the number of bytes written, or 0 if buf is NULL, cap < ta_blob_size(), or the state
+ * is not finite (it is never saved).
  */
 size_t ta_save(const ta_filter *f, uint8_t *buf, size_t cap);
 

@@ -26,6 +26,10 @@ typedef struct {
     const uint8_t *in;
     size_t n;
     int bad;            /* a value failed its check */
+    /* checking the covariance takes two passes: the first keeps D, the second sums
+     * P_ii = D_i + sum_k>i U_ik^2 D_k as U goes by */
+    int have_d;
+    ta_real d[TA_NX], p[TA_NX];
 } io_t;
 
 static void io_bytes(io_t *io, uint8_t *b, size_t k)
@@ -59,14 +63,30 @@ static uint32_t io_u32(io_t *io, uint32_t *v, uint32_t max)
     return x;
 }
 
-static void io_i64(io_t *io, int64_t *v)
+static int64_t io_i64(io_t *io, int64_t *v)
 {
     uint32_t lo = (uint32_t)((uint64_t)*v & 0xFFFFFFFFu), hi = (uint32_t)((uint64_t)*v >> 32);
+    uint64_t u;
+    int64_t x;
     lo = io_u32(io, &lo, 0xFFFFFFFFu);
     hi = io_u32(io, &hi, 0xFFFFFFFFu);
+    u = ((uint64_t)hi << 32) | lo;
+    memcpy(&x, &u, sizeof x); /* two's complement, without an implementation-defined cast */
     if (io->mode == IO_LOAD) {
-        *v = (int64_t)(((uint64_t)hi << 32) | lo);
+        *v = x;
     }
+    return x;
+}
+
+/* The time line of a restored state: tags within range, the last fusion's mean time not after
+ * the last epoch, the sum of epoch times since it consistent with their count. */
+static int time_line_valid(int64_t t_last, int64_t t_fused, int64_t acc_dt, uint32_t n_vel)
+{
+    if (t_last > TA_T_MAX_US || t_last < -TA_T_MAX_US || t_fused > TA_T_MAX_US ||
+        t_fused < -TA_T_MAX_US || t_fused > t_last) {
+        return 0;
+    }
+    return acc_dt >= 0 && (n_vel == 0 ? acc_dt == 0 : acc_dt / (int64_t)n_vel <= t_last - t_fused);
 }
 
 static ta_real io_real(io_t *io, ta_real *v, enum check c)
@@ -151,20 +171,39 @@ static void walk_config(io_t *io, ta_config *cfg)
  * scratch copy (the configuration is validated as a whole after the walk). */
 static void walk(io_t *io, ta_filter *f, ta_config *cfg)
 {
-    uint32_t init = (uint32_t)(f->initialised != 0);
+    uint32_t init = (uint32_t)(f->initialised != 0), n_vel, n_att, n_f;
+    int64_t t_last, t_fused, acc_dt;
     uint32_t *counters[] = {&f->count.epochs, &f->count.used, &f->count.rejected_input,
                             &f->count.rejected_time, &f->count.gaps, &f->count.gated,
                             &f->count.att_skipped, &f->count.bounded, &f->count.resets};
     size_t i;
     int j, k;
     walk_config(io, cfg);
-    io_reals(io, f->x, TA_NX, FINITE);
     for (j = 0; j < TA_NX; ++j) {
-        for (k = 0; k < j; ++k) {
-            io_real(io, &f->cov.ut[j][k], FINITE);
+        const ta_real x = io_real(io, &f->x[j], FINITE);
+        if (io->mode == IO_CHECK && !(x * x <= 100 * ta_var_ceiling(j))) {
+            io->bad = 1;     /* an error state ten ceiling sigmas out is no state */
         }
     }
-    io_reals(io, f->cov.d, TA_NX, POSITIVE);
+    for (j = 0; j < TA_NX; ++j) {
+        for (k = 0; k < j; ++k) {  /* column j of U: U_kj */
+            const ta_real u = io_real(io, &f->cov.ut[j][k], FINITE);
+            if (io->mode == IO_CHECK && io->have_d) {
+                io->p[k] += u * u * io->d[j];
+            }
+        }
+    }
+    for (j = 0; j < TA_NX; ++j) {
+        const ta_real d = io_real(io, &f->cov.d[j], POSITIVE);
+        if (io->mode == IO_CHECK && !io->have_d) {
+            io->d[j] = d;
+        } else if (io->mode == IO_CHECK) {
+            io->p[j] += d;   /* variances within 4x the ceiling (bounded every 16 epochs) */
+            if (!ta_finite(io->p[j]) || !(io->p[j] <= 4 * ta_var_ceiling(j))) {
+                io->bad = 1;
+            }
+        }
+    }
     {
         ta_real qn = 0;                       /* a unit quaternion, or nothing to trust */
         for (j = 0; j < 4; ++j) {
@@ -186,9 +225,9 @@ static void walk(io_t *io, ta_filter *f, ta_config *cfg)
     }
     io_real(io, &f->acc_lat, FINITE);
     io_real(io, &f->acc_alt, FINITE);
-    io_i64(io, &f->t_last_us);
-    io_i64(io, &f->t_fused_us);
-    io_i64(io, &f->acc_dt_us);
+    t_last = io_i64(io, &f->t_last_us);
+    t_fused = io_i64(io, &f->t_fused_us);
+    acc_dt = io_i64(io, &f->acc_dt_us);
     init = io_u32(io, &init, 1);
     if (io->mode == IO_LOAD) {
         f->initialised = (int)init;
@@ -196,9 +235,13 @@ static void walk(io_t *io, ta_filter *f, ta_config *cfg)
     io_u32(io, &f->since_noise, 0xFFFFFFFFu);
     io_u32(io, &f->gated_run[0], 0xFFFFFFFFu);
     io_u32(io, &f->gated_run[1], 0xFFFFFFFFu);
-    io_u32(io, &f->n_vel, 16);
-    io_u32(io, &f->n_att, 16);
-    io_u32(io, &f->n_f, 16);
+    n_vel = io_u32(io, &f->n_vel, 16);
+    n_att = io_u32(io, &f->n_att, 16);
+    n_f = io_u32(io, &f->n_f, 16);
+    if (io->mode == IO_CHECK &&
+        (!time_line_valid(t_last, t_fused, acc_dt, n_vel) || n_att > n_vel || n_f > n_vel)) {
+        io->bad = 1;
+    }
     for (i = 0; i < sizeof counters / sizeof counters[0]; ++i) {
         io_u32(io, counters[i], 0xFFFFFFFFu);
     }
@@ -248,8 +291,8 @@ size_t ta_save(const ta_filter *f, uint8_t *buf, size_t cap)
     io_t io;
     uint32_t crc;
     int i;
-    if (f == NULL || buf == NULL || cap < ta_blob_size()) {
-        return 0;
+    if (f == NULL || buf == NULL || cap < ta_blob_size() || !ta_filter_finite(f)) {
+        return 0; /* a broken state is never saved */
     }
     buf[0] = 'T';
     buf[1] = 'A';
@@ -259,6 +302,7 @@ size_t ta_save(const ta_filter *f, uint8_t *buf, size_t cap)
     buf[5] = (uint8_t)(TA_BLOB_VERSION >> 8);
     buf[6] = (uint8_t)sizeof(ta_real);
     buf[7] = (uint8_t)TA_NX;
+    memset(&io, 0, sizeof io);
     io.mode = IO_SAVE;
     io.out = buf;
     io.n = HEADER;
@@ -297,17 +341,21 @@ ta_status ta_restore(ta_filter *f, const uint8_t *buf, size_t len)
     if (crc != ta_crc32(buf, size - 4)) {
         return TA_ERR_BLOB_CRC;
     }
-    /* pass 1: check every value; f is only read for addresses */
+    /* passes 1 and 2: check every value (the second with D known, for the variances); f is
+     * only read for addresses */
+    memset(&io, 0, sizeof io);
     io.mode = IO_CHECK;
     io.in = buf;
-    io.n = HEADER;
-    io.bad = 0;
-    cfg = f->cfg;
-    walk(&io, f, &cfg);
-    if (io.bad || !ta_config_valid(&cfg)) {
-        return TA_ERR_BLOB_FORMAT;
+    for (i = 0; i < 2; ++i) {
+        io.n = HEADER;
+        cfg = f->cfg;
+        walk(&io, f, &cfg);
+        if (io.bad || !ta_config_valid(&cfg)) {
+            return TA_ERR_BLOB_FORMAT;
+        }
+        io.have_d = 1;
     }
-    /* pass 2: load */
+    /* pass 3: load */
     memset(f, 0, sizeof *f);
     io.mode = IO_LOAD;
     io.n = HEADER;

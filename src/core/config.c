@@ -36,6 +36,22 @@ static ta_real sq(ta_real v)
     return v * v;
 }
 
+ta_real ta_var_ceiling(int i)
+{
+    if (i <= TA_X_VN) {
+        return TA_R(1e4);
+    } else if (i <= TA_X_PHI_U) {
+        return sq(TA_R(10.0) * DEG);
+    } else if (i <= TA_X_DLAT) {
+        return sq(TA_R(1e4) / TA_WGS84_A);
+    } else if (i <= TA_X_EPS_Z) {
+        return sq(TA_R(10.0) * DPH);
+    } else if (i <= TA_X_NAB_Z) {
+        return sq(TA_R(1e4) * UG);
+    }
+    return sq(TA_R(30.0) * DEG);
+}
+
 /* Process noise, variance bounds, measurement noise and (reset) the initial covariance from
  * the sensor grades. */
 static void noise(ta_filter *f, int reset)
@@ -52,37 +68,32 @@ static void noise(ta_filter *f, int reset)
         memset(&f->cov, 0, sizeof f->cov);
     }
     for (i = 0; i < TA_NX; ++i) {
-        ta_real p0, q, lo, hi;
+        const ta_real hi = ta_var_ceiling(i);
+        ta_real p0, q, lo;
         if (i <= TA_X_VN) {
             p0 = vel0;
             q = (sq(c->accel_vrw_ugpshz[0]) + sq(c->accel_vrw_ugpshz[1])) * sq(UG);
             lo = TA_R(1e-14);
-            hi = TA_R(1e4);
         } else if (i <= TA_X_PHI_U) {
             p0 = att0;
             q = (sq(c->gyro_arw_dpsh[0]) + sq(c->gyro_arw_dpsh[1])) * sq(DPSH);
             lo = sq(TA_R(1e-4) * TA_ARCSEC);
-            hi = sq(TA_R(10.0) * DEG);
         } else if (i <= TA_X_DLAT) {
             p0 = pos0;
             q = 0;
             lo = TA_R(1e-24);
-            hi = sq(TA_R(1e4) / TA_WGS84_A);
         } else if (i <= TA_X_EPS_Z) {
             p0 = eps0 > 0 ? eps0 : sq(TA_R(1e-4) * DPH);
             q = sq(c->gyro_bias_rw_dph_sqrth * DPH / 60);
             lo = sq(TA_R(1e-6) * DPH);
-            hi = sq(TA_R(10.0) * DPH);
         } else if (i <= TA_X_NAB_Z) {
             p0 = nab0 > 0 ? nab0 : sq(TA_R(0.1) * UG);
             q = sq(c->accel_bias_rw_ug_sqrts * UG);
             lo = sq(TA_R(1e-3) * UG);
-            hi = sq(TA_R(1e4) * UG);
         } else {
             p0 = mis0;
             q = 0;
             lo = sq(TA_R(1e-4) * TA_ARCSEC);
-            hi = sq(TA_R(30.0) * DEG);
         }
         if (reset) {
             f->cov.ut[i][i] = 1;

@@ -6,9 +6,14 @@
 #include "rotation.h"
 #include "ud.h"
 
-static int covariance_healthy(const ta_filter *f)
+int ta_filter_finite(const ta_filter *f)
 {
     int i, j;
+    for (i = 0; i < 4; ++i) {
+        if (!ta_finite(f->q_hat[i])) {
+            return 0;
+        }
+    }
     for (i = 0; i < TA_NX; ++i) {
         if (!ta_finite(f->x[i]) || !ta_finite(f->cov.d[i]) || !(f->cov.d[i] > 0)) {
             return 0;
@@ -66,7 +71,7 @@ void ta_get_estimate(const ta_filter *f, ta_estimate *out)
                          j[i][b];
                 }
             }
-            out->sigma[i] = ta_sqrt(v > 0 ? v : 0);
+            out->sigma[i] = v == v ? ta_sqrt(v > 0 ? v : 0) : v; /* a NaN stays NaN */
         }
     } else {
         for (i = 0; i < 3; ++i) {
@@ -74,13 +79,22 @@ void ta_get_estimate(const ta_filter *f, ta_estimate *out)
         }
     }
     out->flags = TA_FLAG_INITIALISED;
-    for (i = 0; i < 3; ++i) {
-        if (out->sigma[i] < f->cfg.converged_sigma_arcsec * TA_ARCSEC) {
-            out->flags |= (uint32_t)TA_FLAG_CONV_THETA << i;
+    if (ta_filter_finite(f)) { /* not healthy: no axis may claim convergence */
+        out->flags |= TA_FLAG_HEALTHY;
+        for (i = 0; i < 3; ++i) {
+            if (out->sigma[i] < f->cfg.converged_sigma_arcsec * TA_ARCSEC) {
+                out->flags |= (uint32_t)TA_FLAG_CONV_THETA << i;
+            }
         }
     }
-    if (covariance_healthy(f)) {
-        out->flags |= TA_FLAG_HEALTHY;
+    for (i = 0; i < 3; ++i) {
+        if (!ta_finite(out->angle[i]) || !ta_finite(out->sigma[i])) {
+            /* never a NaN as an estimate: nothing known, and said so */
+            out->angle[0] = out->angle[1] = out->angle[2] = 0;
+            out->sigma[0] = out->sigma[1] = out->sigma[2] = TA_PI;
+            out->flags = TA_FLAG_INITIALISED;
+            break;
+        }
     }
 }
 

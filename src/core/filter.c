@@ -182,25 +182,33 @@ static void clear_sums(ta_filter *f)
     f->n_vel = f->n_att = f->n_f = 0;
 }
 
-ta_status ta_rebase(ta_filter *f)
+/* The INSs may have moved on arbitrarily (a new time line, a long gap): the epochs summed
+ * since the last fusion are dropped and the velocity and platform-angle states get their
+ * initial variance added (correlations kept: exact in UD form). Static states are kept. */
+static void reopen_ins_errors(ta_filter *f)
 {
     int i;
+    clear_sums(f);
+    for (i = 0; i < TA_N_VEL; ++i) {
+        ta_ud_add_variance(&f->cov, TA_X_VEL + i, sq(f->cfg.init_vel_sigma_mps));
+    }
+    for (i = 0; i < TA_N_PHI; ++i) {
+        ta_ud_add_variance(&f->cov, TA_X_PHI + i, sq(f->cfg.init_att_sigma_arcsec * TA_ARCSEC));
+    }
+    f->gated_run[0] = f->gated_run[1] = 0;
+    f->count.resets++;
+}
+
+ta_status ta_rebase(ta_filter *f)
+{
     if (f == NULL) {
         return TA_ERR_ARG;
     }
     if (!f->initialised) {
         return TA_OK;
     }
-    clear_sums(f);
-    for (i = 0; i < 2; ++i) {
-        ta_ud_add_variance(&f->cov, TA_X_VE + i, sq(f->cfg.init_vel_sigma_mps));
-    }
-    for (i = 0; i < 3; ++i) {
-        ta_ud_add_variance(&f->cov, TA_X_PHI_E + i, sq(f->cfg.init_att_sigma_arcsec * TA_ARCSEC));
-    }
-    f->gated_run[0] = f->gated_run[1] = 0;
+    reopen_ins_errors(f);
     f->rebase = 1;
-    f->count.resets++;
     return TA_OK;
 }
 
@@ -323,6 +331,8 @@ static void propagate_and_fuse(ta_filter *f, int gap)
         ta_nav nav;
         int steps = 1;
         if (gap) {   /* the INS errors went on evolving: propagate in sub-steps */
+            /* dt <= TA_GAP_PROPAGATE_MAX_S and max_gap_s >= 1e-4 s: the quotient fits an int */
+            TA_ASSERT(dt <= TA_R(TA_GAP_PROPAGATE_MAX_S) + 1);
             steps = (int)(dt / f->cfg.max_gap_s) + 1;
             steps = steps > 100 ? 100 : steps;
         }
@@ -353,6 +363,38 @@ static void propagate_and_fuse(ta_filter *f, int gap)
     memcpy(f->vel1_last, vmean, sizeof vmean);
 }
 
+/* This epoch starts the time line: nothing to propagate from. */
+static void start_time_line(ta_filter *f, const ta_epoch *e)
+{
+    int i;
+    f->t_fused_us = e->t_us;
+    f->t_last_us = e->t_us;
+    for (i = 0; i < 3; ++i) {
+        f->vel1_last[i] = e->ins1.vel[i];
+    }
+}
+
+/* The last line of defence: a state or factor that is no longer finite (a cause not yet
+ * known) restarts the calibration at the next epoch rather than poison every later one. */
+static void restart_if_broken(ta_filter *f)
+{
+    ta_counters kept;
+    ta_config cfg;
+    ta_real sum = f->q_hat[0] + f->q_hat[1] + f->q_hat[2] + f->q_hat[3];
+    int i;
+    for (i = 0; i < TA_NX; ++i) {  /* a NaN anywhere in the factors reaches x and D at once */
+        sum += f->x[i] + f->cov.d[i];
+    }
+    if (ta_finite(sum)) {
+        return;
+    }
+    kept = f->count;
+    cfg = f->cfg;
+    (void)ta_init(f, &cfg);
+    f->count = kept;
+    f->count.resets++;
+}
+
 ta_status ta_step(ta_filter *f, const ta_epoch *e)
 {
     ta_status why = TA_OK, result = TA_OK;
@@ -375,18 +417,18 @@ ta_status ta_step(ta_filter *f, const ta_epoch *e)
             }
         }
     }
+    if (e->t_us > TA_T_MAX_US || e->t_us < -TA_T_MAX_US) {
+        f->count.rejected_input++;
+        return TA_ERR_RANGE;
+    }
     if (f->initialised && f->rebase) {
         /* a new time line: this epoch starts it, as after a gap of no known length */
         f->rebase = 0;
-        f->t_fused_us = e->t_us;
-        f->t_last_us = e->t_us;
-        for (i = 0; i < 3; ++i) {
-            f->vel1_last[i] = e->ins1.vel[i];
-        }
+        start_time_line(f, e);
         f->count.gaps++;
         result = TA_GAP;
     } else if (f->initialised) {
-        const int64_t dt_us = e->t_us - f->t_last_us;
+        const int64_t dt_us = e->t_us - f->t_last_us; /* both within TA_T_MAX_US: no overflow */
         if (dt_us <= 0 || (ta_real)dt_us * TA_R(1e-6) * f->cfg.rate_hz < TA_R(0.5)) {
             f->count.rejected_input++;
             f->count.rejected_time++;
@@ -395,6 +437,10 @@ ta_status ta_step(ta_filter *f, const ta_epoch *e)
         if ((ta_real)dt_us * TA_R(1e-6) > f->cfg.max_gap_s) {
             f->count.gaps++;
             result = TA_GAP;
+            if (dt_us > (int64_t)TA_GAP_PROPAGATE_MAX_S * 1000000) {
+                reopen_ins_errors(f);  /* too long to extrapolate: a new time line */
+                start_time_line(f, e);
+            }
         }
     }
     ta_attitude_dcm(&e->ins1, &c1);
@@ -407,6 +453,7 @@ ta_status ta_step(ta_filter *f, const ta_epoch *e)
     accumulate(f, e, &c1, &c2);
     if (first || result == TA_GAP || f->n_vel >= f->cfg.fuse_every) {
         propagate_and_fuse(f, result == TA_GAP);
+        restart_if_broken(f);
     }
     f->t_last_us = e->t_us;
     f->count.used++;

@@ -23,6 +23,12 @@ int ta_config_valid(const ta_config *c);
 /** Every key of group (ta_key_group) in cfg to its default (keys.c). */
 void ta_keys_default(int group, void *cfg);
 
+/** Nonzero if the state, the quaternion and the factors are finite and D positive. O(n^2). */
+int ta_filter_finite(const ta_filter *f);
+
+/** The largest variance state i may have (the filter keeps it below; a restored state must be). */
+ta_real ta_var_ceiling(int i);
+
 /** Initial covariance, process noise, variance bounds and measurement noise from f->cfg. */
 void ta_set_noise(ta_filter *f);
 

@@ -92,8 +92,12 @@ static int parse_value(const ta_key *k, const char *value, void *p)
             return 1;
         }
         if (k->kind == TA_KEY_REAL) {
-            const ta_real r = (ta_real)v;
-            if (!(v >= (double)k->lo && v <= (double)k->hi) || !(r >= k->lo && r <= k->hi)) {
+            ta_real r;
+            if (!(fabs(v) <= 3e38)) { /* beyond float: the cast below would be undefined */
+                return 2;
+            }
+            r = (ta_real)v;           /* compared in the scalar type, as ta_init will */
+            if (!(r >= k->lo && r <= k->hi)) {
                 return 2;
             }
             *(ta_real *)p = r;

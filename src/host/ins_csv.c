@@ -123,6 +123,11 @@ int ta_csv_next(ta_csv_reader *r, int64_t *t_us, ta_ins_sample *s)
         }
         p = end + 1;
     }
+    if (!(fabs(v[0]) <= TA_CSV_T_MAX_S)) {
+        snprintf(r->err, sizeof r->err, "%s:%ld:1: t: time %g out of range (|t| <= %g s)", r->path,
+                 r->line, v[0], TA_CSV_T_MAX_S);
+        return -1;
+    }
     *t_us = llround(v[0] * 1e6);
     if (r->have_last && *t_us <= r->last_t_us) {
         snprintf(r->err, sizeof r->err, "%s:%ld:1: t: time %.6f is not after the previous row's %.6f",

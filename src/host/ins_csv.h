@@ -21,10 +21,13 @@ typedef struct {
 /** Open path and check its header. Returns 0, or -1 with r->err set. */
 int ta_csv_open(ta_csv_reader *r, const char *path);
 
+/** Largest |t| [s] a row may carry (31,700 years: within the core's TA_T_MAX_US). */
+#define TA_CSV_T_MAX_S 1e12
+
 /**
  * Read the next row: time tag (rounded to microseconds) and the sample in SI units.
- * Returns 1 for a row, 0 at end of file, -1 on a malformed row or a time tag not after the
- * previous one (r->err names file, line and column).
+ * Returns 1 for a row, 0 at end of file, -1 on a malformed row, a time tag beyond
+ * TA_CSV_T_MAX_S or not after the previous one (r->err names file, line and column).
  */
 int ta_csv_next(ta_csv_reader *r, int64_t *t_us, ta_ins_sample *s);
 

@@ -12,6 +12,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "candump.h"
 #include "config_file.h"
@@ -179,28 +180,86 @@ typedef struct {
     double rate; /* estimate rows per second, CSV mode */
 } options;
 
+/* An output file written under a temporary name and renamed over its path only when the run
+ * succeeded, so that a failed run leaves no partial output (and an old one intact). */
+typedef struct {
+    FILE *fp;
+    const char *path;
+    char tmp[4096];
+} out_file;
+
+static FILE *out_open(out_file *o, const char *path)
+{
+    o->path = path;
+    o->tmp[0] = '\0';
+    if (strcmp(path, "-") == 0) {
+        o->fp = stdout;
+        return o->fp;
+    }
+    if (snprintf(o->tmp, sizeof o->tmp, "%s.tmp", path) >= (int)sizeof o->tmp) {
+        errno = ENAMETOOLONG;
+        o->fp = NULL;
+        return NULL;
+    }
+    o->fp = fopen(o->tmp, "w");
+    if (o->fp == NULL) {
+        o->tmp[0] = '\0';
+    }
+    return o->fp;
+}
+
+/* Close; keep it (rename) when ok, else remove it. Returns 0, or 1 with a message. */
+static int out_close(out_file *o, int ok)
+{
+    int rc = 0;
+    if (o->fp == NULL || o->fp == stdout) {
+        return 0;
+    }
+    if (fclose(o->fp) != 0 && ok) {
+        fprintf(stderr, "%s: %s: write failed: %s\n", prog, o->path, strerror(errno));
+        rc = 1;
+    }
+    o->fp = NULL;
+    if (ok && rc == 0 && rename(o->tmp, o->path) != 0) {
+        fprintf(stderr, "%s: %s: cannot rename %s over it: %s\n", prog, o->path, o->tmp,
+                strerror(errno));
+        rc = 1;
+    }
+    if (!ok || rc != 0) {
+        (void)remove(o->tmp);
+    }
+    return rc;
+}
+
+/* Nonzero (with a message) if output would overwrite one of the inputs. */
+static int same_file(const char *out, const char *what, const char *in, const char *in_what)
+{
+    struct stat a, b;
+    if (out == NULL || in == NULL || strcmp(out, "-") == 0 || strcmp(in, "-") == 0 ||
+        stat(out, &a) != 0 || stat(in, &b) != 0) {
+        return 0;
+    }
+    if (a.st_dev == b.st_dev && a.st_ino == b.st_ino) {
+        fprintf(stderr, "%s: %s %s is the %s file: it would be overwritten\n", prog, what, out,
+                in_what);
+        return 1;
+    }
+    return 0;
+}
+
 #define EST_HEADER "t,dtheta_arcsec,dgamma_arcsec,dpsi_arcsec,sigma_dtheta_arcsec," \
                    "sigma_dgamma_arcsec,sigma_dpsi_arcsec,converged,healthy,gated,rejected\n"
 
 /* The estimate CSV: stdout for "-"; NULL with a message if it cannot be written. */
-static FILE *open_estimate(const char *out)
+static FILE *open_estimate(out_file *o, const char *out)
 {
-    FILE *fo = strcmp(out, "-") == 0 ? stdout : fopen(out, "w");
+    FILE *fo = out_open(o, out);
     if (fo == NULL) {
         fprintf(stderr, "%s: %s: cannot write: %s\n", prog, out, strerror(errno));
         return NULL;
     }
     fputs(EST_HEADER, fo);
     return fo;
-}
-
-static int close_output(FILE *fp, const char *path)
-{
-    if (fp != NULL && fp != stdout && fclose(fp) != 0) {
-        fprintf(stderr, "%s: %s: write failed: %s\n", prog, path, strerror(errno));
-        return 1;
-    }
-    return 0;
 }
 
 /* The summary's last lines: model, health, the three angles. */
@@ -222,6 +281,7 @@ static void print_estimate(const ta_settings *s, const ta_estimate *est)
 typedef struct {
     ta_bus bus;
     line_reader rd;
+    out_file est, olog;
     FILE *fi, *flog;
     log_rows rows;
     char iface[32];
@@ -295,10 +355,34 @@ static void print_log_summary(const log_run *r, const ta_settings *s, const ta_e
     print_estimate(s, est);
 }
 
+/* The end of a capture run: the estimate, why nothing was estimated, the state. */
+static int finish_log(log_run *r, const ta_settings *s, const options *o)
+{
+    ta_estimate est;
+    ta_get_estimate(&r->bus.filter, &est);
+    if (!o->quiet) {
+        print_log_summary(r, s, &est);
+    }
+    if (r->bus.count.paired == 0) {
+        fprintf(stderr, "%s: %s: no paired epoch: %s\n", prog, o->log,
+                r->bus.count.epochs[0] == 0 || r->bus.count.epochs[1] == 0
+                    ? "no complete epoch of INS1 or INS2 (IDs: bus.ins1_base, bus.ins2_base, "
+                      "bus.extended)"
+                    : "the INSs' time tags never meet (different time bases?)");
+        return 1;
+    }
+    if (est.count.used == 0) {
+        fprintf(stderr, "%s: %s: no epoch accepted: all %lu paired epochs were rejected "
+                "(out of range, not finite or out of time order)\n", prog, o->log,
+                (unsigned long)r->bus.count.paired);
+        return 1;
+    }
+    return save_final(&r->bus.filter, o->state_out);
+}
+
 static int run_log(const ta_settings *s, const options *o)
 {
     static log_run r;
-    ta_estimate est;
     int rc;
     memset(&r, 0, sizeof r);
     snprintf(r.iface, sizeof r.iface, "twinalign");
@@ -313,46 +397,37 @@ static int run_log(const ta_settings *s, const options *o)
     }
     r.rows.every = s->bus.out_period_us == 0;
     ta_bus_set_hook(&r.bus, on_step, &r.rows);
-    if (o->out != NULL && (r.rows.fo = open_estimate(o->out)) == NULL) {
+    if (o->out != NULL && (r.rows.fo = open_estimate(&r.est, o->out)) == NULL) {
         return 1;
     }
-    if (o->out_log != NULL && (r.flog = fopen(o->out_log, "w")) == NULL) {
+    if (o->out_log != NULL && (r.flog = out_open(&r.olog, o->out_log)) == NULL) {
         fprintf(stderr, "%s: %s: cannot write: %s\n", prog, o->out_log, strerror(errno));
+        out_close(&r.est, 0);
         return 1;
     }
     r.rd.fp = r.fi;
-    if ((rc = feed_capture(&r, o)) != 0) {
-        return rc;
-    }
+    rc = feed_capture(&r, o);
     /* the final estimate goes out too: the receive clock moves on by one output period */
-    if (s->bus.out_period_us > 0 && ta_initialised(&r.bus.filter)) {
+    if (rc == 0 && s->bus.out_period_us > 0 && ta_initialised(&r.bus.filter)) {
         ta_can_frame out_frames[TA_BUS_MAX_OUT];
         const int64_t t_end = r.t_last + (int64_t)s->bus.out_period_us;
         const int n = ta_bus_poll(&r.bus, t_end, out_frames);
         if (handle_out(&r.bus, out_frames, n, t_end, r.iface, r.flog, &r.rows) != 0) {
             fprintf(stderr, "%s: %s: write failed: %s\n", prog, o->out_log, strerror(errno));
-            return 1;
+            rc = 1;
         }
     }
     if (r.fi != stdin) {
         fclose(r.fi);
     }
-    if (close_output(r.flog, o->out_log) != 0 || close_output(r.rows.fo, o->out) != 0) {
-        return 1;
+    if (rc == 0) {
+        rc = finish_log(&r, s, o);
     }
-    ta_get_estimate(&r.bus.filter, &est);
-    if (!o->quiet) {
-        print_log_summary(&r, s, &est);
+    /* outputs are kept only for a run that succeeded */
+    if (out_close(&r.olog, rc == 0) != 0 || out_close(&r.est, rc == 0) != 0) {
+        rc = 1;
     }
-    if (r.bus.count.paired == 0) {
-        fprintf(stderr, "%s: %s: no paired epoch: %s\n", prog, o->log,
-                r.bus.count.epochs[0] == 0 || r.bus.count.epochs[1] == 0
-                    ? "no complete epoch of INS1 or INS2 (IDs: bus.ins1_base, bus.ins2_base, "
-                      "bus.extended)"
-                    : "the INSs' time tags never meet (different time bases?)");
-        return 1;
-    }
-    return save_final(&r.bus.filter, o->state_out);
+    return rc;
 }
 
 /* ---- CSV mode ------------------------------------------------------------------------ */
@@ -408,8 +483,8 @@ static void step_pairs(csv_run *r)
             ta_get_estimate(&r->f, &est);
             write_row(r->fo, &est);
             r->next_out = (r->have_out ? r->next_out : e.t_us) + r->period_us;
-            while (r->period_us > 0 && r->next_out <= e.t_us) {
-                r->next_out += r->period_us;
+            if (r->period_us > 0 && r->next_out <= e.t_us) { /* after a gap: the next due time */
+                r->next_out += ((e.t_us - r->next_out) / r->period_us + 1) * r->period_us;
             }
             r->have_out = 1;
         }
@@ -427,64 +502,80 @@ static void print_csv_summary(const csv_run *r, const ta_settings *s, const ta_e
     print_estimate(s, est);
 }
 
+/* Every INS1 row, with INS2 fed ahead of it, through the pairing and the filter. Returns 0, or
+ * an exit status. */
+static int feed_csv(csv_run *r)
+{
+    for (;;) {
+        ta_timed_sample e1;
+        const int rc = ta_csv_next(&r->r1, &e1.t_us, &e1.s);
+        if (rc < 0) {
+            fprintf(stderr, "%s: %s\n", prog, r->r1.err);
+            return 1;
+        }
+        if (rc == 0) {
+            break;
+        }
+        ++r->n1;
+        if (feed_ins2(r, e1.t_us) != 0) {
+            return 1;
+        }
+        (void)ta_pair_push(&r->pair, 0, &e1);
+        step_pairs(r);
+    }
+    ta_pair_flush(&r->pair);
+    return 0;
+}
+
 static int run_csv(const ta_settings *s, const options *o)
 {
     static csv_run r;
+    out_file est_out;
     ta_estimate est;
+    int rc;
     memset(&r, 0, sizeof r);
     if (ta_init(&r.f, &s->filter) != TA_OK ||
         ta_pair_init(&r.pair, s->bus.pair_max_span_us) != TA_OK) {
         fprintf(stderr, "%s: invalid configuration\n", prog);
         return 2;
     }
-    if (ta_csv_open(&r.r1, o->in1) != 0) {
-        fprintf(stderr, "%s: %s\n", prog, r.r1.err);
+    if (ta_csv_open(&r.r1, o->in1) != 0 || ta_csv_open(&r.r2, o->in2) != 0) {
+        fprintf(stderr, "%s: %s\n", prog, r.r1.fp == NULL ? r.r1.err : r.r2.err);
         return 1;
     }
-    if (ta_csv_open(&r.r2, o->in2) != 0) {
-        fprintf(stderr, "%s: %s\n", prog, r.r2.err);
-        return 1;
-    }
-    if ((r.fo = open_estimate(o->out)) == NULL) {
+    if ((r.fo = open_estimate(&est_out, o->out)) == NULL) {
         return 1;
     }
     r.period_us = o->rate > 0 ? (int64_t)llround(1e6 / o->rate) : 0;
-    for (;;) {
-        ta_timed_sample e1;
-        const int rc = ta_csv_next(&r.r1, &e1.t_us, &e1.s);
-        if (rc < 0) {
-            fprintf(stderr, "%s: %s\n", prog, r.r1.err);
-            return 1;
-        }
-        if (rc == 0) {
-            break;
-        }
-        ++r.n1;
-        if (feed_ins2(&r, e1.t_us) != 0) {
-            return 1;
-        }
-        (void)ta_pair_push(&r.pair, 0, &e1);
-        step_pairs(&r);
-    }
-    ta_pair_flush(&r.pair);
-    ta_get_estimate(&r.f, &est);
-    if (r.have_out && est.t_us != 0 && r.period_us > 0 && r.next_out - r.period_us != est.t_us) {
-        write_row(r.fo, &est);   /* the final estimate always ends the file */
-    }
-    if (close_output(r.fo, o->out) != 0) {
-        return 1;
-    }
+    rc = feed_csv(&r);
     ta_csv_close(&r.r1);
     ta_csv_close(&r.r2);
-    if (r.pair.count.paired == 0) {
+    ta_get_estimate(&r.f, &est);
+    if (rc == 0 && r.have_out && est.t_us != 0 && r.period_us > 0 &&
+        r.next_out - r.period_us != est.t_us) {
+        write_row(r.fo, &est);   /* the final estimate always ends the file */
+    }
+    if (rc == 0 && r.pair.count.paired == 0) {
         fprintf(stderr, "%s: no INS1 epoch has an INS2 epoch at or around its time: "
                 "different time bases?\n", prog);
-        return 1;
+        rc = 1;
     }
-    if (!o->quiet) {
+    if (rc == 0 && !o->quiet) {
         print_csv_summary(&r, s, &est);
     }
-    return save_final(&r.f, o->state_out);
+    if (rc == 0 && est.count.used == 0) {
+        fprintf(stderr, "%s: no epoch accepted: all %lu paired epochs were rejected (out of "
+                "range, not finite or out of time order)\n", prog,
+                (unsigned long)r.pair.count.paired);
+        rc = 1;
+    }
+    if (rc == 0) {
+        rc = save_final(&r.f, o->state_out);
+    }
+    if (out_close(&est_out, rc == 0) != 0) {
+        rc = 1;
+    }
+    return rc;
 }
 
 /* ---- set-up ---------------------------------------------------------------------------- */
@@ -604,6 +695,14 @@ int main(int argc, char **argv)
     if (o.print_config) {
         ta_settings_print(&settings, stdout);
         return 0;
+    }
+    if (same_file(o.out, "--out", o.in1, "--ins1") || same_file(o.out, "--out", o.in2, "--ins2") ||
+        same_file(o.out, "--out", o.log, "--log") || same_file(o.out_log, "--out-log", o.log, "--log") ||
+        same_file(o.out_log, "--out-log", o.out, "--out") ||
+        same_file(o.state_out, "--state-out", o.in1, "--ins1") ||
+        same_file(o.state_out, "--state-out", o.in2, "--ins2") ||
+        same_file(o.state_out, "--state-out", o.log, "--log")) {
+        return 2;
     }
     if (o.log != NULL) {
         if (o.in1 != NULL || o.in2 != NULL) {

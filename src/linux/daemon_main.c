@@ -229,20 +229,22 @@ static void try_connect(int64_t now)
     D.reconnect_at = now + D.backoff_us;
 }
 
-static void save_state(const char *when)
+/* Returns 1 saved, 0 nothing to save (no state file, nothing learnt yet), -1 failed. */
+static int save_state(const char *when)
 {
     char err[512];
     if (D.o.state_file[0] == '\0' || !ta_initialised(&D.bus.filter)) {
-        return; /* nothing learnt yet: keep whatever the file holds */
+        return 0; /* nothing learnt yet: keep whatever the file holds */
     }
     if (ta_state_save(D.o.state_file, &D.bus.filter, err, sizeof err) != 0) {
         if (D.save_errors++ % 100 == 0) {
             ta_log(TA_LOG_ERR, "state not saved (%s): %s", when, err);
         }
-        return;
+        return -1;
     }
     ++D.saves;
     ta_log(TA_LOG_DEBUG, "state saved (%s) to %s", when, D.o.state_file);
+    return 1;
 }
 
 static void log_status(const char *head)
@@ -349,7 +351,7 @@ static void tick(uint64_t expirations, int64_t period_us, int64_t *next_save, in
         iface_down("interface down");
     }
     if (D.o.state_file[0] != '\0' && now >= *next_save && ta_initialised(&D.bus.filter)) {
-        save_state("periodic");
+        (void)save_state("periodic");
         *next_save = now + (int64_t)(D.o.save_every_s * 1e6);
     }
     if (D.o.log_every_s > 0 && now >= *next_log) {
@@ -556,11 +558,20 @@ static void resume_state(int reset)
     }
 }
 
-/* Find out now, not at the first save, whether the state can be written at all. */
+/* A temporary left by a save that was killed half-way goes; then find out now, not at the
+ * first save, whether the state can be written at all. */
 static void check_state_dir(void)
 {
-    char dir[1024];
+    char dir[1024], tmp[1100];
     const char *slash = strrchr(D.o.state_file, '/');
+    snprintf(tmp, sizeof tmp, "%s.tmp", D.o.state_file);
+    if (access(tmp, F_OK) == 0) {
+        if (unlink(tmp) == 0) {
+            ta_log(TA_LOG_NOTICE, "removed %s, left by a save that did not finish", tmp);
+        } else {
+            ta_log(TA_LOG_WARNING, "cannot remove %s (%s)", tmp, strerror(errno));
+        }
+    }
     if (access(D.o.state_file, F_OK) == 0) {
         return;
     }
@@ -615,14 +626,16 @@ static int on_signals(int sfd)
     struct signalfd_siginfo si;
     while (read(sfd, &si, sizeof si) == (ssize_t)sizeof si) {
         int64_t t0;
+        int saved;
         if (si.ssi_signo == SIGHUP) {
-            save_state("SIGHUP");
+            (void)save_state("SIGHUP");
             continue;
         }
         t0 = ta_mono_us();
-        save_state(si.ssi_signo == SIGTERM ? "SIGTERM" : "SIGINT");
+        saved = save_state(si.ssi_signo == SIGTERM ? "SIGTERM" : "SIGINT");
         log_status("stopped");
-        ta_log(TA_LOG_INFO, "stop took %ld us (state saved)", (long)(ta_mono_us() - t0));
+        ta_log(TA_LOG_INFO, "stop took %ld us (%s)", (long)(ta_mono_us() - t0),
+               saved > 0 ? "state saved" : saved == 0 ? "nothing to save" : "state NOT saved");
         return 1;
     }
     return 0;

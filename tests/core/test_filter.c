@@ -313,6 +313,173 @@ static void test_blob_round_trip(void **state)
     assert_memory_equal(&f, &g, sizeof f);
 }
 
+/* Offsets into the blob (the walk's order, blob.c): x after the configuration, then U, D, ...,
+ * the three time fields after the 220 reals and the configuration's two words. */
+#define OFF_X (8 + 21 * sizeof(ta_real) + 8)
+#define OFF_D (OFF_X + (16 + 120) * sizeof(ta_real))
+#define OFF_T_LAST (8 + 220 * sizeof(ta_real) + 8)
+
+static void put_crc(uint8_t *b, size_t n)
+{
+    const uint32_t crc = ta_crc32(b, n - 4);
+    b[n - 4] = (uint8_t)crc;
+    b[n - 3] = (uint8_t)(crc >> 8);
+    b[n - 2] = (uint8_t)(crc >> 16);
+    b[n - 1] = (uint8_t)(crc >> 24);
+}
+
+static void put_i64(uint8_t *b, int64_t v)
+{
+    int i;
+    for (i = 0; i < 8; ++i) {
+        b[i] = (uint8_t)((uint64_t)v >> (8 * i));
+    }
+}
+
+/* CRC-valid blobs whose content would harm the next step (shared/fuzz-findings): refused,
+ * the filter untouched. */
+static void test_blob_rejects_harmful_content(void **state)
+{
+    ta_config c;
+    static ta_filter f, g, keep;
+    static uint8_t blob[8192], bad[8192];
+    size_t n;
+    ta_real v;
+    ta_epoch e;
+    (void)state;
+    ta_config_default(&c);
+    ta_init(&f, &c);
+    run(&f, 0, 501);
+    n = ta_save(&f, blob, sizeof blob);
+    assert_int_equal(n, ta_blob_size());
+    memcpy(bad, blob, n);                           /* the offsets are right: unchanged is fine */
+    assert_int_equal(ta_restore(&g, bad, n), TA_OK);
+    ta_init(&g, &c);
+    keep = g;
+    memcpy(bad, blob, n);                           /* t_fused -4.7e18, t_last 4.5e18 */
+    put_i64(bad + OFF_T_LAST, INT64_C(4500000000000000000));
+    put_i64(bad + OFF_T_LAST + 8, INT64_C(-4700000000000000000));
+    put_crc(bad, n);
+    assert_int_equal(ta_restore(&g, bad, n), TA_ERR_BLOB_FORMAT);
+    memcpy(bad, blob, n);                           /* the last fusion after the last epoch */
+    put_i64(bad + OFF_T_LAST + 8, f.t_last_us + 1000);
+    put_crc(bad, n);
+    assert_int_equal(ta_restore(&g, bad, n), TA_ERR_BLOB_FORMAT);
+    memcpy(bad, blob, n);                           /* a variance of 1e30: no covariance */
+    v = TA_R(1e30);
+    memcpy(bad + OFF_D + 3 * sizeof v, &v, sizeof v);
+    put_crc(bad, n);
+    assert_int_equal(ta_restore(&g, bad, n), TA_ERR_BLOB_FORMAT);
+    memcpy(bad, blob, n);                           /* U entries that make P_00 huge */
+    v = TA_R(1e15);
+    memcpy(bad + OFF_X + 16 * sizeof v, &v, sizeof v); /* ut[1][0] = U_01 */
+    put_crc(bad, n);
+    assert_int_equal(ta_restore(&g, bad, n), TA_ERR_BLOB_FORMAT);
+    memcpy(bad, blob, n);                           /* a platform angle of 1e3 rad */
+    v = TA_R(1e3);
+    memcpy(bad + OFF_X + TA_X_PHI_E * sizeof v, &v, sizeof v);
+    put_crc(bad, n);
+    assert_int_equal(ta_restore(&g, bad, n), TA_ERR_BLOB_FORMAT);
+    assert_memory_equal(&g, &keep, sizeof g);
+    /* a NaN state is never saved */
+    g = f;
+    g.x[TA_X_MU_PSI] = (ta_real)NAN;
+    assert_int_equal(ta_save(&g, bad, sizeof bad), 0);
+    /* and the restored good one steps on */
+    assert_int_equal(ta_restore(&g, blob, n), TA_OK);
+    make_epoch(501, &e);
+    assert_int_equal(ta_step(&g, &e), TA_OK);
+}
+
+/* Time tags: beyond TA_T_MAX_US refused before any arithmetic; a jump far back is a time-order
+ * error, not an overflowed "gap". */
+static void test_time_limits(void **state)
+{
+    ta_config c;
+    static ta_filter f, keep;
+    ta_epoch e;
+    (void)state;
+    ta_config_default(&c);
+    ta_init(&f, &c);
+    make_epoch(0, &e);
+    e.t_us = INT64_C(4000000000000000000);           /* 4e18 us: beyond the range */
+    assert_int_equal(ta_step(&f, &e), TA_ERR_RANGE);
+    e.t_us = TA_T_MAX_US;
+    assert_int_equal(ta_step(&f, &e), TA_OK);
+    keep = f;
+    e.t_us = -TA_T_MAX_US;                           /* the largest step back there is */
+    assert_int_equal(ta_step(&f, &e), TA_ERR_TIME_ORDER);
+    e.t_us = INT64_C(-6000000000000000000);
+    assert_int_equal(ta_step(&f, &e), TA_ERR_RANGE);
+    keep.count = f.count;
+    assert_memory_equal(&f, &keep, sizeof f);        /* refused: nothing but the counters moved */
+}
+
+/* A jump forward by 3e6 s (two sessions concatenated): the estimate is kept, the INS error
+ * states re-opened; nothing becomes NaN, and the calibration carries on. */
+static void test_long_gap_keeps_the_estimate(void **state)
+{
+    ta_config c;
+    static ta_filter f;
+    ta_epoch e;
+    ta_estimate a, b;
+    int k;
+    (void)state;
+    ta_config_default(&c);
+    ta_init(&f, &c);
+    run(&f, 0, 6000);
+    ta_get_estimate(&f, &a);
+    for (k = 6000; k < 10000; ++k) {
+        make_epoch(k, &e);
+        e.t_us += INT64_C(3000000000000);            /* + 3e6 s */
+        assert_true(ta_step(&f, &e) >= 0);
+        if (k == 6000) {
+            ta_get_estimate(&f, &b);
+            assert_int_equal(b.count.gaps, a.count.gaps + 1);
+            assert_true(b.flags & TA_FLAG_HEALTHY);
+            assert_close((double)b.angle[2], (double)a.angle[2], 0.5 * 4.85e-6);
+        }
+    }
+    ta_get_estimate(&f, &b);
+    assert_true(b.flags & TA_FLAG_HEALTHY);
+    assert_true(ta_finite(b.sigma[2]) && b.sigma[2] > 0);
+    assert_close((double)b.angle[2] / 4.848e-6, MIS[2] / 4.848e-6, 2.0);
+    assert_true(b.count.resets >= a.count.resets + 1);
+    /* gaps within TA_GAP_PROPAGATE_MAX_S are propagated: 5 min later, still healthy */
+    make_epoch(10000, &e);
+    e.t_us += INT64_C(3000000000000) + INT64_C(300000000);
+    assert_int_equal(ta_step(&f, &e), TA_GAP);
+    ta_get_estimate(&f, &b);
+    assert_true(b.flags & TA_FLAG_HEALTHY);
+}
+
+/* The last line of defence: a state that went NaN never reads as an estimate, and the next
+ * fusion restarts the calibration. */
+static void test_nan_state_never_an_estimate(void **state)
+{
+    ta_config c;
+    static ta_filter f;
+    ta_epoch e;
+    ta_estimate a;
+    int k;
+    (void)state;
+    ta_config_default(&c);
+    ta_init(&f, &c);
+    run(&f, 0, 1000);
+    f.cov.d[TA_X_MU_PSI] = (ta_real)NAN;            /* whatever the cause */
+    ta_get_estimate(&f, &a);
+    assert_true(ta_finite(a.angle[2]) && ta_finite(a.sigma[2]));
+    assert_false(a.flags & (TA_FLAG_HEALTHY | TA_FLAG_CONV_THETA | TA_FLAG_CONV_GAMMA |
+                            TA_FLAG_CONV_PSI));
+    for (k = 1000; k < 1010; ++k) {
+        make_epoch(k, &e);
+        assert_true(ta_step(&f, &e) >= 0);
+    }
+    ta_get_estimate(&f, &a);
+    assert_true(a.flags & TA_FLAG_HEALTHY);          /* restarted, finite */
+    assert_true(a.count.resets >= 1);
+}
+
 static void test_blob_rejects_damage(void **state)
 {
     ta_config c;
@@ -386,6 +553,10 @@ int main(void)
         cmocka_unit_test(test_compensate),
         cmocka_unit_test(test_blob_round_trip),
         cmocka_unit_test(test_blob_rejects_damage),
+        cmocka_unit_test(test_blob_rejects_harmful_content),
+        cmocka_unit_test(test_time_limits),
+        cmocka_unit_test(test_long_gap_keeps_the_estimate),
+        cmocka_unit_test(test_nan_state_never_an_estimate),
         cmocka_unit_test(test_status_strings),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -9,7 +9,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 RUNNER = ROOT / "build" / "twinalign"
 DAEMON = ROOT / "build" / "twinalignd"
-FINDINGS = ROOT.parent / "shared" / "fuzz-findings"
+FINDINGS = ROOT / "tests" / "data" / "findings"   # copies of shared/fuzz-findings
 
 
 def run(*args, prog=RUNNER):
@@ -101,9 +101,8 @@ def test_long_lines_and_line_numbers(tmp_path):
     assert r.returncode == 1 and f"{conf}:3: rate_hz: expected a number" in r.stderr
 
 
-@pytest.mark.skipif(not FINDINGS.is_dir(), reason="no shared/fuzz-findings beside this checkout")
 @pytest.mark.parametrize("name", ["config/ids_moved.conf", "config/rate_printed.conf",
-                                  "cli/long_comment_applied.conf"])
+                                  "config/printed.conf", "cli/long_comment_applied.conf"])
 def test_shared_config_findings(name):
     r = run("--config", FINDINGS / name, "--print-config")
     assert r.returncode == 0, r.stderr
