@@ -140,7 +140,7 @@ static void walk_config(io_t *io, ta_config *cfg)
         for (i = 0; i < n && keys[i].blob != pos; ++i) {
         }
         if (i == n) {
-            break;
+            continue; /* no key there (test_keys holds the places contiguous) */
         }
         for (ins = 0; ins <= (keys[i].per_ins ? 1 : 0); ++ins) {
             void *p = ta_key_field(&keys[i], cfg, ins);

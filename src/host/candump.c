@@ -90,7 +90,8 @@ int ta_candump_parse(const char *line, int64_t *t_us, char *iface, size_t iflen,
     iface[n] = '\0';
     for (p = q; *p == ' '; ++p) {
     }
-    f->len = 0;
+    f->len = 0; /* a remote request carries no data: its bytes read as zero */
+    memset(f->data, 0, 8);
     f->flags = 0;
     for (q = p; hexval(*q) >= 0; ++q) {
         id = (id << 4) | (unsigned long)hexval(*q);
@@ -188,8 +189,9 @@ int ta_candump_format(char *buf, size_t cap, int64_t t_us, const char *iface, co
     if (n < 0 || (size_t)n >= cap) {
         return -1;
     }
-    if (f->flags & TA_CAN_RTR) {
-        n += snprintf(buf + n, cap - (size_t)n, "R");
+    if (f->flags & TA_CAN_RTR) { /* a remote request's DLC, as candump writes it: R<dlc> */
+        n += f->len > 0 ? snprintf(buf + n, cap - (size_t)n, "R%u", (unsigned)(f->len > 8 ? 8 : f->len))
+                        : snprintf(buf + n, cap - (size_t)n, "R");
     } else {
         if (f->flags & TA_CAN_FD) {
             n += snprintf(buf + n, cap - (size_t)n, "#0");

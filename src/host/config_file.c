@@ -222,13 +222,20 @@ int ta_settings_load(ta_settings *s, const char *path, ta_settings_extra extra, 
                      char *err, size_t errlen)
 {
     FILE *fp = fopen(path, "r");
-    char line[TA_CONFIG_LINE_MAX + 2], msg[320];
-    long n = 0;
-    int rc;
     if (fp == NULL) {
         snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
         return -1;
     }
+    return ta_settings_load_stream(s, fp, path, extra, user, err, errlen);
+}
+
+int ta_settings_load_stream(ta_settings *s, void *stdio_file, const char *path,
+                            ta_settings_extra extra, void *user, char *err, size_t errlen)
+{
+    FILE *fp = (FILE *)stdio_file;
+    char line[TA_CONFIG_LINE_MAX + 2], msg[320];
+    long n = 0;
+    int rc;
     while ((rc = read_line(fp, line, sizeof line - 1)) != 0) {
         char *p, *eq, *key, *val, *hash;
         ++n;

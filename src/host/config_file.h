@@ -51,6 +51,10 @@ typedef int (*ta_settings_extra)(void *user, const char *key, const char *value,
 int ta_settings_load(ta_settings *s, const char *path, ta_settings_extra extra, void *user,
                      char *err, size_t errlen);
 
+/** As ta_settings_load on an open stream (a FILE *, closed here); path names it in errors. */
+int ta_settings_load_stream(ta_settings *s, void *stdio_file, const char *path,
+                            ta_settings_extra extra, void *user, char *err, size_t errlen);
+
 /** Print every key with its current value, as a config file would hold it. */
 void ta_settings_print(const ta_settings *s, void *stdio_file);
 

@@ -59,14 +59,22 @@ static void strip(char *s)
 
 int ta_csv_open(ta_csv_reader *r, const char *path)
 {
-    char buf[512];
-    memset(r, 0, sizeof *r);
-    r->path = path;
-    r->fp = fopen(path, "r");
-    if (r->fp == NULL) {
+    FILE *fp = fopen(path, "r");
+    if (fp == NULL) {
+        memset(r, 0, sizeof *r);
+        r->path = path;
         snprintf(r->err, sizeof r->err, "%s: cannot open: %s", path, strerror(errno));
         return -1;
     }
+    return ta_csv_open_stream(r, fp, path);
+}
+
+int ta_csv_open_stream(ta_csv_reader *r, FILE *fp, const char *path)
+{
+    char buf[512];
+    memset(r, 0, sizeof *r);
+    r->path = path;
+    r->fp = fp;
     r->line = 1;
     if (fgets(buf, sizeof buf, r->fp) == NULL) {
         snprintf(r->err, sizeof r->err, "%s:1: empty file (expected the header '%s')", path,

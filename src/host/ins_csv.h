@@ -31,6 +31,9 @@ int ta_csv_open(ta_csv_reader *r, const char *path);
  */
 int ta_csv_next(ta_csv_reader *r, int64_t *t_us, ta_ins_sample *s);
 
+/** As ta_csv_open on a stream already open (path names it in errors); ta_csv_close closes it. */
+int ta_csv_open_stream(ta_csv_reader *r, FILE *fp, const char *path);
+
 void ta_csv_close(ta_csv_reader *r);
 
 /**

@@ -53,7 +53,9 @@ static void usage(FILE *fp)
             "\n"
             "Estimate CSV columns: t,dtheta_arcsec,dgamma_arcsec,dpsi_arcsec,\n"
             "sigma_dtheta_arcsec,sigma_dgamma_arcsec,sigma_dpsi_arcsec,converged,healthy,gated,rejected\n"
-            "(converged: bit 0 dtheta, 1 dgamma, 2 dpsi). Exit status: 0 ok, 1 input error, 2 usage.\n"
+            "(converged: bit 0 dtheta, 1 dgamma, 2 dpsi). Outputs are written under NAME.tmp and\n"
+            "renamed when the run succeeds: a failed run leaves none. Exit status: 0 ok; 1 input\n"
+            "error, or no epoch paired or accepted; 2 usage or configuration error.\n"
             "INS1 epochs that INS2 does not bracket within bus.pair_max_span_ms are skipped and\n"
             "counted.\n"
             "Configuration keys: --print-config lists them (bus.* for the CAN side).\n",
@@ -539,8 +541,13 @@ static int run_csv(const ta_settings *s, const options *o)
         fprintf(stderr, "%s: invalid configuration\n", prog);
         return 2;
     }
-    if (ta_csv_open(&r.r1, o->in1) != 0 || ta_csv_open(&r.r2, o->in2) != 0) {
-        fprintf(stderr, "%s: %s\n", prog, r.r1.fp == NULL ? r.r1.err : r.r2.err);
+    if (ta_csv_open(&r.r1, o->in1) != 0) {
+        fprintf(stderr, "%s: %s\n", prog, r.r1.err);
+        return 1;
+    }
+    if (ta_csv_open(&r.r2, o->in2) != 0) {
+        fprintf(stderr, "%s: %s\n", prog, r.r2.err);
+        ta_csv_close(&r.r1);
         return 1;
     }
     if ((r.fo = open_estimate(&est_out, o->out)) == NULL) {

@@ -34,11 +34,15 @@ foreach(scalar float double)
   set_tests_properties(test_paper_long_${scalar} PROPERTIES FIXTURES_REQUIRED paper_data)
 endforeach()
 
-# Host-side helpers (stdio, libc): the CSV number parser against strtod.
+# Host-side helpers (stdio, libc): the CSV number parser against strtod, the candump parser.
 add_executable(test_csv_number ${PROJECT_SOURCE_DIR}/tests/host/test_csv_number.c)
 target_link_libraries(test_csv_number PRIVATE twinalign_host_double cmocka::cmocka)
 target_compile_options(test_csv_number PRIVATE ${TA_WARNINGS} -Wno-missing-prototypes)
 add_test(NAME test_csv_number COMMAND test_csv_number)
+add_executable(test_candump ${PROJECT_SOURCE_DIR}/tests/host/test_candump.c)
+target_link_libraries(test_candump PRIVATE twinalign_host_double cmocka::cmocka)
+target_compile_options(test_candump PRIVATE ${TA_WARNINGS} -Wno-missing-prototypes)
+add_test(NAME test_candump COMMAND test_candump)
 
 # The codec generated from the DBC (tools/gen-can-codec), now part of the core library.
 add_executable(test_can_codec test_can_codec.c)

@@ -8,6 +8,7 @@
 
 #include "internal.h"
 #include "rotation.h"
+#include "twinalign/keys.h"
 #include "twinalign/twinalign.h"
 
 static const double DEG = 3.14159265358979323846 / 180.0;
@@ -313,11 +314,24 @@ static void test_blob_round_trip(void **state)
     assert_memory_equal(&f, &g, sizeof f);
 }
 
-/* Offsets into the blob (the walk's order, blob.c): x after the configuration, then U, D, ...,
- * the three time fields after the 220 reals and the configuration's two words. */
-#define OFF_X (8 + 21 * sizeof(ta_real) + 8)
+/* Bytes of the configuration in the blob: a real per REAL value, a word per other value. */
+static size_t config_bytes(void)
+{
+    size_t n, i, b = 0;
+    const ta_key *k = ta_keys(&n);
+    for (i = 0; i < n; ++i) {
+        if (k[i].blob != 0) {
+            b += (k[i].per_ins ? 2u : 1u) * (k[i].kind == TA_KEY_REAL ? sizeof(ta_real) : 4u);
+        }
+    }
+    return b;
+}
+
+/* Offsets into the blob (the walk's order, blob.c): x after the configuration, then U, D, ...;
+ * the three time fields after the state's 199 reals. */
+#define OFF_X (8 + config_bytes())
 #define OFF_D (OFF_X + (16 + 120) * sizeof(ta_real))
-#define OFF_T_LAST (8 + 220 * sizeof(ta_real) + 8)
+#define OFF_T_LAST (OFF_X + 199 * sizeof(ta_real))
 
 static void put_crc(uint8_t *b, size_t n)
 {
@@ -514,7 +528,7 @@ static void test_blob_rejects_damage(void **state)
     /* CRC-valid but invalid content (a buggy writer): a NaN variance */
     memcpy(bad, blob, n);
     {
-        size_t off = 8 + 21 * sizeof(ta_real) + 8;   /* x[0], after the configuration */
+        size_t off = OFF_X;                          /* x[0], after the configuration */
         const ta_real nan = (ta_real)NAN;
         uint32_t crc;
         memcpy(&bad[off], &nan, sizeof nan);
