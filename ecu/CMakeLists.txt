@@ -23,7 +23,9 @@ add_custom_target(ecu_checks ALL
           --nm ${TA_NM} --size ${TA_SIZE} --lib $<TARGET_FILE:${TA_LIB}>
           --objdir ${PROJECT_BINARY_DIR}/src/core --probe $<TARGET_OBJECTS:ta_sizeof_probe>
           --header ${PROJECT_SOURCE_DIR}/include/twinalign/twinalign.h
-          --header ${PROJECT_SOURCE_DIR}/include/twinalign/bus.h --name ${TA_SCALAR}
+          --header ${PROJECT_SOURCE_DIR}/include/twinalign/bus.h
+          --header ${PROJECT_SOURCE_DIR}/include/twinalign/keys.h
+          --header ${PROJECT_SOURCE_DIR}/include/twinalign/pair.h --name ${TA_SCALAR}
           --map ${CMAKE_CURRENT_BINARY_DIR}/size_probe.map
   VERBATIM)
 add_dependencies(ecu_checks ${TA_LIB} ta_sizeof_probe ta_size_probe)

@@ -5,6 +5,8 @@
  * ecu/check_lib.py reads the map and fails if a public function is missing here.
  */
 #include "twinalign/bus.h"
+#include "twinalign/keys.h"
+#include "twinalign/pair.h"
 #include "twinalign/twinalign.h"
 
 typedef void (*ta_any_fn)(void);
@@ -17,6 +19,13 @@ volatile ta_any_fn ta_size_probe_keep[] = {
     (ta_any_fn)ta_status_str,     (ta_any_fn)ta_bus_config_default, (ta_any_fn)ta_bus_init,
     (ta_any_fn)ta_bus_set_hook,   (ta_any_fn)ta_bus_on_frame, (ta_any_fn)ta_bus_poll,
     (ta_any_fn)ta_bus_report,     (ta_any_fn)ta_bus_alive,    (ta_any_fn)ta_rebase,
+    (ta_any_fn)ta_initialised,    (ta_any_fn)ta_rebase_pending, (ta_any_fn)ta_filter_config,
+    (ta_any_fn)ta_keys,           (ta_any_fn)ta_key_find,     (ta_any_fn)ta_key_field,
+    (ta_any_fn)ta_key_field_const, (ta_any_fn)ta_key_value_size, (ta_any_fn)ta_key_in_range,
+    (ta_any_fn)ta_keys_equal,     (ta_any_fn)ta_config_problem, (ta_any_fn)ta_bus_config_problem,
+    (ta_any_fn)ta_pair_init,      (ta_any_fn)ta_pair_reset,   (ta_any_fn)ta_pair_push,
+    (ta_any_fn)ta_pair_next,      (ta_any_fn)ta_pair_waiting, (ta_any_fn)ta_pair_waiting_t,
+    (ta_any_fn)ta_pair_flush,
 };
 
 int main(void)

@@ -78,6 +78,9 @@ const ta_key *ta_key_find(const char *name, int *ins);
 void *ta_key_field(const ta_key *k, void *cfg, int ins);
 const void *ta_key_field_const(const ta_key *k, const void *cfg, int ins);
 
+/** Bytes of one value of k in its structure (a per-INS key has two). O(1). */
+size_t ta_key_value_size(const ta_key *k);
+
 /** Nonzero if the value of k (of INS ins) in cfg is within the key's range. */
 int ta_key_in_range(const ta_key *k, const void *cfg, int ins);
 

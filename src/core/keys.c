@@ -119,8 +119,11 @@ const ta_key *ta_key_find(const char *name, int *ins)
     return NULL;
 }
 
-static size_t value_size(const ta_key *k)
+size_t ta_key_value_size(const ta_key *k)
 {
+    if (k == NULL) {
+        return 0;
+    }
     switch (k->kind) {
     case TA_KEY_REAL: return sizeof(ta_real);
     case TA_KEY_ENUM: return sizeof(ta_model);
@@ -134,7 +137,7 @@ const void *ta_key_field_const(const ta_key *k, const void *cfg, int ins)
     if (k == NULL || cfg == NULL) {
         return NULL;
     }
-    return (const char *)cfg + k->offset + (k->per_ins && ins > 0 ? value_size(k) : 0u);
+    return (const char *)cfg + k->offset + (k->per_ins && ins > 0 ? ta_key_value_size(k) : 0u);
 }
 
 void *ta_key_field(const ta_key *k, void *cfg, int ins)
@@ -142,7 +145,7 @@ void *ta_key_field(const ta_key *k, void *cfg, int ins)
     if (k == NULL || cfg == NULL) {
         return NULL;
     }
-    return (char *)cfg + k->offset + (k->per_ins && ins > 0 ? value_size(k) : 0u);
+    return (char *)cfg + k->offset + (k->per_ins && ins > 0 ? ta_key_value_size(k) : 0u);
 }
 
 /* The value of an integer-like key as uint32_t (negative enums and flags read as huge). */

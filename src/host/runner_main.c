@@ -174,6 +174,18 @@ static int save_final(const ta_filter *f, const char *path)
     return 0;
 }
 
+/* The run ends on an estimate that cannot be trusted (not finite: the filter was restarting):
+ * said, and an error, rather than a file whose last row looks like a result. */
+static int final_unhealthy(const ta_estimate *est)
+{
+    if (est->flags & TA_FLAG_HEALTHY) {
+        return 0;
+    }
+    fprintf(stderr, "%s: the final estimate is not healthy (the filter's state was not finite "
+            "and restarts): no result, no state saved\n", prog);
+    return 1;
+}
+
 /* What the command line asked for. */
 typedef struct {
     const char *in1, *in2, *out, *model, *config, *log, *out_log, *state_out;
@@ -379,6 +391,9 @@ static int finish_log(log_run *r, const ta_settings *s, const options *o)
                 (unsigned long)r->bus.count.paired);
         return 1;
     }
+    if (final_unhealthy(&est)) {
+        return 1;
+    }
     return save_final(&r->bus.filter, o->state_out);
 }
 
@@ -574,6 +589,9 @@ static int run_csv(const ta_settings *s, const options *o)
         fprintf(stderr, "%s: no epoch accepted: all %lu paired epochs were rejected (out of "
                 "range, not finite or out of time order)\n", prog,
                 (unsigned long)r.pair.count.paired);
+        rc = 1;
+    }
+    if (rc == 0 && final_unhealthy(&est)) {
         rc = 1;
     }
     if (rc == 0) {

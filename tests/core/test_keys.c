@@ -10,16 +10,6 @@
 #include "twinalign/keys.h"
 #include "twinalign/twinalign.h"
 
-static size_t value_size(const ta_key *k)
-{
-    switch (k->kind) {
-    case TA_KEY_REAL: return sizeof(ta_real);
-    case TA_KEY_ENUM: return sizeof(ta_model);
-    case TA_KEY_FLAG: return sizeof(int);
-    default: return sizeof(uint32_t);
-    }
-}
-
 static void test_table_is_consistent(void **state)
 {
     size_t n, i, j, bytes[2] = {0, 0};
@@ -43,7 +33,12 @@ static void test_table_is_consistent(void **state)
         }
         assert_true(k[i].blob == 0 || k[i].group == TA_KEYS_FILTER); /* the blob is the filter's */
         blob_max = k[i].blob > blob_max ? k[i].blob : blob_max;
-        bytes[k[i].group] += value_size(&k[i]) * (k[i].per_ins ? 2u : 1u);
+        bytes[k[i].group] += ta_key_value_size(&k[i]) * (k[i].per_ins ? 2u : 1u);
+        assert_int_equal(ta_key_value_size(&k[i]),
+                         k[i].kind == TA_KEY_REAL   ? sizeof(ta_real)
+                         : k[i].kind == TA_KEY_ENUM ? sizeof(ta_model)
+                         : k[i].kind == TA_KEY_FLAG ? sizeof(int)
+                                                    : sizeof(uint32_t));
         for (j = 0; j < i; ++j) {
             assert_true(strcmp(k[i].name, k[j].name) != 0);          /* names unique */
             assert_true(k[i].blob == 0 || k[i].blob != k[j].blob);   /* blob places unique */

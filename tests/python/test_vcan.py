@@ -43,8 +43,9 @@ def runs():
 def notes(out, run):
     d = {}
     for line in (out / f"{run}.notes").read_text().splitlines():
-        k, v = line.split()
-        d.setdefault(k, int(v))
+        k, *v = line.split()
+        v = v[0] if v else ""
+        d.setdefault(k, int(v) if v.lstrip("-").isdigit() else v)
     return d
 
 
@@ -195,6 +196,8 @@ def test_r4_python_can_tools_on_socketcan(runs):
     data, out = runs
     n = notes(out, "r4")
     assert n["replay_exit"] == 0 and n["daemon_exit"] == 0
+    # the daemon ran unprivileged (uid 65534, DynamicUser's case) and saved its state
+    assert n["daemon_uid"] == 65534 and n["state_owner"] == 65534, n
     res = can2est.read(out / "r4.rec.log")
     assert sum(res.lost.values()) == 0, res.lost
     worst, rows = matches_offline(res, data / "offline4_all.csv")

@@ -27,10 +27,12 @@ sysctl -q -w net.core.rmem_max=67108864 net.core.rmem_default=67108864 || true
 ms() { date +%s%3N; }
 note() { echo "$2" >> "$OUT/$1.notes"; }
 
-start_daemon() { # run extra-args...
+start_daemon() { # run extra-args...  (AS_UID set: as that user, no groups, no capabilities)
     run=$1; shift
+    AS=""
+    [ -n "${AS_UID:-}" ] && AS="setpriv --reuid=$AS_UID --regid=$AS_UID --clear-groups --inh-caps=-all"
     # shellcheck disable=SC2086
-    "$D" -i vcan0 --state-file "$STATE/$run.state" --save-every-s 1 --log-every-s 10 $EXTRA "$@" \
+    $AS "$D" -i vcan0 --state-file "$STATE/$run.state" --save-every-s 1 --log-every-s 10 $EXTRA "$@" \
         2>> "$OUT/$run.daemon.log" &
     DPID=$!
 }
@@ -111,17 +113,23 @@ stop_record
 fi
 
 
-# r4: the python-can tools on SocketCAN: twinalign-replay of 4 s at 0.25x, python-can's logger
+# r4: the python-can tools on SocketCAN: twinalign-replay of 4 s at 0.25x, python-can's logger;
+# the daemon as an unprivileged user (uid 65534, no groups, no capabilities: what systemd's
+# DynamicUser= gives it), its state in a directory of its own
 if want r4; then
 rm -f "$OUT"/r4.*
 python -m can.logger -i socketcan -c vcan0 -f "$STATE/r4.rec.log" > /dev/null 2>> "$OUT/r4.logger.err" &
 LPID=$!
-start_daemon r4
-sleep 25   # python-can's import takes ~20 s under emulation: the logger must listen first
+mkdir -p "$STATE/r4.d" && chown 65534:65534 "$STATE/r4.d"
+AS_UID=65534 start_daemon r4 --state-file "$STATE/r4.d/twinalignd.state"
+sleep 2
+note r4 "daemon_uid $(awk '/^Uid:/ {print $2}' "/proc/$DPID/status" 2>/dev/null)"
+sleep 23   # python-can's import takes ~20 s under emulation: the logger must listen first
 twinalign-replay "$DATA/cap4.log" -i socketcan -c vcan0 --speed 0.25 2>> "$OUT/r4.replay.err"
 note r4 "replay_exit $?"
 sleep 1
 stop_daemon r4
+note r4 "state_owner $(stat -c %u "$STATE/r4.d/twinalignd.state" 2>/dev/null || echo none)"
 sleep 30   # the logger catches up with its queue
 kill -TERM "$LPID"; wait "$LPID"
 note r4 "logger_exit $?"
