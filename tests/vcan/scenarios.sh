@@ -120,6 +120,7 @@ if want r4; then
 rm -f "$OUT"/r4.*
 python -m can.logger -i socketcan -c vcan0 -f "$STATE/r4.rec.log" > /dev/null 2>> "$OUT/r4.logger.err" &
 LPID=$!
+chmod 0755 "$STATE"     # mktemp's 0700 would keep the unprivileged daemon out
 mkdir -p "$STATE/r4.d" && chown 65534:65534 "$STATE/r4.d"
 AS_UID=65534 start_daemon r4 --state-file "$STATE/r4.d/twinalignd.state"
 sleep 2
