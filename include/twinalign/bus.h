@@ -41,8 +41,11 @@
  * across the silence.
  *
  * Outputs (IDs out_base + 0..5, the DBC's 0x180..0x185 by default): every out_period_us of
- * receive time TA_Estimate, TA_EstimatePsi, TA_Sigma and, once an epoch has been paired,
- * TA_CompAttitude and TA_CompRoll; every status_period_us TA_Status, and at once when a
+ * INS time (the time tags of the epochs stepped) TA_Estimate, TA_EstimatePsi, TA_Sigma and,
+ * once an epoch has been paired, TA_CompAttitude and TA_CompRoll, returned by the call that
+ * steps the epoch reaching it: a host that falls behind sends them late, not fewer of them.
+ * While no epoch steps (a stream silent) the estimate is held on the bus every out_period_us of
+ * receive time. TA_Status every status_period_us of receive time, and at once when a
  * stream is lost or comes back (so the bit is on the bus within the stream timeout plus one
  * call: the daemon polls at 200 Hz). Estimate frames start with the first accepted epoch,
  * status at the first call. Each message has its own 4-bit
@@ -168,7 +171,9 @@ typedef struct {
     ta_ins_sample comp_ins2;   /* INS2 at the last paired epoch */
     int have_rx;
     int64_t last_rx_us;
-    int64_t next_out_us, next_status_us;
+    int64_t next_out_us, next_status_us; /* receive times: estimate held, status */
+    int have_out_t, out_pending;
+    int64_t next_out_t_us;     /* INS time of the next estimate group */
     int have_expiry;
     int64_t expiry_us;         /* no slot times out before this receive time */
     uint8_t rolling[TA_BUS_MSGS];
@@ -187,8 +192,9 @@ typedef struct {
 enum {
     TA_BUS_HOST_BUS_FAULT = 1u << 0, /**< bus error, bus-off or interface down */
     TA_BUS_HOST_OVERRUN = 1u << 1,   /**< a missed deadline or an overrun */
-    TA_BUS_HOST_RESUMED = 1u << 2    /**< the calibration was resumed from saved state
+    TA_BUS_HOST_RESUMED = 1u << 2,   /**< the calibration was resumed from saved state
                                           (sticky: stays set until ta_bus_init) */
+    TA_BUS_HOST_TX_LOST = 1u << 3    /**< output frames could not be sent (status Tx_Lost) */
 };
 
 /** Fill cfg with the defaults above (the DBC's IDs and cycle times). O(1). */

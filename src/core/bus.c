@@ -71,6 +71,25 @@ int ta_bus_alive(const ta_bus *b, int ins)
 
 /* ---- pairing ---------------------------------------------------------------------------- */
 
+/* Estimate outputs follow the INS time line: one group per out_period_us of INS1 time tags,
+ * due at the step that reaches it. A slow host then sends them late, never fewer of them. A
+ * jump of the time line (gap, clock restart) starts the cadence again at that epoch. */
+static void schedule_on_ins_time(ta_bus *b, int64_t t_us)
+{
+    const int64_t p = (int64_t)b->cfg.out_period_us;
+    if (p == 0) {
+        return;
+    }
+    if (b->have_out_t && t_us < b->next_out_t_us && t_us >= b->next_out_t_us - 2 * p) {
+        return; /* not yet */
+    }
+    b->out_pending = 1;
+    b->next_out_t_us = b->have_out_t && t_us >= b->next_out_t_us && t_us - b->next_out_t_us < p
+                           ? b->next_out_t_us + p
+                           : t_us + p;
+    b->have_out_t = 1;
+}
+
 /* Step the filter with every epoch the pairing now has. The epoch lives in b, not on the
  * stack: this sits below ta_step in the deepest call chain. */
 static void pair_and_step(ta_bus *b)
@@ -86,6 +105,7 @@ static void pair_and_step(ta_bus *b)
         } else {
             b->comp_ins2 = e->ins2;
             b->have_comp = 1;
+            schedule_on_ins_time(b, e->t_us);
         }
         if (b->hook != NULL) {
             b->hook(b->hook_user, &b->filter, e, st);
@@ -379,8 +399,11 @@ static int emit(ta_bus *b, int64_t now, ta_can_frame *out)
     ta_out_values v;
     ta_estimate est;
     int n = 0;
-    const int due_out = b->cfg.out_period_us > 0 && now >= b->next_out_us &&
-                        ta_initialised(&b->filter);
+    /* due on the INS time line, or (no epochs stepping: a stream silent) to hold the estimate
+     * on the bus, out_period_us of receive time after the last group (1.5 periods after one of
+     * the INS time line, so that receive jitter never doubles a group) */
+    const int due_out = b->cfg.out_period_us > 0 && ta_initialised(&b->filter) &&
+                        (b->out_pending || now >= b->next_out_us);
     const unsigned alive = (ta_bus_alive(b, 0) ? 1u : 0u) | (ta_bus_alive(b, 1) ? 2u : 0u);
     /* a stream lost or back is news: the status goes out at once, not at the next second */
     const int due_status = b->cfg.status_period_us > 0 &&
@@ -403,7 +426,9 @@ static int emit(ta_bus *b, int64_t now, ta_can_frame *out)
             n += put(b, TA_OUT_COMP_ATTITUDE, &v, out + n);
             n += put(b, TA_OUT_COMP_ROLL, &v, out + n);
         }
-        b->next_out_us = next_time(b->next_out_us, b->cfg.out_period_us, now);
+        b->next_out_us = now + (int64_t)b->cfg.out_period_us +
+                         (b->out_pending ? (int64_t)(b->cfg.out_period_us / 2) : 0);
+        b->out_pending = 0;
     }
     if (due_status) {
         v.ins_alive[0] = (alive & 1u) != 0;

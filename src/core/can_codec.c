@@ -244,6 +244,7 @@ int ta_codec_encode_out(int msg, const ta_out_values *v, uint8_t counter, uint8_
         m.bus_fault = (v->host_flags & TA_BUS_HOST_BUS_FAULT) ? 1u : 0u;
         m.overrun = (v->host_flags & TA_BUS_HOST_OVERRUN) ? 1u : 0u;
         m.resumed = (v->host_flags & TA_BUS_HOST_RESUMED) ? 1u : 0u;
+        m.tx_lost = (v->host_flags & TA_BUS_HOST_TX_LOST) ? 1u : 0u;
         (void)ta_can_ta_status_pack(data, &m, 8);
         return 0;
     }

@@ -26,6 +26,7 @@
 
 #define ARCSEC_PER_RAD 206264.80624709636
 #define RX_BATCH 256 /* frames read per wake-up at most: the timer is never starved */
+#define TXQ 64       /* output frames held while the transmit queue is full (over 1 s of them) */
 
 static const char *prog = "twinalignd";
 
@@ -152,7 +153,10 @@ typedef struct {
     int64_t last_step_us, last_rx_us;
     int missed_open;            /* the current lack of epochs is counted already */
     int fault_pending;          /* a bus fault not yet told by a status on the bus */
-    unsigned long missed, overruns, tx_errors, rx_errors, error_frames, reconnects;
+    unsigned long missed, overruns, tx_errors, tx_lost, rx_errors, error_frames, reconnects;
+    int tx_lost_pending;        /* a loss not yet told by a status on the bus */
+    ta_can_frame txq[TXQ];      /* frames waiting for room in the socket's transmit queue */
+    int txq_head, txq_n;
     unsigned long saves, save_errors;
     uint32_t worst_latency_us;  /* over the whole run, for the log */
     ta_can_frame out[TA_BUS_MAX_OUT];
@@ -183,24 +187,84 @@ static void iface_down(const char *why)
     D.reconnect_at = ta_mono_us() + D.backoff_us;
 }
 
+/* A frame could not go out and will not: counted, and said in the next status (Tx_Lost). */
+static void tx_lost(const char *why)
+{
+    if (D.tx_lost++ % 1000 == 0) {
+        ta_log(TA_LOG_WARNING, "%s: output frame lost: %s (%lu so far)", D.o.iface, why, D.tx_lost);
+    }
+    ta_bus_report(&D.bus, TA_BUS_HOST_TX_LOST, 0);
+    D.tx_lost_pending = 1;
+}
+
+/* Send one frame now. Returns 0 sent, 1 the transmit queue is full (try later), -1 lost. */
+static int send_one(const ta_can_frame *f)
+{
+    if (ta_sock_send(D.fd, f) == 0) {
+        if (f->id == D.s.bus.out_base + 3u) { /* a status is out, with what it told */
+            if (f->data[7] & 1u) {
+                D.fault_pending = 0;
+            }
+            if (f->data[7] & 8u) {
+                D.tx_lost_pending = 0;
+            }
+        }
+        return 0;
+    }
+    if (errno == EAGAIN || errno == EWOULDBLOCK || errno == ENOBUFS) {
+        return 1;
+    }
+    if (errno == ENETDOWN || errno == ENODEV || errno == ENXIO) {
+        iface_down(strerror(errno));
+        return -1;
+    }
+    if (D.tx_errors++ % 1000 == 0) {
+        ta_log(TA_LOG_WARNING, "%s: send: %s (%lu send errors so far)", D.o.iface,
+               strerror(errno), D.tx_errors);
+    }
+    ta_bus_report(&D.bus, TA_BUS_HOST_BUS_FAULT, 0);
+    return -1;
+}
+
+/* Frames waiting for room in the transmit queue go first, in order; the loop never blocks. */
+static void flush_tx(void)
+{
+    while (D.txq_n > 0 && D.fd >= 0) {
+        const int rc = send_one(&D.txq[D.txq_head]);
+        if (rc > 0) {
+            return; /* still full: at the next tick */
+        }
+        if (rc < 0 && D.fd >= 0) {
+            tx_lost("send error");
+        }
+        D.txq_head = (D.txq_head + 1) % TXQ;
+        --D.txq_n;
+    }
+}
+
 static void send_out(int n)
 {
     int i;
-    for (i = 0; i < n && D.fd >= 0; ++i) {
-        if (ta_sock_send(D.fd, &D.out[i]) == 0) {
-            if (D.out[i].id == D.s.bus.out_base + 3u && (D.out[i].data[7] & 1u)) {
-                D.fault_pending = 0; /* a status with Bus_Fault set is out */
+    flush_tx();
+    for (i = 0; i < n; ++i) {
+        int rc = 1;
+        if (D.fd < 0) {
+            tx_lost("interface down");
+            continue;
+        }
+        if (D.txq_n == 0) {
+            rc = send_one(&D.out[i]);
+        }
+        if (rc > 0) { /* queue full (or others waiting): keep it, the oldest goes if need be */
+            if (D.txq_n == TXQ) {
+                D.txq_head = (D.txq_head + 1) % TXQ;
+                --D.txq_n;
+                tx_lost("transmit queue full");
             }
-        } else {
-            if (errno == ENETDOWN || errno == ENODEV || errno == ENXIO) {
-                iface_down(strerror(errno));
-                return;
-            }
-            if (D.tx_errors++ % 1000 == 0) {
-                ta_log(TA_LOG_WARNING, "%s: send: %s (%lu send errors so far)", D.o.iface,
-                       strerror(errno), D.tx_errors);
-            }
-            ta_bus_report(&D.bus, TA_BUS_HOST_BUS_FAULT, 0);
+            D.txq[(D.txq_head + D.txq_n) % TXQ] = D.out[i];
+            ++D.txq_n;
+        } else if (rc < 0 && D.fd >= 0) {
+            tx_lost("send error");
         }
     }
 }
@@ -257,7 +321,8 @@ static void log_status(const char *head)
            "INS1 %s, INS2 %s; frames %lu (foreign %lu, wrong layout %lu, out of range %lu, "
            "duplicates %lu); epochs %lu/%lu, incomplete %lu, invalid %lu, late %lu, paired %lu, "
            "unpaired %lu, clock restarts %lu; steps %lu, gated %lu, rejected %lu; missed %lu, "
-           "overruns %lu, worst latency %u us; error frames %lu, reconnects %lu, saves %lu",
+           "overruns %lu, worst latency %u us; error frames %lu, reconnects %lu, saves %lu; "
+           "output frames lost %lu, send errors %lu",
            head, (double)e.angle[0] * ARCSEC_PER_RAD, (double)e.angle[1] * ARCSEC_PER_RAD,
            (double)e.angle[2] * ARCSEC_PER_RAD, (double)e.sigma[0] * ARCSEC_PER_RAD,
            (double)e.sigma[1] * ARCSEC_PER_RAD, (double)e.sigma[2] * ARCSEC_PER_RAD,
@@ -271,7 +336,7 @@ static void log_status(const char *head)
            (unsigned long)e.count.used, (unsigned long)e.count.gated,
            (unsigned long)e.count.rejected_input, D.missed, D.overruns,
            (unsigned)D.worst_latency_us, D.error_frames, D.reconnects > 0 ? D.reconnects - 1 : 0,
-           D.saves);
+           D.saves, D.tx_lost, D.tx_errors);
 }
 
 /* Read up to max frames; returns 1 if the socket is drained. */
@@ -333,6 +398,10 @@ static void tick(uint64_t expirations, int64_t period_us, int64_t *next_save, in
     if (D.fault_pending) {
         ta_bus_report(&D.bus, TA_BUS_HOST_BUS_FAULT, 0);
     }
+    if (D.tx_lost_pending) {
+        ta_bus_report(&D.bus, TA_BUS_HOST_TX_LOST, 0);
+    }
+    flush_tx();
     /* frames waiting in the socket are older than now: they go first, or the poll would time
      * out the epochs they complete */
     if (read_frames(16 * RX_BATCH)) {

@@ -537,6 +537,54 @@ static void test_outputs_schedule_values_and_counters(void **state)
     assert_int_equal(bus.count.encode_clamped, 0);
 }
 
+/* A host that falls behind (issue: frames lost on vcan under emulation): 2 s of traffic whose
+ * receive times stall for 0.5 s at a time and then jump (a backlog read at once, a tick between
+ * the frames with the present time). The estimate groups follow the INS time line: one per
+ * 0.1 s of it, late but none dropped. Then INS2 goes silent: the estimate is held on the bus
+ * every 0.1 s of receive time. */
+static void test_outputs_follow_the_ins_time_line(void **state)
+{
+    int k, n_est = 0, i, m;
+    int64_t rx = 0;
+    (void)state;
+    start(NULL);
+    for (k = 0; k < 400; ++k) {
+        ta_can_frame f[6];
+        ta_ins_sample s;
+        int ins;
+        const int64_t t = (int64_t)k * PERIOD_US;
+        truth((double)t * 1e-6, &s);
+        if (k % 100 == 0) {
+            rx = t + 450000;                       /* the backlog is read 0.45 s late */
+            m = ta_bus_poll(&bus, rx + 50000, out); /* and a tick in between, later still */
+            for (i = 0; i < m; ++i) {
+                n_est += out[i].id == 0x180;
+            }
+        }
+        for (ins = 0; ins < 2; ++ins) {
+            const int n = epoch_frames(ins, (uint8_t)k, (uint64_t)t, &s, k % 4 == 0, VALID, f);
+            int j;
+            for (j = 0; j < n; ++j) {
+                m = ta_bus_on_frame(&bus, &f[j], rx, out);
+                for (i = 0; i < m; ++i) {
+                    n_est += out[i].id == 0x180;
+                }
+            }
+        }
+    }
+    assert_int_equal(bus.count.paired, 400);
+    assert_true(n_est >= 20 && n_est <= 24); /* 20 on the INS time line, a hold at each stall */
+    n_est = 0;
+    for (k = 0; k < 10; ++k) {                 /* 1 s without epochs: held at 10 Hz */
+        rx += 100000;
+        m = ta_bus_poll(&bus, rx, out);
+        for (i = 0; i < m; ++i) {
+            n_est += out[i].id == 0x180;
+        }
+    }
+    assert_true(n_est >= 9 && n_est <= 10);
+}
+
 static void test_config_refused(void **state)
 {
     ta_bus_config c;
@@ -632,6 +680,7 @@ int main(void)
         cmocka_unit_test(test_interpolation_at_fractional_offsets),
         cmocka_unit_test(test_stream_silence_holds_then_resumes),
         cmocka_unit_test(test_outputs_schedule_values_and_counters),
+        cmocka_unit_test(test_outputs_follow_the_ins_time_line),
         cmocka_unit_test(test_config_refused),
         cmocka_unit_test(test_bus_load),
     };

@@ -107,6 +107,9 @@ def test_r1_accuracy_offline_equality_nothing_lost(runs):
         assert n["stop_ms"] <= 100
     res = can2est.read(out / "r1.rec.log")
     assert sum(res.lost.values()) == 0, res.lost
+    not_sent = int(re.findall(r"output frames lost (\d+)", text)[-1])
+    print(f"r1: {not_sent} output frames the daemon could not send; {len(res.rows)} estimate "
+          f"groups recorded (300 s of INS time at 10 Hz: 3000 due)")
     live, off = last_estimate(res), final_row(data / "offline300.csv")
     err = live - truth(data)
     worst, rows = matches_offline(res, data / "offline300_all.csv")
@@ -120,6 +123,9 @@ def test_r1_accuracy_offline_equality_nothing_lost(runs):
     dropped = sum(count(summary, k) for k in ("incomplete", "late", "unpaired"))
     print(f"r1: {count(summary, 'paired')} epochs paired, {dropped} dropped by the bus layer")
     assert count(summary, "paired") >= 59700 and dropped <= 300
+    # estimate groups on the INS time line: late under emulation, never fewer (a group is
+    # skipped only where dropped epochs leave a whole 0.1 s of it unstepped)
+    assert len(res.rows) >= 3000 - dropped // 20 - 2
     assert np.all(np.abs(live - off) <= 0.01 + 5e-5)
     assert worst <= 0.01 + 5e-5 and rows >= 1000
     assert np.all(np.abs(err) <= 0.5)
@@ -170,6 +176,11 @@ def test_r2_one_x_faults(runs):
     down, up = n["down_ms"] / 1000.0, n["up_ms"] / 1000.0
     after = [(t, v) for t, v in st if t > down]
     assert any(v["Bus_Fault"] == 1 for t, v in after), "no status with Bus_Fault after the down"
+    # the outputs made while the interface was down are counted as lost, and the status says so
+    lost_out = int(re.findall(r"output frames lost (\d+)", text)[-1])
+    print(f"r2: {lost_out} output frames lost while the interface was down (counted, Tx_Lost)")
+    assert lost_out > 0
+    assert any(v["Tx_Lost"] == 1 for t, v in st if t > up), "no status with Tx_Lost after the up"
     assert any(i == 0x180 and t > up for t, i, _ in rec)   # outputs go on after the reconnect
     live = np.array([db.decode_message(0x180, d)["DTheta"] for t, i, d in rec if i == 0x180][-1:])
     off = final_row(data / "offline70.csv")[0]

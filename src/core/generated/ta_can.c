@@ -2018,6 +2018,7 @@ int ta_can_ta_status_pack(
     dst_p[7] |= pack_left_shift_u8(src_p->bus_fault, 0u, 0x01u);
     dst_p[7] |= pack_left_shift_u8(src_p->overrun, 1u, 0x02u);
     dst_p[7] |= pack_left_shift_u8(src_p->resumed, 2u, 0x04u);
+    dst_p[7] |= pack_left_shift_u8(src_p->tx_lost, 3u, 0x08u);
 
     return (8);
 }
@@ -2045,6 +2046,7 @@ int ta_can_ta_status_unpack(
     dst_p->bus_fault = unpack_right_shift_u8(src_p[7], 0u, 0x01u);
     dst_p->overrun = unpack_right_shift_u8(src_p[7], 1u, 0x02u);
     dst_p->resumed = unpack_right_shift_u8(src_p[7], 2u, 0x04u);
+    dst_p->tx_lost = unpack_right_shift_u8(src_p[7], 3u, 0x08u);
 
     return (0);
 }
@@ -2223,6 +2225,21 @@ double ta_can_ta_status_resumed_decode(uint8_t value)
 }
 
 bool ta_can_ta_status_resumed_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+uint8_t ta_can_ta_status_tx_lost_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_status_tx_lost_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_status_tx_lost_is_in_range(uint8_t value)
 {
     return (value <= 1u);
 }

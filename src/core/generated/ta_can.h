@@ -212,6 +212,7 @@ extern "C" {
 #define TA_CAN_TA_STATUS_BUS_FAULT_NAME "Bus_Fault"
 #define TA_CAN_TA_STATUS_OVERRUN_NAME "Overrun"
 #define TA_CAN_TA_STATUS_RESUMED_NAME "Resumed"
+#define TA_CAN_TA_STATUS_TX_LOST_NAME "Tx_Lost"
 #define TA_CAN_TA_COMP_ATTITUDE_ROLLING_COUNTER_NAME "Rolling_Counter"
 #define TA_CAN_TA_COMP_ATTITUDE_HEADING_NAME "Heading"
 #define TA_CAN_TA_COMP_ATTITUDE_PITCH_NAME "Pitch"
@@ -835,6 +836,15 @@ struct ta_can_ta_status_t {
      * Offset: 0
      */
     uint8_t resumed;
+
+    /**
+     * output frames could not be sent (transmit queue full, send errors) since the last status message; the rolling counters show which
+     *
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t tx_lost;
 };
 
 /**
@@ -3236,6 +3246,33 @@ double ta_can_ta_status_resumed_decode(uint8_t value);
  * @return true if in range, false otherwise.
  */
 bool ta_can_ta_status_resumed_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_status_tx_lost_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_status_tx_lost_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_status_tx_lost_is_in_range(uint8_t value);
 
 /**
  * Pack message TA_CompAttitude.
