@@ -69,6 +69,9 @@ ta_status ta_pair_push(ta_pair *p, int ins, const ta_timed_sample *e);
  */
 int ta_pair_next(ta_pair *p, ta_epoch *out);
 
+/** The counters. O(1). NULL for a NULL p. */
+const ta_pair_counters *ta_pair_counts(const ta_pair *p);
+
 /** INS1 epochs waiting. O(1). */
 int ta_pair_waiting(const ta_pair *p);
 

@@ -98,6 +98,11 @@ int ta_pair_next(ta_pair *p, ta_epoch *out)
     return 0;
 }
 
+const ta_pair_counters *ta_pair_counts(const ta_pair *p)
+{
+    return p == NULL ? NULL : &p->count;
+}
+
 int ta_pair_waiting(const ta_pair *p)
 {
     return p == NULL ? 0 : p->n;

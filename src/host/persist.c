@@ -115,7 +115,7 @@ int ta_state_load(const char *path, const ta_config *cfg, ta_filter *f, char *wh
         snprintf(why, len, "not a state of this build (magic, version, scalar type or content)");
         return -1;
     }
-    if (!ta_config_equal(&trial.cfg, cfg)) {
+    if (!ta_config_equal(ta_filter_config(&trial), cfg)) {
         snprintf(why, len, "saved with other filter settings (start with --reset to use the new ones "
                            "and discard it, or restore the old settings)");
         return -1;

@@ -511,7 +511,7 @@ static void step_pairs(csv_run *r)
 
 static void print_csv_summary(const csv_run *r, const ta_settings *s, const ta_estimate *est)
 {
-    const ta_pair_counters *c = &r->pair.count;
+    const ta_pair_counters *c = ta_pair_counts(&r->pair);
     printf("epochs: %lu INS1, %lu paired (%lu exact, %lu interpolated), %lu unpaired, "
            "%lu rejected, %lu gaps, %lu updates gated\n",
            r->n1, (unsigned long)c->paired, (unsigned long)(c->paired - c->interpolated),
@@ -578,7 +578,7 @@ static int run_csv(const ta_settings *s, const options *o)
         r.next_out - r.period_us != est.t_us) {
         write_row(r.fo, &est);   /* the final estimate always ends the file */
     }
-    if (rc == 0 && r.pair.count.paired == 0) {
+    if (rc == 0 && ta_pair_counts(&r.pair)->paired == 0) {
         fprintf(stderr, "%s: no INS1 epoch has an INS2 epoch at or around its time: "
                 "different time bases?\n", prog);
         rc = 1;
@@ -589,7 +589,7 @@ static int run_csv(const ta_settings *s, const options *o)
     if (rc == 0 && est.count.used == 0) {
         fprintf(stderr, "%s: no epoch accepted: all %lu paired epochs were rejected (out of "
                 "range, not finite or out of time order)\n", prog,
-                (unsigned long)r.pair.count.paired);
+                (unsigned long)ta_pair_counts(&r.pair)->paired);
         rc = 1;
     }
     if (rc == 0 && final_unhealthy(&est)) {
