@@ -173,6 +173,9 @@ typedef struct {
     int64_t last_rx_us;
     int64_t next_out_us, next_status_us; /* receive times: estimate held, status */
     int have_out_t, out_pending;
+    int have_paired;
+    int64_t last_pair_rx_us;   /* receive time of the last paired epoch */
+    int64_t both_alive_since_us; /* receive time since which both streams are alive */
     int64_t next_out_t_us;     /* INS time of the next estimate group */
     int have_expiry;
     int64_t expiry_us;         /* no slot times out before this receive time */

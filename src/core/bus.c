@@ -97,6 +97,8 @@ static void pair_and_step(ta_bus *b)
     ta_epoch *e = &b->step;
     while (ta_pair_next(&b->pair, e) > 0) {
         ta_status st;
+        b->have_paired = 1;
+        b->last_pair_rx_us = b->last_rx_us;
         e->has_specific_force = 0;
         e->f_b1[0] = e->f_b1[1] = e->f_b1[2] = 0;
         st = ta_step(&b->filter, e);
@@ -404,7 +406,20 @@ static int emit(ta_bus *b, int64_t now, ta_can_frame *out)
      * the INS time line, so that receive jitter never doubles a group) */
     const int due_out = b->cfg.out_period_us > 0 && ta_initialised(&b->filter) &&
                         (b->out_pending || now >= b->next_out_us);
-    const unsigned alive = (ta_bus_alive(b, 0) ? 1u : 0u) | (ta_bus_alive(b, 1) ? 2u : 0u);
+    const unsigned both = (ta_bus_alive(b, 0) ? 1u : 0u) | (ta_bus_alive(b, 1) ? 2u : 0u);
+    /* both streams alive, yet nothing paired for a stream timeout: their time tags do not meet
+     * (different time bases, a jump of one clock); the estimate is held and the status says so */
+    unsigned unpaired = 0;
+    unsigned alive;
+    if (both != 3u) {
+        b->both_alive_since_us = now;
+    } else {
+        const int64_t since = b->have_paired && b->last_pair_rx_us > b->both_alive_since_us
+                                  ? b->last_pair_rx_us
+                                  : b->both_alive_since_us;
+        unpaired = now - since > (int64_t)b->cfg.stream_timeout_us ? 4u : 0u;
+    }
+    alive = both | unpaired;
     /* a stream lost or back is news: the status goes out at once, not at the next second */
     const int due_status = b->cfg.status_period_us > 0 &&
                            (now >= b->next_status_us || (b->have_status && alive != b->alive_sent));
@@ -433,6 +448,7 @@ static int emit(ta_bus *b, int64_t now, ta_can_frame *out)
     if (due_status) {
         v.ins_alive[0] = (alive & 1u) != 0;
         v.ins_alive[1] = (alive & 2u) != 0;
+        v.unpaired = (alive & 4u) != 0;
         b->alive_sent = alive;
         b->have_status = 1;
         v.model = ta_filter_config(&b->filter)->model == TA_MODEL_PAPER;

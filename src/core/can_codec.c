@@ -236,6 +236,7 @@ int ta_codec_encode_out(int msg, const ta_out_values *v, uint8_t counter, uint8_
         m.rolling_counter = counter;
         m.ins1_alive = v->ins_alive[0] ? 1u : 0u;
         m.ins2_alive = v->ins_alive[1] ? 1u : 0u;
+        m.unpaired = v->unpaired ? 1u : 0u;
         m.healthy = (v->flags & TA_FLAG_HEALTHY) ? 1u : 0u;
         m.model = v->model ? 1u : 0u;
         m.epochs_processed = v->epochs & 0xFFFFFFu; /* wraps by contract */

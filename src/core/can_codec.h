@@ -45,6 +45,7 @@ typedef struct {
     uint32_t flags;              /* TA_FLAG_* */
     ta_real comp[3];             /* compensated heading, pitch, roll [rad] */
     int ins_alive[2];
+    int unpaired;              /* both alive, nothing paired for a stream timeout */
     int model;
     uint32_t epochs, rejected, latency_us, host_flags;
 } ta_out_values;

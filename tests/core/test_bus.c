@@ -585,6 +585,47 @@ static void test_outputs_follow_the_ins_time_line(void **state)
     assert_true(n_est >= 9 && n_est <= 10);
 }
 
+/* Both INSs alive but INS2's clock jumps 10 s ahead: nothing pairs any more; the status says so
+ * (Unpaired) within the stream timeout and at once, the estimate is held; when the tags meet
+ * again the bit clears. */
+static void test_unpaired_when_the_tags_do_not_meet(void **state)
+{
+    int k, i, m, first_unpaired = -1, cleared = 0;
+    (void)state;
+    start(NULL);
+    for (k = 0; k < 600; ++k) {
+        ta_can_frame f[6];
+        ta_ins_sample s;
+        int ins;
+        const int64_t t = (int64_t)k * PERIOD_US;
+        truth((double)t * 1e-6, &s);
+        for (ins = 0; ins < 2; ++ins) {
+            const uint64_t jump = (ins == 1 && k >= 200 && k < 400) ? 10000000u : 0u;
+            const int n = epoch_frames(ins, (uint8_t)k, (uint64_t)t + jump, &s, k % 4 == 0, VALID, f);
+            int j;
+            for (j = 0; j < n; ++j) {
+                m = ta_bus_on_frame(&bus, &f[j], t + 20 * j, out);
+                for (i = 0; i < m; ++i) {
+                    struct ta_can_ta_status_t st;
+                    if (out[i].id != 0x183) {
+                        continue;
+                    }
+                    assert_int_equal(ta_can_ta_status_unpack(&st, out[i].data, 8), 0);
+                    if (st.unpaired && first_unpaired < 0) {
+                        first_unpaired = k;
+                        assert_true(st.ins1_alive && st.ins2_alive);
+                    }
+                    if (!st.unpaired && first_unpaired >= 0 && k >= 400) {
+                        cleared = k;
+                    }
+                }
+            }
+        }
+    }
+    assert_true(first_unpaired >= 200 && first_unpaired <= 200 + 12); /* within 50 ms + a period */
+    assert_true(cleared >= 400 && cleared <= 412);
+}
+
 static void test_config_refused(void **state)
 {
     ta_bus_config c;
@@ -681,6 +722,7 @@ int main(void)
         cmocka_unit_test(test_stream_silence_holds_then_resumes),
         cmocka_unit_test(test_outputs_schedule_values_and_counters),
         cmocka_unit_test(test_outputs_follow_the_ins_time_line),
+        cmocka_unit_test(test_unpaired_when_the_tags_do_not_meet),
         cmocka_unit_test(test_config_refused),
         cmocka_unit_test(test_bus_load),
     };

@@ -2019,6 +2019,7 @@ int ta_can_ta_status_pack(
     dst_p[7] |= pack_left_shift_u8(src_p->overrun, 1u, 0x02u);
     dst_p[7] |= pack_left_shift_u8(src_p->resumed, 2u, 0x04u);
     dst_p[7] |= pack_left_shift_u8(src_p->tx_lost, 3u, 0x08u);
+    dst_p[7] |= pack_left_shift_u8(src_p->unpaired, 4u, 0x10u);
 
     return (8);
 }
@@ -2047,6 +2048,7 @@ int ta_can_ta_status_unpack(
     dst_p->overrun = unpack_right_shift_u8(src_p[7], 1u, 0x02u);
     dst_p->resumed = unpack_right_shift_u8(src_p[7], 2u, 0x04u);
     dst_p->tx_lost = unpack_right_shift_u8(src_p[7], 3u, 0x08u);
+    dst_p->unpaired = unpack_right_shift_u8(src_p[7], 4u, 0x10u);
 
     return (0);
 }
@@ -2240,6 +2242,21 @@ double ta_can_ta_status_tx_lost_decode(uint8_t value)
 }
 
 bool ta_can_ta_status_tx_lost_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+uint8_t ta_can_ta_status_unpaired_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_status_unpaired_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_status_unpaired_is_in_range(uint8_t value)
 {
     return (value <= 1u);
 }

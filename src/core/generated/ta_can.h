@@ -213,6 +213,7 @@ extern "C" {
 #define TA_CAN_TA_STATUS_OVERRUN_NAME "Overrun"
 #define TA_CAN_TA_STATUS_RESUMED_NAME "Resumed"
 #define TA_CAN_TA_STATUS_TX_LOST_NAME "Tx_Lost"
+#define TA_CAN_TA_STATUS_UNPAIRED_NAME "Unpaired"
 #define TA_CAN_TA_COMP_ATTITUDE_ROLLING_COUNTER_NAME "Rolling_Counter"
 #define TA_CAN_TA_COMP_ATTITUDE_HEADING_NAME "Heading"
 #define TA_CAN_TA_COMP_ATTITUDE_PITCH_NAME "Pitch"
@@ -845,6 +846,15 @@ struct ta_can_ta_status_t {
      * Offset: 0
      */
     uint8_t tx_lost;
+
+    /**
+     * both INSs alive, yet no epoch paired for the stream timeout: their time tags do not meet (different time bases, a jump of one clock); the estimate is held
+     *
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t unpaired;
 };
 
 /**
@@ -3273,6 +3283,33 @@ double ta_can_ta_status_tx_lost_decode(uint8_t value);
  * @return true if in range, false otherwise.
  */
 bool ta_can_ta_status_tx_lost_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_status_unpaired_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_status_unpaired_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_status_unpaired_is_in_range(uint8_t value);
 
 /**
  * Pack message TA_CompAttitude.
