@@ -79,11 +79,13 @@ static int64_t io_i64(io_t *io, int64_t *v)
 }
 
 /* The time line of a restored state: tags within range, the last fusion's mean time not after
- * the last epoch, the sum of epoch times since it consistent with their count. */
+ * the last epoch nor further back than a batch can reach (16 epochs of 60 s at most: 1000 s;
+ * found by fuzz_restore: more had the next step propagate beyond any bound), the sum of epoch
+ * times since it consistent with their count. */
 static int time_line_valid(int64_t t_last, int64_t t_fused, int64_t acc_dt, uint32_t n_vel)
 {
     if (t_last > TA_T_MAX_US || t_last < -TA_T_MAX_US || t_fused > TA_T_MAX_US ||
-        t_fused < -TA_T_MAX_US || t_fused > t_last) {
+        t_fused < -TA_T_MAX_US || t_fused > t_last || t_last - t_fused > INT64_C(1000000000)) {
         return 0;
     }
     return acc_dt >= 0 && (n_vel == 0 ? acc_dt == 0 : acc_dt / (int64_t)n_vel <= t_last - t_fused);

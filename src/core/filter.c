@@ -330,10 +330,14 @@ static void propagate_and_fuse(ta_filter *f, int gap)
     if (dt > 0) {
         ta_nav nav;
         int steps = 1;
-        if (gap) {   /* the INS errors went on evolving: propagate in sub-steps */
-            /* dt <= TA_GAP_PROPAGATE_MAX_S and max_gap_s >= 1e-4 s: the quotient fits an int */
-            TA_ASSERT(dt <= TA_R(TA_GAP_PROPAGATE_MAX_S) + 1);
-            steps = (int)(dt / f->cfg.max_gap_s) + 1;
+        /* after a gap the INS errors went on evolving: sub-steps of max_gap_s; otherwise one
+         * step, in sub-steps of 1 s if epochs came that far apart (a slow rate, a long
+         * max_gap_s). dt is at most TA_GAP_PROPAGATE_MAX_S after a gap, 15 x max_gap_s (60 s)
+         * otherwise, and a sub-step at least 1e-4 s: the quotient fits an int. */
+        const ta_real len = gap ? f->cfg.max_gap_s : 1;
+        TA_ASSERT(dt <= TA_R(2000));
+        if (dt > len) {
+            steps = (int)(dt / len) + 1;
             steps = steps > 100 ? 100 : steps;
         }
         nav.lat = f->acc_lat / n;
@@ -437,7 +441,14 @@ ta_status ta_step(ta_filter *f, const ta_epoch *e)
         if ((ta_real)dt_us * TA_R(1e-6) > f->cfg.max_gap_s) {
             f->count.gaps++;
             result = TA_GAP;
-            if (dt_us > (int64_t)TA_GAP_PROPAGATE_MAX_S * 1000000) {
+            if (f->n_vel > 0) {
+                /* the epochs before the gap are fused at their own mean time, never averaged
+                 * with one after it (found by fuzz_step: a 586 s gap put the fusion 537 s
+                 * before the epoch it then had to propagate to) */
+                propagate_and_fuse(f, 0);
+                restart_if_broken(f);
+            }
+            if (e->t_us - f->t_fused_us > (int64_t)TA_GAP_PROPAGATE_MAX_S * 1000000) {
                 reopen_ins_errors(f);  /* too long to extrapolate: a new time line */
                 start_time_line(f, e);
             }

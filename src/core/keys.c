@@ -26,7 +26,7 @@ static const ta_key KEYS[] = {
     {"fuse_every", TA_KEYS_FILTER, TA_KEY_UINT, 0, 19, F(fuse_every), "epochs", 0, 0, 0, 4, 1,
      16, NULL, HELP("fuse the measurements averaged over this many epochs")},
     REAL(rate_hz, 0, 1, "Hz", 200, 1, 10000, "nominal epoch rate [Hz]"),
-    REAL(max_gap_s, 0, 2, "s", 0.1, 1e-4, 3600, "longer steps are gaps [s]"),
+    REAL(max_gap_s, 0, 2, "s", 0.1, 1e-4, 60, "longer steps are gaps [s]"),
     REAL(gyro_bias_dph, 1, 3, "deg/h", 0.01, 0, 10, "gyro constant drift, 1 sigma [deg/h]"),
     REAL(gyro_arw_dpsh, 1, 4, "deg/sqrt(h)", 0.001, 0, 100, "gyro angle random walk [deg/sqrt(h)]"),
     REAL(gyro_bias_rw_dph_sqrth, 0, 5, "deg/h/sqrt(h)", 0.001, 0, 1000,

@@ -375,6 +375,10 @@ static void test_blob_rejects_harmful_content(void **state)
     put_i64(bad + OFF_T_LAST + 8, INT64_C(-4700000000000000000));
     put_crc(bad, n);
     assert_int_equal(ta_restore(&g, bad, n), TA_ERR_BLOB_FORMAT);
+    memcpy(bad, blob, n);                           /* the last fusion 2000 s back (fuzz_restore) */
+    put_i64(bad + OFF_T_LAST + 8, f.t_last_us - INT64_C(2000000000));
+    put_crc(bad, n);
+    assert_int_equal(ta_restore(&g, bad, n), TA_ERR_BLOB_FORMAT);
     memcpy(bad, blob, n);                           /* the last fusion after the last epoch */
     put_i64(bad + OFF_T_LAST + 8, f.t_last_us + 1000);
     put_crc(bad, n);
@@ -465,6 +469,39 @@ static void test_long_gap_keeps_the_estimate(void **state)
     assert_int_equal(ta_step(&f, &e), TA_GAP);
     ta_get_estimate(&f, &b);
     assert_true(b.flags & TA_FLAG_HEALTHY);
+}
+
+/* fuzz_step's finding: a gap of 586 s after 11 epochs of a 14-epoch batch used to average the
+ * gap epoch with those 11, putting the fusion 537 s before it; a second gap then had more than
+ * 600 s to propagate (TA_ASSERT in the host build). The epochs before a gap are fused first. */
+static void test_gap_after_a_partial_batch(void **state)
+{
+    ta_config c;
+    static ta_filter f;
+    ta_epoch e;
+    ta_estimate a;
+    int k;
+    (void)state;
+    ta_config_default(&c);
+    c.fuse_every = 14;
+    ta_init(&f, &c);
+    for (k = 0; k < 4000; ++k) {
+        make_epoch(k, &e);
+        if (k >= 1000) {
+            e.t_us += INT64_C(586158984);            /* + 586 s */
+        }
+        if (k >= 2000) {
+            e.t_us += INT64_C(590000000);            /* and again */
+        }
+        assert_true(ta_step(&f, &e) >= 0);
+        if (k == 1000) {
+            assert_int_equal(f.t_fused_us, e.t_us);   /* fused at the gap epoch itself */
+        }
+    }
+    ta_get_estimate(&f, &a);
+    assert_int_equal(a.count.gaps, 2);
+    assert_true(a.flags & TA_FLAG_HEALTHY);
+    assert_close((double)a.angle[2] / 4.848e-6, MIS[2] / 4.848e-6, 2.0);
 }
 
 /* The last line of defence: a state that went NaN never reads as an estimate, and the next
@@ -571,6 +608,7 @@ int main(void)
         cmocka_unit_test(test_time_limits),
         cmocka_unit_test(test_long_gap_keeps_the_estimate),
         cmocka_unit_test(test_nan_state_never_an_estimate),
+        cmocka_unit_test(test_gap_after_a_partial_batch),
         cmocka_unit_test(test_status_strings),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

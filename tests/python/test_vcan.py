@@ -27,7 +27,7 @@ def runs():
     data, out = ROOT / "build" / "vcan-data", ROOT / "build" / "vcan-out"
     subprocess.run([str(ROOT / ".venv" / "bin" / "python"), str(ROOT / "tests" / "vcan" / "prepare.py"),
                     str(data)], check=True)
-    if os.environ.get("TA_VCAN_REUSE") != "1" or not (out / "r4.notes").exists():
+    if os.environ.get("TA_VCAN_REUSE") != "1" or not (out / "r5.notes").exists():
         subprocess.run(["rm", "-rf", str(out)], check=True)
         # sh reads a script as it runs it: run a copy, so that editing the tree cannot change it
         script = data / "scenarios.sh"
@@ -215,3 +215,32 @@ def test_r4_python_can_tools_on_socketcan(runs):
     print(f"\nr4: {rows} outputs recorded by python-can's logger equal the offline epochs within "
           f"{worst:.4f} arcsec")
     assert worst <= 0.005 + 5e-5 and rows >= 100
+
+
+def test_r5_faults_live_equal_offline(runs):
+    """600 s at 3x with loss, duplicates, reordering, bit flips, NaN-coded values and an INS2
+    outage (the run the hardening issue measured 8,818 lost output frames on): every estimate
+    group on the bus, none lost, each equal to the offline run on the same traffic."""
+    data, out = runs
+    n = notes(out, "r5")
+    assert n["player_exit"] == 0 and n["daemon_exit"] == 0
+    res = can2est.read(out / "r5.rec.log")
+    text, summary = daemon_summary(out, "r5")
+    not_sent = int(re.findall(r"output frames lost (\d+)", text)[-1])
+    worst, rows = matches_offline(res, data / "offline600f_all.csv")
+    live, off = last_estimate(res), final_row(data / "offline600f.csv")
+    err = live - truth(data)
+    dropped = sum(count(summary, k) for k in ("incomplete", "late", "unpaired"))
+    print(f"\nr5: {len(res.rows)} estimate groups recorded (600 s of INS time: 6000 due), "
+          f"{sum(res.lost.values())} frames lost by the rolling counters, {not_sent} the daemon could "
+          f"not send; outputs equal to offline within {worst:.4f} arcsec; truth error {err} arcsec; "
+          f"counted: {count(summary, 'out of range')} out of range, {count(summary, 'duplicates')} "
+          f"duplicates, {count(summary, 'incomplete')} incomplete, {count(summary, 'gated')} gated")
+    assert sum(res.lost.values()) == 0, res.lost
+    assert len(res.rows) >= 6000 - dropped // 20 - 2
+    assert worst <= 0.01 + 5e-5 and np.all(np.abs(live - off) <= 0.01 + 5e-5)
+    assert np.all(np.abs(err) <= 0.5)
+    assert count(summary, "out of range") > 0 and count(summary, "duplicates") > 0
+    sts = [v for _, v in res.status]
+    assert any(v["INS2_Alive"] == 0 for v in sts) and sts[-1]["INS2_Alive"] == 0
+    assert any(v["INS1_Alive"] and v["INS2_Alive"] and v["Healthy"] for v in sts)

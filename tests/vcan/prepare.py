@@ -3,7 +3,10 @@
 Made on the host before the VM boots (Python is slow under software emulation): the paper
 drive (seed 3) and its capture; the first 300 s time-scaled for a 3x replay; 70 s at 1x with
 INS2 silent from 30 to 35 s, cut at 45 s and 46 s around an interface down/up; 4 s for the
-python-can tools; and `twinalign --log` on each, the offline results the daemon must match.
+python-can tools; the whole 600 s with faults injected (twinalign-faults: 10 % loss, duplicates,
+reordering within 5 ms, bit flips and NaN-coded values over 100..400 s, INS2 silent 5 s at 300 s),
+time-scaled for a 3x replay; and `twinalign --log` on each, the offline results the daemon must
+match.
 Usage: prepare.py OUT_DIR
 """
 
@@ -11,7 +14,9 @@ import subprocess
 import sys
 from pathlib import Path
 
-from twinalign import ins2can, scenario, sim
+import can
+
+from twinalign import faults, ins2can, scenario, sim
 
 ROOT = Path(__file__).resolve().parents[2]
 INS2 = range(0x110, 0x116)
@@ -61,6 +66,15 @@ def main(out):
     write(out / "cap70_ref.log", [r for r in fault if not (45.0 <= r[0] < 46.0)])
     offline(out / "cap70_ref.log", out / "offline70.csv")
     offline(out / "cap4.log", out / "offline4.csv")
+    if not (out / "cap600_faults.log").exists():
+        msgs = list(can.LogReader(str(out / "cap.log")))
+        for i, fault in enumerate(("loss", "duplicate", "reorder", "bitflip", "nan", "outage")):
+            msgs = faults.inject(msgs, fault, seed=11 + i)
+        with can.Logger(str(out / "cap600_faults.log")) as w:
+            for m in msgs:
+                w.on_message_received(m)
+    write(out / "cap600_faults_x3.log", lines_of(out / "cap600_faults.log"), scale=3.0)
+    offline(out / "cap600_faults.log", out / "offline600f.csv")
 
 
 if __name__ == "__main__":

@@ -1,7 +1,7 @@
 #!/bin/sh
 # The live part of the vcan end-to-end tests: run with vcan0 up (tools/vcan-run), as root.
 # Usage: scenarios.sh DATA_DIR OUT_DIR [RUNS]   (DATA_DIR made by tests/vcan/prepare.py;
-#        RUNS: which of "r1 r2 r3 r4", all by default)
+#        RUNS: which of "r1 r2 r3 r4 r5", all by default)
 # Each run leaves in OUT_DIR the bus recording (<run>.rec.log), the daemon's log
 # (<run>.daemon.log) and timing notes (<run>.notes); tests/python/test_vcan.py judges them.
 # Full-rate traffic is replayed with can-utils (canplayer) and recorded with candump: under
@@ -14,7 +14,7 @@ flock -n 9 || { echo "scenarios.sh: already running for $2" >&2; exit 1; }
 OUT=$2
 ROOT=${TA_ROOT:-$(cd "$(dirname "$0")/../.." && pwd)}
 D=$ROOT/build/twinalignd
-RUNS=" ${3:-r1 r2 r3 r4} "
+RUNS=" ${3:-r1 r2 r3 r4 r5} "
 want() { case "$RUNS" in *" $1 "*) return 0 ;; *) return 1 ;; esac; }
 mkdir -p "$OUT"
 # recordings and state files on a local tmpfs where there is one: the VM's shared folders are
@@ -135,5 +135,20 @@ sleep 30   # the logger catches up with its queue
 kill -TERM "$LPID"; wait "$LPID"
 note r4 "logger_exit $?"
 [ "$STATE" = "$OUT" ] || mv "$STATE/r4.rec.log" "$OUT/r4.rec.log"
+fi
+
+# r5: the whole 600 s drive at 3x with faults injected (prepare.py): what the daemon makes of
+# it live must be what the bus layer makes of it offline, every estimate group on the INS time
+# line on the bus, nothing lost
+if want r5; then
+rm -f "$OUT"/r5.*
+record r5 r5.rec.log
+start_daemon r5
+sleep 1
+canplayer -I "$DATA/cap600_faults_x3.log" vcan0=can0
+note r5 "player_exit $?"
+sleep 1
+stop_daemon r5
+stop_record
 fi
 echo "scenarios done"
