@@ -230,14 +230,15 @@ def test_r5_faults_live_equal_offline(runs):
     worst, rows = matches_offline(res, data / "offline600f_all.csv")
     live, off = last_estimate(res), final_row(data / "offline600f.csv")
     err = live - truth(data)
-    dropped = sum(count(summary, k) for k in ("incomplete", "late", "unpaired"))
     print(f"\nr5: {len(res.rows)} estimate groups recorded (600 s of INS time: 6000 due), "
           f"{sum(res.lost.values())} frames lost by the rolling counters, {not_sent} the daemon could "
           f"not send; outputs equal to offline within {worst:.4f} arcsec; truth error {err} arcsec; "
           f"counted: {count(summary, 'out of range')} out of range, {count(summary, 'duplicates')} "
           f"duplicates, {count(summary, 'incomplete')} incomplete, {count(summary, 'gated')} gated")
     assert sum(res.lost.values()) == 0, res.lost
-    assert len(res.rows) >= 6000 - dropped // 20 - 2
+    # 600 s of INS time at 10 Hz, less the 5 s outage (held on receive time instead), less 1 %
+    # for stretches that 10 % frame loss leaves without a complete epoch
+    assert len(res.rows) >= 5900
     assert worst <= 0.01 + 5e-5 and np.all(np.abs(live - off) <= 0.01 + 5e-5)
     assert np.all(np.abs(err) <= 0.5)
     assert count(summary, "out of range") > 0 and count(summary, "duplicates") > 0

@@ -38,12 +38,12 @@ def write(path, rows, scale=1.0, t0=0.0):
             f.write(f"({ts:.6f})" + line[line.index(")") + 1:])
 
 
-def offline(cap, est):
+def offline(cap, est, *extra):
     """The final estimate (est) and one row per epoch (est with _all), for row-by-row checks."""
     exe = str(ROOT / "build" / "twinalign")
-    subprocess.run([exe, "--log", str(cap), "--out", str(est), "-q"], check=True)
+    subprocess.run([exe, "--log", str(cap), "--out", str(est), "-q", *extra], check=True)
     subprocess.run([exe, "--log", str(cap), "--rate", "0", "-q", "--out",
-                    str(est.with_name(est.stem + "_all.csv"))], check=True)
+                    str(est.with_name(est.stem + "_all.csv")), *extra], check=True)
 
 
 def main(out):
@@ -74,7 +74,10 @@ def main(out):
             for m in msgs:
                 w.on_message_received(m)
     write(out / "cap600_faults_x3.log", lines_of(out / "cap600_faults.log"), scale=3.0)
-    offline(out / "cap600_faults.log", out / "offline600f.csv")
+    # with lost frames the epoch timeout decides which epochs complete: the reference replays the
+    # 3x capture (its receive times) with the daemon's setting (scenarios.sh, EXTRA)
+    offline(out / "cap600_faults_x3.log", out / "offline600f.csv", "--set",
+            "bus.epoch_timeout_ms=200")
 
 
 if __name__ == "__main__":
