@@ -218,9 +218,10 @@ def test_r4_python_can_tools_on_socketcan(runs):
 
 
 def test_r5_faults_live_equal_offline(runs):
-    """600 s at 3x with loss, duplicates, reordering, bit flips, NaN-coded values and an INS2
-    outage (the run the hardening issue measured 8,818 lost output frames on): every estimate
-    group on the bus, none lost, each equal to the offline run on the same traffic."""
+    """600 s at 3x with loss, duplicates, reordering, bit flips, NaN-coded values, an INS2
+    outage and INS1's clock jumping 10 s ahead at 590 s (the run the hardening issue measured
+    8,818 lost output frames on): every estimate group on the bus, none lost, each equal to the
+    offline run on the same traffic; the jump said (Unpaired) and the estimate held."""
     data, out = runs
     n = notes(out, "r5")
     assert n["player_exit"] == 0 and n["daemon_exit"] == 0
@@ -230,18 +231,21 @@ def test_r5_faults_live_equal_offline(runs):
     worst, rows = matches_offline(res, data / "offline600f_all.csv")
     live, off = last_estimate(res), final_row(data / "offline600f.csv")
     err = live - truth(data)
-    print(f"\nr5: {len(res.rows)} estimate groups recorded (600 s of INS time: 6000 due), "
+    print(f"\nr5: {len(res.rows)} estimate groups recorded (590 s of INS time paired: 5900 due), "
           f"{sum(res.lost.values())} frames lost by the rolling counters, {not_sent} the daemon could "
           f"not send; outputs equal to offline within {worst:.4f} arcsec; truth error {err} arcsec; "
           f"counted: {count(summary, 'out of range')} out of range, {count(summary, 'duplicates')} "
           f"duplicates, {count(summary, 'incomplete')} incomplete, {count(summary, 'gated')} gated")
     assert sum(res.lost.values()) == 0, res.lost
-    # 600 s of INS time at 10 Hz, less the 5 s outage (held on receive time instead), less 1 %
+    # 590 s of INS time at 10 Hz, less the 5 s outage (held on receive time instead), less 1 %
     # for stretches that 10 % frame loss leaves without a complete epoch
-    assert len(res.rows) >= 5900
+    assert len(res.rows) >= 5800
     assert worst <= 0.01 + 5e-5 and np.all(np.abs(live - off) <= 0.01 + 5e-5)
     assert np.all(np.abs(err) <= 0.5)
     assert count(summary, "out of range") > 0 and count(summary, "duplicates") > 0
     sts = [v for _, v in res.status]
     assert any(v["INS2_Alive"] == 0 for v in sts) and sts[-1]["INS2_Alive"] == 0
     assert any(v["INS1_Alive"] and v["INS2_Alive"] and v["Healthy"] for v in sts)
+    # the jump: both alive, nothing pairs, said at once; the estimate held from 590 s on
+    assert any(v["Unpaired"] and v["INS1_Alive"] and v["INS2_Alive"] for v in sts)
+    assert res.rows[-1]["t"] < 590.1

@@ -4,7 +4,8 @@ Made on the host before the VM boots (Python is slow under software emulation): 
 drive (seed 3) and its capture; the first 300 s time-scaled for a 3x replay; 70 s at 1x with
 INS2 silent from 30 to 35 s, cut at 45 s and 46 s around an interface down/up; 4 s for the
 python-can tools; the whole 600 s with faults injected (twinalign-faults: 10 % loss, duplicates,
-reordering within 5 ms, bit flips and NaN-coded values over 100..400 s, INS2 silent 5 s at 300 s),
+reordering within 5 ms, bit flips and NaN-coded values over 100..400 s, INS2 silent 5 s at 300 s,
+INS1's time tags 10 s ahead from 590 s on),
 time-scaled for a 3x replay; and `twinalign --log` on each, the offline results the daemon must
 match.
 Usage: prepare.py OUT_DIR
@@ -70,6 +71,7 @@ def main(out):
         msgs = list(can.LogReader(str(out / "cap.log")))
         for i, fault in enumerate(("loss", "duplicate", "reorder", "bitflip", "nan", "outage")):
             msgs = faults.inject(msgs, fault, seed=11 + i)
+        msgs = faults.inject(msgs, "jump1", at=590.0)
         with can.Logger(str(out / "cap600_faults.log")) as w:
             for m in msgs:
                 w.on_message_received(m)
