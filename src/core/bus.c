@@ -90,6 +90,14 @@ static void schedule_on_ins_time(ta_bus *b, int64_t t_us)
     b->have_out_t = 1;
 }
 
+/* The pairing's counters, as the bus layer's (bus.h keeps them in ta_bus_counters). */
+static void sync_pair_counts(ta_bus *b)
+{
+    b->count.paired = b->pair.count.paired;
+    b->count.interpolated = b->pair.count.interpolated;
+    b->count.unpaired = b->pair.count.unpaired;
+}
+
 /* Step the filter with every epoch the pairing now has. The epoch lives in b, not on the
  * stack: this sits below ta_step in the deepest call chain. */
 static void pair_and_step(ta_bus *b)
@@ -113,9 +121,7 @@ static void pair_and_step(ta_bus *b)
             b->hook(b->hook_user, &b->filter, e, st);
         }
     }
-    b->count.paired = b->pair.count.paired;
-    b->count.interpolated = b->pair.count.interpolated;
-    b->count.unpaired = b->pair.count.unpaired;
+    sync_pair_counts(b);
 }
 
 /* ---- assembly --------------------------------------------------------------------------- */
@@ -174,7 +180,7 @@ static void deliver(ta_bus *b, int ins, const ta_bus_slot *sl, int64_t now)
             ++b->count.clock_restarts;
             t = (int64_t)sl->tag;
             ta_pair_reset(&b->pair);
-            b->count.unpaired = b->pair.count.unpaired;
+            sync_pair_counts(b);
             if (!ta_rebase_pending(&b->filter)) { /* the other INS's restart needs no second one */
                 (void)ta_rebase(&b->filter);
             }

@@ -306,6 +306,27 @@ static void initialise(ta_filter *f, const ta_mat3 *c1, const ta_mat3 *c2)
     ta_refresh_derived(f);
 }
 
+/* The last line of defence: a state or factor that is no longer finite (a cause not yet
+ * known) restarts the calibration at the next epoch rather than poison every later one. */
+static void restart_if_broken(ta_filter *f)
+{
+    ta_counters kept;
+    ta_config cfg;
+    ta_real sum = f->q_hat[0] + f->q_hat[1] + f->q_hat[2] + f->q_hat[3];
+    int i;
+    for (i = 0; i < TA_NX; ++i) {  /* a NaN anywhere in the factors reaches x and D at once */
+        sum += f->x[i] + f->cov.d[i];
+    }
+    if (ta_finite(sum)) {
+        return;
+    }
+    kept = f->count;
+    cfg = f->cfg;
+    (void)ta_init(f, &cfg);
+    f->count = kept;
+    f->count.resets++;
+}
+
 /*
  * Propagate from the last fusion to the mean time of the epochs summed since, and fuse there:
  * averaged residuals describe the mean epoch, not the last one (taking them for the last
@@ -365,6 +386,7 @@ static void propagate_and_fuse(ta_filter *f, int gap)
     }
     f->t_fused_us = t_mean;
     memcpy(f->vel1_last, vmean, sizeof vmean);
+    restart_if_broken(f);
 }
 
 /* This epoch starts the time line: nothing to propagate from. */
@@ -378,26 +400,6 @@ static void start_time_line(ta_filter *f, const ta_epoch *e)
     }
 }
 
-/* The last line of defence: a state or factor that is no longer finite (a cause not yet
- * known) restarts the calibration at the next epoch rather than poison every later one. */
-static void restart_if_broken(ta_filter *f)
-{
-    ta_counters kept;
-    ta_config cfg;
-    ta_real sum = f->q_hat[0] + f->q_hat[1] + f->q_hat[2] + f->q_hat[3];
-    int i;
-    for (i = 0; i < TA_NX; ++i) {  /* a NaN anywhere in the factors reaches x and D at once */
-        sum += f->x[i] + f->cov.d[i];
-    }
-    if (ta_finite(sum)) {
-        return;
-    }
-    kept = f->count;
-    cfg = f->cfg;
-    (void)ta_init(f, &cfg);
-    f->count = kept;
-    f->count.resets++;
-}
 
 ta_status ta_step(ta_filter *f, const ta_epoch *e)
 {
@@ -446,7 +448,6 @@ ta_status ta_step(ta_filter *f, const ta_epoch *e)
                  * with one after it (found by fuzz_step: a 586 s gap put the fusion 537 s
                  * before the epoch it then had to propagate to) */
                 propagate_and_fuse(f, 0);
-                restart_if_broken(f);
             }
             if (e->t_us - f->t_fused_us > (int64_t)TA_GAP_PROPAGATE_MAX_S * 1000000) {
                 reopen_ins_errors(f);  /* too long to extrapolate: a new time line */
@@ -464,7 +465,6 @@ ta_status ta_step(ta_filter *f, const ta_epoch *e)
     accumulate(f, e, &c1, &c2);
     if (first || result == TA_GAP || f->n_vel >= f->cfg.fuse_every) {
         propagate_and_fuse(f, result == TA_GAP);
-        restart_if_broken(f);
     }
     f->t_last_us = e->t_us;
     f->count.used++;
