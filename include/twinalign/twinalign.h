@@ -7,17 +7,21 @@
  * instance per thread); separate instances are independent.
  *
  * Method (Hua et al., Sensors 2018, with the fixes of docs/conventions.md): an error-state
- * Kalman filter whose 16 states are INS2's errors relative to INS1 and the misalignment,
+ * Kalman filter whose 20 states are INS2's errors relative to INS1, the misalignment, the
+ * time offset and the lever arm between the two INSs,
  *
  *   x = [dV_E dV_N | phi_E phi_N phi_U | dlon dlat | eps_x eps_y eps_z | nab_x nab_y nab_z |
- *        mu_theta mu_gamma mu_psi]
+ *        mu_theta mu_gamma mu_psi | dt | r_x r_y r_z]
  *
  * dV: velocity difference INS2 - INS1 [m/s] in n; phi: INS2's platform angles relative to
  * INS1 [rad], C_b2^n' = exp(-[phi x]) C_b1^n C_b2^b1; dlon, dlat: position difference [rad];
  * eps: relative gyro drift in b1 [rad/s]; nab: relative accelerometer bias in b1 [m/s^2] (all
  * three axes: z reaches the horizontal channels on every hill, see docs/filter.md);
  * mu: misalignment error [rad], a rotation vector in b1 about the current estimate
- * (C_b2^b1 = exp([mu x]) C_hat), folded into C_hat once it exceeds 2 arcsec. The measurements are
+ * (C_b2^b1 = exp([mu x]) C_hat), folded into C_hat once it exceeds 2 arcsec; dt: INS2's time
+ * offset [s] (its record tagged t describes the vehicle at t - dt); r: INS2's position relative
+ * to INS1 [m] in b1 (both whole values, not errors; either can be held at its configured value:
+ * time_offset_sigma_ms = 0, lever_sigma_m = 0, which gives the paper's filter). The measurements are
  * the horizontal velocity difference and the attitude difference, fused as sequential scalar
  * updates. The covariance is kept factorised, P = U D U^T (Bierman's scalar update, Thornton's
  * weighted Gram-Schmidt time update), so float32 keeps the 1e-9 spread of variances that the
@@ -50,7 +54,7 @@
 extern "C" {
 #endif
 
-#define TA_NX 16 /**< number of filter states */
+#define TA_NX 20 /**< number of filter states */
 /** States from TA_NY on are static (x' = noise only: drifts, biases, misalignment). The
  * time update relies on it; states added later (time offset, lever arm) go there too. */
 #define TA_NY 7
@@ -62,7 +66,9 @@ enum {
     TA_X_DLON, TA_X_DLAT,
     TA_X_EPS_X, TA_X_EPS_Y, TA_X_EPS_Z,
     TA_X_NAB_X, TA_X_NAB_Y, TA_X_NAB_Z,
-    TA_X_MU_THETA, TA_X_MU_GAMMA, TA_X_MU_PSI
+    TA_X_MU_THETA, TA_X_MU_GAMMA, TA_X_MU_PSI,
+    TA_X_DT,
+    TA_X_LEV_X, TA_X_LEV_Y, TA_X_LEV_Z
 };
 
 /** State groups: first index (TA_X_*) and size (TA_N_*). */
@@ -72,7 +78,8 @@ enum {
     TA_X_POS = TA_X_DLON, TA_N_POS = 2,      /**< position difference */
     TA_X_EPS = TA_X_EPS_X, TA_N_EPS = 3,     /**< relative gyro drift */
     TA_X_NAB = TA_X_NAB_X, TA_N_NAB = 3,     /**< relative accelerometer bias */
-    TA_X_MU = TA_X_MU_THETA, TA_N_MU = 3     /**< misalignment error */
+    TA_X_MU = TA_X_MU_THETA, TA_N_MU = 3,    /**< misalignment error */
+    TA_X_LEV = TA_X_LEV_X, TA_N_LEV = 3      /**< lever arm */
 };
 
 /** Time tags [us] are valid within +-TA_T_MAX_US (2^61 us, 73,000 years): every difference
@@ -113,7 +120,16 @@ enum {
     TA_FLAG_CONV_GAMMA = 1u << 1,
     TA_FLAG_CONV_PSI = 1u << 2,
     TA_FLAG_HEALTHY = 1u << 3,    /**< state and covariance finite, variances positive */
-    TA_FLAG_INITIALISED = 1u << 4 /**< at least one epoch accepted */
+    TA_FLAG_INITIALISED = 1u << 4, /**< at least one epoch accepted */
+    TA_FLAG_CONV_TIME = 1u << 5,  /**< time offset: sigma below converged_time_offset_ms, or
+                                       held at its configured value */
+    TA_FLAG_CONV_LEVER = 1u << 6, /**< lever arm: every component's sigma below
+                                       converged_lever_m, or held at its configured value */
+    TA_FLAG_TIME_UNALIGNED = 1u << 7 /**< the time offset is estimated and not converged after
+                                       unaligned_after_s of epochs: the two streams could not be
+                                       aligned in time (too little motion, or an offset beyond
+                                       the coarse search); the misalignment is then not to be
+                                       trusted either, and none of its axes reads converged */
 };
 
 /**
@@ -147,6 +163,17 @@ typedef struct {
     ta_real max_speed_mps;        /**< input validation; default 300 */
     uint32_t fuse_every;          /**< fuse the measurements averaged over this many epochs,
                                        1..16 (1 = every epoch); default 4 (50 Hz at 200 Hz) */
+    ta_real time_offset_ms;       /**< INS2's time offset dt, prior mean [ms], [-500, 500];
+                                       default 0 (conventions: tagged t = true time t - dt) */
+    ta_real time_offset_sigma_ms; /**< its prior 1-sigma [ms], [0, 500]; 0 = known: dt held at
+                                       time_offset_ms, not estimated; default 20 */
+    ta_real lever_m[3];           /**< lever arm r, prior mean [m] in b1 (right, forward, up),
+                                       each [-100, 100]; default 0 */
+    ta_real lever_sigma_m;        /**< its prior 1-sigma per axis [m], [0, 100]; 0 = known: r
+                                       held at lever_m, not estimated; default 5 */
+    ta_real converged_time_offset_ms; /**< TA_FLAG_CONV_TIME below this sigma [ms]; 0.5 */
+    ta_real converged_lever_m;    /**< TA_FLAG_CONV_LEVER below this sigma [m]; 0.05 */
+    ta_real unaligned_after_s;    /**< TA_FLAG_TIME_UNALIGNED after this long [s]; 120 */
 } ta_config;
 
 /** One INS output epoch (the INS output CSV of docs/conventions.md, in SI). */
@@ -188,6 +215,10 @@ typedef struct {
     int64_t t_us;        /**< time tag of the last accepted epoch */
     ta_real angle[3];    /**< dtheta, dgamma, dpsi [rad]: the Euler angles of C_hat */
     ta_real sigma[3];    /**< their 1-sigma [rad] */
+    ta_real time_offset; /**< INS2's time offset dt [s] (the coarse shift, if any, included) */
+    ta_real sigma_time_offset; /**< its 1-sigma [s]; 0 when held at its configured value */
+    ta_real lever[3];    /**< lever arm r [m] in b1 */
+    ta_real sigma_lever[3]; /**< its 1-sigma [m]; 0 when held at its configured value */
     uint32_t flags;      /**< TA_FLAG_* */
     ta_counters count;
 } ta_estimate;
@@ -244,6 +275,8 @@ typedef struct {
     ta_real vel1_last[3];     /* INS1 velocity at the last fusion (mean of its epochs) */
     int64_t acc_dt_us;        /* sums since the last fusion: time after t_fused_us, */
     ta_real acc_r[5];         /* residuals (dV_E, dV_N, attitude x3), */
+    ta_real acc_hv[2][4];     /* velocity rows' sensitivity to dt and r (timing.c), */
+    ta_real acc_ha[3];        /* attitude rows' sensitivity to dt, */
     ta_real acc_f[3];         /* INS1's specific force in n (when epochs carry it), */
     ta_real acc_v[3];         /* INS1's velocity, */
     ta_real acc_c1[3][3];     /* INS1's attitude C_b1^n, */
@@ -253,6 +286,12 @@ typedef struct {
     ta_real e_phi[3][3];      /* derived at each fusion: exp(-[phi x]) */
     ta_real c_est[3][3];      /* derived at each fusion: exp([mu x]) C_hat */
     ta_real r_e[2];           /* measurement variances: velocity, attitude */
+    ta_real c1_prev[3][3];    /* INS1's attitude and velocity at the last accepted epoch, */
+    ta_real v1_prev[3];       /* for its rates (timing.c) */
+    int prev_ok;              /* they are of the epoch just before (no gap since) */
+    ta_real w_mid[3], a_mid[3]; /* INS1's rates over the step to it */
+    int mid_ok;               /* they are of the step just before */
+    int64_t t_start_us;       /* first epoch of the current calibration (TIME_UNALIGNED) */
     int initialised;
     int rebase;               /* ta_rebase called: the next epoch re-anchors the time */
     ta_counters count;

@@ -14,7 +14,7 @@
 #include "internal.h"
 #include "twinalign/keys.h"
 
-#define TA_BLOB_VERSION 2u
+#define TA_BLOB_VERSION 3u
 #define HEADER 8
 
 enum io_mode { IO_SAVE, IO_CHECK, IO_LOAD };
@@ -174,7 +174,7 @@ static void walk_config(io_t *io, ta_config *cfg)
 static void walk(io_t *io, ta_filter *f, ta_config *cfg)
 {
     uint32_t init = (uint32_t)(f->initialised != 0), n_vel, n_att, n_f;
-    int64_t t_last, t_fused, acc_dt;
+    int64_t t_last, t_fused, acc_dt, t_start;
     uint32_t *counters[] = {&f->count.epochs, &f->count.used, &f->count.rejected_input,
                             &f->count.rejected_time, &f->count.gaps, &f->count.gated,
                             &f->count.att_skipped, &f->count.bounded, &f->count.resets};
@@ -227,6 +227,15 @@ static void walk(io_t *io, ta_filter *f, ta_config *cfg)
     }
     io_real(io, &f->acc_lat, FINITE);
     io_real(io, &f->acc_alt, FINITE);
+    io_reals(io, f->acc_hv[0], 4, FINITE);
+    io_reals(io, f->acc_hv[1], 4, FINITE);
+    io_reals(io, f->acc_ha, 3, FINITE);
+    for (j = 0; j < 3; ++j) {
+        io_reals(io, f->c1_prev[j], 3, FINITE);
+    }
+    io_reals(io, f->v1_prev, 3, FINITE);
+    io_reals(io, f->w_mid, 3, FINITE);
+    io_reals(io, f->a_mid, 3, FINITE);
     t_last = io_i64(io, &f->t_last_us);
     t_fused = io_i64(io, &f->t_fused_us);
     acc_dt = io_i64(io, &f->acc_dt_us);
@@ -237,11 +246,22 @@ static void walk(io_t *io, ta_filter *f, ta_config *cfg)
     io_u32(io, &f->since_noise, 0xFFFFFFFFu);
     io_u32(io, &f->gated_run[0], 0xFFFFFFFFu);
     io_u32(io, &f->gated_run[1], 0xFFFFFFFFu);
+    {
+        uint32_t ok = (uint32_t)(f->prev_ok != 0), mok = (uint32_t)(f->mid_ok != 0);
+        ok = io_u32(io, &ok, 1);
+        mok = io_u32(io, &mok, 1);
+        if (io->mode == IO_LOAD) {
+            f->prev_ok = (int)ok;
+            f->mid_ok = (int)mok;
+        }
+    }
+    t_start = io_i64(io, &f->t_start_us);
     n_vel = io_u32(io, &f->n_vel, 16);
     n_att = io_u32(io, &f->n_att, 16);
     n_f = io_u32(io, &f->n_f, 16);
     if (io->mode == IO_CHECK &&
-        (!time_line_valid(t_last, t_fused, acc_dt, n_vel) || n_att > n_vel || n_f > n_vel)) {
+        (!time_line_valid(t_last, t_fused, acc_dt, n_vel) || n_att > n_vel || n_f > n_vel ||
+         t_start > t_last || t_start < -TA_T_MAX_US)) {
         io->bad = 1;
     }
     for (i = 0; i < sizeof counters / sizeof counters[0]; ++i) {
@@ -252,8 +272,8 @@ static void walk(io_t *io, ta_filter *f, ta_config *cfg)
 /* The walk's state fields, counted (tests hold the total equal to what ta_save writes); the
  * configuration's come from the key table. */
 #define N_STATE_REALS (TA_NX + TA_NX * (TA_NX - 1) / 2 + TA_NX + 4 + 3 + (TA_NX - TA_NY) + 5 + \
-                       3 + 3 + 9 + 9 + 2)
-#define N_STATE_WORDS (3 * 2 + 7 + 9)
+                       3 + 3 + 9 + 9 + 2 + 8 + 3 + 9 + 3 + 6)
+#define N_STATE_WORDS (4 * 2 + 9 + 9)
 
 size_t ta_blob_size(void)
 {

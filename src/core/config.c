@@ -48,8 +48,12 @@ ta_real ta_var_ceiling(int i)
         return sq(TA_R(10.0) * DPH);
     } else if (i <= TA_X_NAB_Z) {
         return sq(TA_R(1e4) * UG);
+    } else if (i <= TA_X_MU_PSI) {
+        return sq(TA_R(30.0) * DEG);
+    } else if (i == TA_X_DT) {
+        return TA_R(1.0);            /* (1 s)^2 */
     }
-    return sq(TA_R(30.0) * DEG);
+    return sq(TA_R(200.0));          /* lever arm, (200 m)^2 */
 }
 
 /* Process noise, variance bounds, measurement noise and (reset) the initial covariance from
@@ -90,10 +94,20 @@ static void noise(ta_filter *f, int reset)
             p0 = nab0 > 0 ? nab0 : sq(TA_R(0.1) * UG);
             q = sq(c->accel_bias_rw_ug_sqrts * UG);
             lo = sq(TA_R(1e-3) * UG);
-        } else {
+        } else if (i <= TA_X_MU_PSI) {
             p0 = mis0;
             q = 0;
             lo = sq(TA_R(1e-4) * TA_ARCSEC);
+        } else if (i == TA_X_DT) {
+            /* a state held at its configured value keeps the floor, and no measurement or
+             * dynamics row touches it (ta_time_offset_on): it stays uncorrelated */
+            lo = sq(TA_R(1e-7));      /* 0.1 us */
+            p0 = c->time_offset_sigma_ms > 0 ? sq(c->time_offset_sigma_ms * TA_R(1e-3)) : lo;
+            q = 0;
+        } else {
+            lo = sq(TA_R(1e-3));      /* 1 mm: no INS's reference point is known better */
+            p0 = c->lever_sigma_m > 0 ? sq(c->lever_sigma_m) : lo;
+            q = 0;
         }
         if (reset) {
             f->cov.ut[i][i] = 1;

@@ -78,10 +78,31 @@ void ta_get_estimate(const ta_filter *f, ta_estimate *out)
             out->sigma[i] = ta_sqrt(ta_ud_element(&f->cov, TA_X_MU_THETA + i, TA_X_MU_THETA + i));
         }
     }
+    out->time_offset = f->x[TA_X_DT];
+    out->sigma_time_offset = f->cfg.time_offset_sigma_ms > 0
+                                 ? ta_sqrt(ta_ud_element(&f->cov, TA_X_DT, TA_X_DT)) : 0;
+    for (i = 0; i < TA_N_LEV; ++i) {
+        out->lever[i] = f->x[TA_X_LEV + i];
+        out->sigma_lever[i] = f->cfg.lever_sigma_m > 0
+                                  ? ta_sqrt(ta_ud_element(&f->cov, TA_X_LEV + i, TA_X_LEV + i)) : 0;
+    }
     out->flags = TA_FLAG_INITIALISED;
-    if (ta_filter_finite(f)) { /* not healthy: no axis may claim convergence */
+    if (ta_filter_finite(f)) { /* not healthy: nothing may claim convergence */
+        const int unaligned = f->cfg.time_offset_sigma_ms > 0 &&
+                              !(out->sigma_time_offset < f->cfg.converged_time_offset_ms * TA_R(1e-3)) &&
+                              (ta_real)(f->t_last_us - f->t_start_us) * TA_R(1e-6) > f->cfg.unaligned_after_s;
         out->flags |= TA_FLAG_HEALTHY;
-        for (i = 0; i < 3; ++i) {
+        if (out->sigma_time_offset < f->cfg.converged_time_offset_ms * TA_R(1e-3)) {
+            out->flags |= TA_FLAG_CONV_TIME;
+        }
+        if (out->sigma_lever[0] < f->cfg.converged_lever_m && out->sigma_lever[1] < f->cfg.converged_lever_m &&
+            out->sigma_lever[2] < f->cfg.converged_lever_m) {
+            out->flags |= TA_FLAG_CONV_LEVER;
+        }
+        if (unaligned) {
+            out->flags |= TA_FLAG_TIME_UNALIGNED;  /* and no misalignment axis converged */
+        }
+        for (i = 0; i < 3 && !unaligned; ++i) {
             if (out->sigma[i] < f->cfg.converged_sigma_arcsec * TA_ARCSEC) {
                 out->flags |= (uint32_t)TA_FLAG_CONV_THETA << i;
             }
@@ -94,6 +115,21 @@ void ta_get_estimate(const ta_filter *f, ta_estimate *out)
             out->sigma[0] = out->sigma[1] = out->sigma[2] = TA_PI;
             out->flags = TA_FLAG_INITIALISED;
             break;
+        }
+    }
+    {
+        ta_real sum = out->time_offset + out->sigma_time_offset;
+        for (i = 0; i < TA_N_LEV; ++i) {
+            sum += out->lever[i] + out->sigma_lever[i];
+        }
+        if (!ta_finite(sum)) {  /* the same for the timing and lever states */
+            out->time_offset = 0;
+            out->sigma_time_offset = 1;
+            for (i = 0; i < TA_N_LEV; ++i) {
+                out->lever[i] = 0;
+                out->sigma_lever[i] = 100;
+            }
+            out->flags = TA_FLAG_INITIALISED;
         }
     }
 }

@@ -17,6 +17,16 @@ static ta_real sq(ta_real v)
     return v * v;
 }
 
+/* The states that are whole values rather than errors start at their configured prior. */
+static void set_prior_state(ta_filter *f)
+{
+    int i;
+    f->x[TA_X_DT] = f->cfg.time_offset_ms * TA_R(1e-3);
+    for (i = 0; i < TA_N_LEV; ++i) {
+        f->x[TA_X_LEV + i] = f->cfg.lever_m[i];
+    }
+}
+
 ta_status ta_init(ta_filter *f, const ta_config *cfg)
 {
     if (f == NULL || cfg == NULL || !ta_config_valid(cfg)) {
@@ -25,6 +35,7 @@ ta_status ta_init(ta_filter *f, const ta_config *cfg)
     memset(f, 0, sizeof *f);
     f->cfg = *cfg;
     ta_set_noise(f);
+    set_prior_state(f);
     f->q_hat[0] = 1;
     return TA_OK;
 }
@@ -174,6 +185,8 @@ static void track_gating(ta_filter *f, int group, int gated)
 static void clear_sums(ta_filter *f)
 {
     memset(f->acc_r, 0, sizeof f->acc_r);
+    memset(f->acc_hv, 0, sizeof f->acc_hv);
+    memset(f->acc_ha, 0, sizeof f->acc_ha);
     memset(f->acc_f, 0, sizeof f->acc_f);
     memset(f->acc_v, 0, sizeof f->acc_v);
     memset(f->acc_c1, 0, sizeof f->acc_c1);
@@ -196,6 +209,7 @@ static void reopen_ins_errors(ta_filter *f)
         ta_ud_add_variance(&f->cov, TA_X_PHI + i, sq(f->cfg.init_att_sigma_arcsec * TA_ARCSEC));
     }
     f->gated_run[0] = f->gated_run[1] = 0;
+    f->prev_ok = 0;
     f->count.resets++;
 }
 
@@ -216,9 +230,14 @@ ta_status ta_rebase(ta_filter *f)
  * the INS1 quantities the propagation to their mean time needs. */
 static void accumulate(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1, const ta_mat3 *c2)
 {
+    ta_motion mid, m;
     int i, k;
-    ta_velocity_residual(f, e);
-    ta_attitude_residual_sum(f, c1, c2);
+    ta_ins1_motion(f, e, c1, &mid, &m);
+    memcpy(f->w_mid, mid.w, sizeof f->w_mid);
+    memcpy(f->a_mid, mid.a, sizeof f->a_mid);
+    f->mid_ok = mid.ok;
+    ta_velocity_residual(f, e, c1, &m);
+    ta_attitude_residual_sum(f, e, c1, c2, &m);
     f->acc_dt_us += e->t_us - f->t_fused_us;
     for (i = 0; i < 3; ++i) {
         f->acc_v[i] += e->ins1.vel[i];
@@ -300,6 +319,7 @@ static void initialise(ta_filter *f, const ta_mat3 *c1, const ta_mat3 *c2)
     ta_mat3 chat;
     memset(f->x, 0, sizeof f->x);
     ta_set_noise(f);
+    set_prior_state(f);
     ta_mat3_tmul(c1, c2, &chat);   /* C_b2^b1 = C_b1^n^T C_b2^n, taking phi = 0 */
     ta_dcm_to_quat(&chat, f->q_hat);
     f->initialised = 1;
@@ -460,12 +480,19 @@ ta_status ta_step(ta_filter *f, const ta_epoch *e)
     if (!f->initialised) {
         initialise(f, &c1, &c2);
         f->t_fused_us = e->t_us;
+        f->t_start_us = e->t_us;
         first = 1;
+    }
+    if (result == TA_GAP) {
+        f->prev_ok = 0;     /* no rate across a gap */
     }
     accumulate(f, e, &c1, &c2);
     if (first || result == TA_GAP || f->n_vel >= f->cfg.fuse_every) {
         propagate_and_fuse(f, result == TA_GAP);
     }
+    memcpy(f->c1_prev, c1.m, sizeof c1.m);
+    memcpy(f->v1_prev, e->ins1.vel, sizeof f->v1_prev);
+    f->prev_ok = 1;
     f->t_last_us = e->t_us;
     f->count.used++;
     return result;

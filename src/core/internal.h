@@ -56,11 +56,29 @@ uint32_t ta_crc32(const uint8_t *p, size_t n);
 int ta_scalar_update(ta_filter *f, const int *idx, const ta_real *val, int m, ta_real innov,
                      ta_real r, ta_real dx[TA_NX]);
 
+/** INS1's motion at an epoch, from the step since the previous one (measurement.c): what the
+ * time offset and the lever arm act through. All zero (ok = 0) on a time line's first epoch. */
+typedef struct {
+    ta_real w[3];  /**< body rate relative to n, in n, w_nb^n [rad/s] */
+    ta_real a[3];  /**< velocity rate in n [m/s^2] */
+    ta_real wl[3]; /**< w at t - dt (the lever arm's velocity at INS2's record) */
+    int ok;
+} ta_motion;
+
+/** mid: the rates of the step since the previous epoch (its middle, t - h/2); m: the same
+ * brought to t - dt/2, where the measurements need them. */
+void ta_ins1_motion(const ta_filter *f, const ta_epoch *e, const ta_mat3 *c1, ta_motion *mid,
+                    ta_motion *m);
+
+/** The lever arm estimate in n: C_b1^n r. */
+void ta_lever_n(const ta_filter *f, const ta_mat3 *c1, ta_real r_n[3]);
+
 /* The measurements (measurement.c): a residual into the sums at every epoch, a fusion of the
  * averages at every fusion (each returns nonzero if an update was gated). */
-void ta_velocity_residual(ta_filter *f, const ta_epoch *e);
+void ta_velocity_residual(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1, const ta_motion *m);
 int ta_velocity_fuse(ta_filter *f, ta_real dx[TA_NX]);
-void ta_attitude_residual_sum(ta_filter *f, const ta_mat3 *c1, const ta_mat3 *c2);
+void ta_attitude_residual_sum(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1,
+                              const ta_mat3 *c2, const ta_motion *m);
 int ta_attitude_fuse(ta_filter *f, const ta_mat3 *c1, ta_real dx[TA_NX]);
 
 #endif

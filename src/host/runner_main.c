@@ -52,8 +52,10 @@ static void usage(FILE *fp)
             "  -h, --help         this text\n"
             "\n"
             "Estimate CSV columns: t,dtheta_arcsec,dgamma_arcsec,dpsi_arcsec,\n"
-            "sigma_dtheta_arcsec,sigma_dgamma_arcsec,sigma_dpsi_arcsec,converged,healthy,gated,rejected\n"
-            "(converged: bit 0 dtheta, 1 dgamma, 2 dpsi). Outputs are written under NAME.tmp and\n"
+            "sigma_dtheta_arcsec,sigma_dgamma_arcsec,sigma_dpsi_arcsec,converged,healthy,gated,rejected,\n"
+            "time_offset_ms,sigma_time_offset_ms,lever_x_m,lever_y_m,lever_z_m,sigma_lever_x_m,\n"
+            "sigma_lever_y_m,sigma_lever_z_m,conv_time,conv_lever,time_unaligned\n"
+            "(converged: bit 0 dtheta, 1 dgamma, 2 dpsi; a sigma of 0: held at its configured value). Outputs are written under NAME.tmp and\n"
             "renamed when the run succeeds: a failed run leaves none. Exit status: 0 ok; 1 input\n"
             "error, or no epoch paired or accepted; 2 usage or configuration error.\n"
             "INS1 epochs that INS2 does not bracket within bus.pair_max_span_ms are skipped and\n"
@@ -65,12 +67,18 @@ static void usage(FILE *fp)
 static void write_row(FILE *fp, const ta_estimate *e)
 {
     const unsigned conv = e->flags & 7u;
-    fprintf(fp, "%.6f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%u,%u,%lu,%lu\n", (double)e->t_us * 1e-6,
+    fprintf(fp, "%.6f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%u,%u,%lu,%lu,", (double)e->t_us * 1e-6,
             (double)e->angle[0] * ARCSEC_PER_RAD, (double)e->angle[1] * ARCSEC_PER_RAD,
             (double)e->angle[2] * ARCSEC_PER_RAD, (double)e->sigma[0] * ARCSEC_PER_RAD,
             (double)e->sigma[1] * ARCSEC_PER_RAD, (double)e->sigma[2] * ARCSEC_PER_RAD, conv,
             (e->flags & TA_FLAG_HEALTHY) ? 1u : 0u, (unsigned long)e->count.gated,
             (unsigned long)e->count.rejected_input);
+    fprintf(fp, "%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%u,%u,%u\n",
+            (double)e->time_offset * 1e3, (double)e->sigma_time_offset * 1e3,
+            (double)e->lever[0], (double)e->lever[1], (double)e->lever[2],
+            (double)e->sigma_lever[0], (double)e->sigma_lever[1], (double)e->sigma_lever[2],
+            (e->flags & TA_FLAG_CONV_TIME) ? 1u : 0u, (e->flags & TA_FLAG_CONV_LEVER) ? 1u : 0u,
+            (e->flags & TA_FLAG_TIME_UNALIGNED) ? 1u : 0u);
 }
 
 /* ---- capture mode -------------------------------------------------------------------- */
@@ -262,7 +270,10 @@ static int same_file(const char *out, const char *what, const char *in, const ch
 }
 
 #define EST_HEADER "t,dtheta_arcsec,dgamma_arcsec,dpsi_arcsec,sigma_dtheta_arcsec," \
-                   "sigma_dgamma_arcsec,sigma_dpsi_arcsec,converged,healthy,gated,rejected\n"
+                   "sigma_dgamma_arcsec,sigma_dpsi_arcsec,converged,healthy,gated,rejected," \
+                   "time_offset_ms,sigma_time_offset_ms,lever_x_m,lever_y_m,lever_z_m," \
+                   "sigma_lever_x_m,sigma_lever_y_m,sigma_lever_z_m,conv_time,conv_lever," \
+                   "time_unaligned\n"
 
 /* The estimate CSV: stdout for "-"; NULL with a message if it cannot be written. */
 static FILE *open_estimate(out_file *o, const char *out)

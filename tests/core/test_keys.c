@@ -177,23 +177,25 @@ static void test_blob_layout_is_stable(void **state)
     static uint8_t buf[8192];
     ta_config c;
     ta_real r;
-    const size_t reals = 21 + TA_NX + TA_NX * (TA_NX - 1) / 2 + TA_NX + 4 + 3 + (TA_NX - TA_NY) +
-                         5 + 3 + 3 + 9 + 9 + 2;
+    const size_t reals = 21 + 9 + TA_NX + TA_NX * (TA_NX - 1) / 2 + TA_NX + 4 + 3 + (TA_NX - TA_NY) +
+                         5 + 3 + 3 + 9 + 9 + 2 + 8 + 3 + 9 + 3 + 6;
     (void)state;
-    assert_int_equal(ta_blob_size(), 8 + reals * sizeof(ta_real) + 4 * (2 + 6 + 7 + 9) + 4);
+    assert_int_equal(ta_blob_size(), 8 + reals * sizeof(ta_real) + 4 * (2 + 8 + 9 + 9) + 4);
     ta_config_default(&c);
     c.model = TA_MODEL_PAPER;
     c.fuse_every = 3;
     c.gyro_bias_dph[1] = TA_R(0.25);
     assert_int_equal(ta_init(&f, &c), TA_OK);
     assert_int_equal(ta_save(&f, buf, sizeof buf), ta_blob_size());
-    assert_memory_equal(buf, "TAFS\x02\x00", 6);            /* version 2 */
+    assert_memory_equal(buf, "TAFS\x03\x00", 6);            /* version 3 */
     memcpy(&r, buf + 8, sizeof r);
     assert_true(r == 200);                                  /* rate_hz first */
     memcpy(&r, buf + 8 + 3 * sizeof r, sizeof r);
     assert_true(r == TA_R(0.25));                           /* INS2's gyro_bias_dph */
     assert_int_equal(le32(buf + 8 + 21 * sizeof r), 1);     /* then model, */
-    assert_int_equal(le32(buf + 12 + 21 * sizeof r), 3);    /* fuse_every */
+    assert_int_equal(le32(buf + 12 + 21 * sizeof r), 3);    /* fuse_every, */
+    memcpy(&r, buf + 16 + 22 * sizeof r, sizeof r);
+    assert_true(r == 20);                                   /* time_offset_sigma_ms */
 }
 
 int main(void)

@@ -56,7 +56,40 @@ def run_one(data_dir, model, scalar, extra=()):
     return estimate.read(out)
 
 
-def score(runs, truth_list, times=TIMES):
+# 95 % band of the mean of N squared unit normals (chi-square(N) / N), N = seeds
+# (Wilson-Hilferty: within 1 % of the exact quantiles from N = 10 on)
+def nees_band(n, z=1.959964):
+    c = 2.0 / (9.0 * n)
+    return tuple((1.0 - c + s * z * np.sqrt(c)) ** 3 for s in (-1.0, 1.0))
+
+
+def timing_score(runs, timings, when=600.0):
+    """Time offset [ms] and lever arm [m] against the truth at `when`: error and sigma per seed.
+
+    Empty if the estimate CSVs lack the columns (docs/conventions.md names them)."""
+    if not runs or "time_offset_ms" not in runs[0]:
+        return {}
+    dt_e, dt_s, lev_e, lev_s = [], [], [], []
+    for est, (dt_true_ms, lever_true) in zip(runs, timings):
+        t = est["t"] - est["t"][0]
+        k = int(np.argmin(np.abs(t - when)))
+        dt_e.append(est["time_offset_ms"][k] - dt_true_ms)
+        dt_s.append(est["sigma_time_offset_ms"][k])
+        lev_e.append([est[f"lever_{a}_m"][k] - lever_true[i] for i, a in enumerate("xyz")])
+        lev_s.append([est[f"sigma_lever_{a}_m"][k] for a in "xyz"])
+    dt_e, dt_s, lev_e, lev_s = map(np.array, (dt_e, dt_s, lev_e, lev_s))
+    out = {"when": when, "dt_err_ms": dt_e.tolist(), "dt_sigma_ms": dt_s.tolist(),
+           "dt_rms_ms": float(np.sqrt(np.mean(dt_e**2))), "dt_max_ms": float(np.max(np.abs(dt_e))),
+           "lever_rms_m": np.sqrt(np.mean(lev_e**2, axis=0)).tolist(),
+           "lever_max_m": np.max(np.abs(lev_e), axis=0).tolist()}
+    if np.all(dt_s > 0):
+        out["dt_nees"] = float(np.mean((dt_e / dt_s) ** 2))
+    if np.all(lev_s > 0):
+        out["lever_nees"] = np.mean((lev_e / lev_s) ** 2, axis=0).tolist()
+    return out
+
+
+def score(runs, truth_list, times=TIMES, timings=None):
     """Aggregate metrics over seeds for one (model, scalar)."""
     errs, sigs, ts, flags = [], [], [], []
     for est, truth in zip(runs, truth_list):
@@ -76,6 +109,9 @@ def score(runs, truth_list, times=TIMES):
     out["settle5"] = np.array([estimate.settle_time(t, e, 5.0) for t, e in zip(ts, errs)]).tolist()
     out["settle1"] = np.array([estimate.settle_time(t, e, 1.0) for t, e in zip(ts, errs)]).tolist()
     out["sigma_final"] = np.mean([s[-1] for s in sigs], axis=0).tolist()
+    out["nees_band"] = list(nees_band(len(runs)))
+    if timings is not None:
+        out["timing"] = timing_score(runs, timings)
     return out
 
 
@@ -85,11 +121,15 @@ def evaluate(doc, seeds, models=("dcm", "paper"), scalars=("double", "float"), w
     work = Path(work or tempfile.mkdtemp(prefix="twinalign-acc-"))
     dirs = simulate_all(doc, seeds, work, jobs)
     truths = [estimate.truth_angles(d / "truth.json") for d in dirs]
+    timings = []
+    for d in dirs:
+        tj = json.loads((d / "truth.json").read_text())
+        timings.append((1e3 * float(tj.get("time_offset_s", 0.0)), list(tj.get("lever_arm_m", [0, 0, 0]))))
     results = {}
     for model in models:
         for scalar in scalars:
             runs = [run_one(d, model, scalar, extra) for d in dirs]
-            results[(model, scalar)] = score(runs, truths)
+            results[(model, scalar)] = score(runs, truths, timings=timings)
     return results
 
 
@@ -111,6 +151,22 @@ def fmt_table(results, title):
                      + " ".join(f"{v:7.1f}" for v in s1) + "    "
                      + " ".join(f"{v:6.2f}" for v in m["nees_after_100s"]) + "    "
                      + " ".join(f"{v:6.3f}" for v in m["sigma_final"]))
+    lo, hi = next(iter(results.values()))["nees_band"]
+    lines.append(f"model  scalar | NEES at 600 s (th ga ps), 95 % band [{lo:.2f}, {hi:.2f}]")
+    for (model, scalar), m in results.items():
+        lines.append(f"{model:6s} {scalar:6s} | " + " ".join(f"{v:6.2f}" for v in m["nees"][600.0]))
+    if any(m.get("timing") for m in results.values()):
+        lines.append("model  scalar | at 600 s: time offset err RMS / max [ms], NEES | "
+                     "lever err RMS (x y z) / max [m], NEES")
+        for (model, scalar), m in results.items():
+            tm = m.get("timing") or {}
+            if not tm:
+                continue
+            lines.append(f"{model:6s} {scalar:6s} | {tm['dt_rms_ms']:8.4f} {tm['dt_max_ms']:8.4f} "
+                         f"{tm.get('dt_nees', float('nan')):6.2f} | "
+                         + " ".join(f"{v:7.4f}" for v in tm["lever_rms_m"]) + "  "
+                         + " ".join(f"{v:7.4f}" for v in tm["lever_max_m"]) + "  "
+                         + " ".join(f"{v:5.2f}" for v in tm.get("lever_nees", [float("nan")] * 3)))
     return "\n".join(lines)
 
 
