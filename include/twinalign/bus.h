@@ -40,9 +40,10 @@
  * and resumes through its gap handling (TA_GAP) when both are back: never an interpolation
  * across the silence.
  *
- * Outputs (IDs out_base + 0..5, the DBC's 0x180..0x185 by default): every out_period_us of
- * INS time (the time tags of the epochs stepped) TA_Estimate, TA_EstimatePsi, TA_Sigma and,
- * once an epoch has been paired, TA_CompAttitude and TA_CompRoll, returned by the call that
+ * Outputs (IDs out_base + 0..8, the DBC's 0x180..0x188 by default): every out_period_us of
+ * INS time (the time tags of the epochs stepped) TA_Estimate, TA_EstimatePsi, TA_Sigma,
+ * (once an epoch has been paired) TA_CompAttitude and TA_CompRoll, then TA_Timing, TA_Lever
+ * and TA_LeverSigma (time offset, lever arm, their sigmas and flags), returned by the call that
  * steps the epoch reaching it: a host that falls behind sends them late, not fewer of them.
  * While no epoch steps (a stream silent) the estimate is held on the bus every out_period_us of
  * receive time. TA_Status every status_period_us of receive time, and at once when a
@@ -83,15 +84,16 @@ typedef struct {
     uint8_t data[TA_CAN_MAX_LEN];
 } ta_can_frame;
 
-#define TA_BUS_MSGS 6          /**< messages per INS (Time .. Longitude) and outputs */
+#define TA_BUS_MSGS 6          /**< messages per INS (Time .. Longitude) */
+#define TA_BUS_OUT_MSGS 9      /**< output messages (TA_Estimate .. TA_LeverSigma) */
 #define TA_BUS_SLOTS 4         /**< epochs being assembled per INS */
 #define TA_BUS_PAIR_QUEUE TA_PAIR_QUEUE /**< INS1 epochs waiting for INS2 (pair.h) */
-#define TA_BUS_MAX_OUT 6       /**< frames one call returns at most */
+#define TA_BUS_MAX_OUT 9       /**< frames one call returns at most */
 
 /** Bus configuration. Fill with ta_bus_config_default(), then change what differs. */
 typedef struct {
     uint32_t ins_base[2];       /**< first ID of INS1's / INS2's six messages; 0x100, 0x110 */
-    uint32_t out_base;          /**< first ID of the six outputs; 0x180 */
+    uint32_t out_base;          /**< first ID of the nine outputs; 0x180 */
     int extended;               /**< nonzero: all IDs are 29-bit; default 0 (11-bit) */
     uint32_t epoch_timeout_us;  /**< incomplete epoch dropped after; default 20000 */
     uint32_t stream_timeout_us; /**< stream not alive after this silence; default 50000 */
@@ -179,7 +181,7 @@ typedef struct {
     int64_t next_out_t_us;     /* INS time of the next estimate group */
     int have_expiry;
     int64_t expiry_us;         /* no slot times out before this receive time */
-    uint8_t rolling[TA_BUS_MSGS];
+    uint8_t rolling[TA_BUS_OUT_MSGS];
     int have_status;           /* a status has gone out, with these alive bits: */
     unsigned alive_sent;
     uint32_t host_flags;       /* TA_BUS_HOST_* reported by the host until the next status */

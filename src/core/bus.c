@@ -438,6 +438,12 @@ static int emit(ta_bus *b, int64_t now, ta_can_frame *out)
     memcpy(v.sigma, est.sigma, sizeof v.sigma);
     v.t_us = est.t_us;
     v.flags = est.flags;
+    v.time_offset = est.time_offset;
+    v.sigma_time_offset = est.sigma_time_offset;
+    memcpy(v.lever, est.lever, sizeof v.lever);
+    memcpy(v.sigma_lever, est.sigma_lever, sizeof v.sigma_lever);
+    v.time_estimated = ta_filter_config(&b->filter)->time_offset_sigma_ms > 0;
+    v.lever_estimated = ta_filter_config(&b->filter)->lever_sigma_m > 0;
     if (due_out) {
         n += put(b, TA_OUT_ESTIMATE, &v, out + n);
         n += put(b, TA_OUT_ESTIMATE_PSI, &v, out + n);
@@ -447,6 +453,9 @@ static int emit(ta_bus *b, int64_t now, ta_can_frame *out)
             n += put(b, TA_OUT_COMP_ATTITUDE, &v, out + n);
             n += put(b, TA_OUT_COMP_ROLL, &v, out + n);
         }
+        n += put(b, TA_OUT_TIMING, &v, out + n);
+        n += put(b, TA_OUT_LEVER, &v, out + n);
+        n += put(b, TA_OUT_LEVER_SIGMA, &v, out + n);
         b->next_out_us = now + (int64_t)b->cfg.out_period_us +
                          (b->out_pending ? (int64_t)(b->cfg.out_period_us / 2) : 0);
         b->out_pending = 0;

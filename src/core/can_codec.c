@@ -267,6 +267,46 @@ int ta_codec_encode_out(int msg, const ta_out_values *v, uint8_t counter, uint8_
         (void)ta_can_ta_comp_roll_pack(data, &m, 8);
         return s;
     }
+    case TA_OUT_TIMING: {
+        struct ta_can_ta_timing_t m;
+        m.rolling_counter = counter;
+        s += sat(v->time_offset, TA_R(1e-6), -(1L << 19), (1L << 19) - 1, &a); /* 1 us */
+        s += satu(v->sigma_time_offset, TA_R(1e-6), 65535u, &u);
+        m.time_offset = a;
+        m.sigma_time_offset = (uint16_t)u;
+        m.conv_time = (v->flags & TA_FLAG_CONV_TIME) ? 1u : 0u;
+        m.conv_lever = (v->flags & TA_FLAG_CONV_LEVER) ? 1u : 0u;
+        m.time_unaligned = (v->flags & TA_FLAG_TIME_UNALIGNED) ? 1u : 0u;
+        m.time_estimated = v->time_estimated ? 1u : 0u;
+        m.lever_estimated = v->lever_estimated ? 1u : 0u;
+        (void)ta_can_ta_timing_pack(data, &m, 8);
+        return s;
+    }
+    case TA_OUT_LEVER: {
+        struct ta_can_ta_lever_t m;
+        int32_t c;
+        m.rolling_counter = counter;
+        s += sat(v->lever[0], TA_R(1e-3), -(1L << 17), (1L << 17) - 1, &a);
+        s += sat(v->lever[1], TA_R(1e-3), -(1L << 17), (1L << 17) - 1, &b);
+        s += sat(v->lever[2], TA_R(1e-3), -(1L << 17), (1L << 17) - 1, &c);
+        m.lever_x = a;
+        m.lever_y = b;
+        m.lever_z = c;
+        (void)ta_can_ta_lever_pack(data, &m, 8);
+        return s;
+    }
+    case TA_OUT_LEVER_SIGMA: {
+        struct ta_can_ta_lever_sigma_t m;
+        m.rolling_counter = counter;
+        s += satu(v->sigma_lever[0], TA_R(1e-4), (1UL << 18) - 1, &u);
+        s += satu(v->sigma_lever[1], TA_R(1e-4), (1UL << 18) - 1, &w);
+        s += satu(v->sigma_lever[2], TA_R(1e-4), (1UL << 18) - 1, &z);
+        m.sigma_lever_x = u;
+        m.sigma_lever_y = w;
+        m.sigma_lever_z = z;
+        (void)ta_can_ta_lever_sigma_pack(data, &m, 8);
+        return s;
+    }
     default:
         return 1;
     }

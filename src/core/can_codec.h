@@ -38,7 +38,7 @@ int ta_codec_decode_ins(int msg, const uint8_t data[8], ta_ins_part *out);
  * Returns 0, or 1 if a value was saturated to its range. */
 int ta_codec_encode_ins(int msg, const ta_ins_part *in, uint8_t data[8]);
 
-/** Everything the six output messages carry. */
+/** Everything the nine output messages carry. */
 typedef struct {
     ta_real angle[3], sigma[3];  /* [rad] */
     int64_t t_us;
@@ -48,11 +48,14 @@ typedef struct {
     int unpaired;              /* both alive, nothing paired for a stream timeout */
     int model;
     uint32_t epochs, rejected, latency_us, host_flags;
+    ta_real time_offset, sigma_time_offset;   /* [s] */
+    ta_real lever[3], sigma_lever[3];         /* [m] */
+    int time_estimated, lever_estimated;
 } ta_out_values;
 
 /** Output message indices (ID = out_base + index). */
 enum { TA_OUT_ESTIMATE, TA_OUT_ESTIMATE_PSI, TA_OUT_SIGMA, TA_OUT_STATUS, TA_OUT_COMP_ATTITUDE,
-       TA_OUT_COMP_ROLL };
+       TA_OUT_COMP_ROLL, TA_OUT_TIMING, TA_OUT_LEVER, TA_OUT_LEVER_SIGMA };
 
 /** Encode output message msg (TA_OUT_*) with the given 4-bit rolling counter. Returns the
  * number of values saturated to their range (0 normally). O(1). */

@@ -72,7 +72,7 @@ static const ta_key KEYS[] = {
     BUSKEY("ins2_base", TA_KEY_ID, B(ins_base[1]), "", 0x110u, 0, 0x1FFFFFFFu,
            "first ID of INS2's six messages"),
     BUSKEY("out_base", TA_KEY_ID, B(out_base), "", 0x180u, 0, 0x1FFFFFFFu,
-           "first ID of the six output messages"),
+           "first ID of the nine output messages"),
     BUSKEY("extended", TA_KEY_FLAG, B(extended), "", 0, 0, 1, "1: 29-bit IDs, 0: 11-bit"),
     BUSKEY("epoch_timeout_ms", TA_KEY_MS, B(epoch_timeout_us), "ms", 20000u, 1, 1000000000u,
            "incomplete epochs dropped after [ms]"),
@@ -271,9 +271,9 @@ const char *ta_config_problem(const ta_config *c)
     return NULL;
 }
 
-static int overlap(uint32_t a, uint32_t b)
+static int overlap(uint32_t a, uint32_t na, uint32_t b, uint32_t nb)
 {
-    return a < b + TA_BUS_MSGS && b < a + TA_BUS_MSGS;
+    return a < b + nb && b < a + na;
 }
 
 const char *ta_bus_config_problem(const ta_bus_config *c)
@@ -281,7 +281,7 @@ const char *ta_bus_config_problem(const ta_bus_config *c)
     static const char *const beyond[3] = {
         "bus.ins1_base, bus.extended: INS1's six IDs do not fit in the ID width",
         "bus.ins2_base, bus.extended: INS2's six IDs do not fit in the ID width",
-        "bus.out_base, bus.extended: the six output IDs do not fit in the ID width"};
+        "bus.out_base, bus.extended: the nine output IDs do not fit in the ID width"};
     const char *bad;
     uint32_t limit;
     int i;
@@ -294,19 +294,20 @@ const char *ta_bus_config_problem(const ta_bus_config *c)
     limit = c->extended ? (1ul << 29) : (1ul << 11);
     {
         const uint32_t base[3] = {c->ins_base[0], c->ins_base[1], c->out_base};
+        const uint32_t count[3] = {TA_BUS_MSGS, TA_BUS_MSGS, TA_BUS_OUT_MSGS};
         for (i = 0; i < 3; ++i) {
-            if (base[i] >= limit || limit - base[i] < TA_BUS_MSGS) {
+            if (base[i] >= limit || limit - base[i] < count[i]) {
                 return beyond[i];
             }
         }
     }
-    if (overlap(c->ins_base[0], c->ins_base[1])) {
+    if (overlap(c->ins_base[0], TA_BUS_MSGS, c->ins_base[1], TA_BUS_MSGS)) {
         return "bus.ins1_base, bus.ins2_base: INS1's and INS2's six IDs overlap";
     }
-    if (overlap(c->ins_base[0], c->out_base)) {
+    if (overlap(c->ins_base[0], TA_BUS_MSGS, c->out_base, TA_BUS_OUT_MSGS)) {
         return "bus.ins1_base, bus.out_base: INS1's and the output IDs overlap";
     }
-    if (overlap(c->ins_base[1], c->out_base)) {
+    if (overlap(c->ins_base[1], TA_BUS_MSGS, c->out_base, TA_BUS_OUT_MSGS)) {
         return "bus.ins2_base, bus.out_base: INS2's and the output IDs overlap";
     }
     return NULL;

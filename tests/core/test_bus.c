@@ -522,7 +522,7 @@ static void test_outputs_schedule_values_and_counters(void **state)
                         }
                         ++n_status;
                     } else {
-                        assert_true(out[i].id >= 0x1F000001u && out[i].id <= 0x1F000005u);
+                        assert_true(out[i].id >= 0x1F000001u && out[i].id <= 0x1F000008u);
                     }
                 }
             }
@@ -697,9 +697,9 @@ static void test_bus_load(void **state)
     (void)state;
     print_message("bus load at 1 Mbit/s, worst-case stuffing: %.1f %% (11-bit), %.1f %% (29-bit)\n",
                   100 * l11, 100 * l29);
-    /* the DBC's cycle times give 25.0 % and 29.6 % (tests/python/test_dbc.py) */
-    assert_close(l11, 0.2500, 0.0005);
-    assert_close(l29, 0.2960, 0.0005);
+    /* the DBC's cycle times give 25.4 % and 30.1 % (tests/python/test_dbc.py) */
+    assert_close(l11, 0.2539, 0.0005);
+    assert_close(l29, 0.3010, 0.0005);
     assert_true(l29 <= 0.35);
 }
 

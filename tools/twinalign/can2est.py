@@ -3,7 +3,10 @@
 Reads any capture python-can reads (.log candump, .asc, .blf, ...), decodes twinalign's output
 messages with cantools from dbc/twinalign.dbc, and writes one estimate row per output cycle
 (TA_Estimate, TA_EstimatePsi and TA_Sigma with the same rolling counter): the seven columns
-of docs/conventions.md, then converged (bit 0 dtheta, 1 dgamma, 2 dpsi) and healthy. The time
+of docs/conventions.md, then converged (bit 0 dtheta, 1 dgamma, 2 dpsi) and healthy, and, when
+the capture carries TA_Timing, TA_Lever and TA_LeverSigma, the time offset and lever arm columns
+of docs/conventions.md (time_offset_ms ... sigma_lever_z_m) and conv_time, conv_lever,
+time_unaligned, as twinalign's estimate CSV has them (at the bus's resolution). The time
 is TA_EstimatePsi's Time_Tag_ms (the INS1 time tag of the estimate; millisecond resolution).
 Gaps in a message's 4-bit rolling counter are counted as lost frames and reported.
 """
@@ -16,9 +19,15 @@ import can
 
 from . import bus
 
-NAMES = ("TA_Estimate", "TA_EstimatePsi", "TA_Sigma", "TA_Status", "TA_CompAttitude", "TA_CompRoll")
+NAMES = ("TA_Estimate", "TA_EstimatePsi", "TA_Sigma", "TA_Status", "TA_CompAttitude", "TA_CompRoll",
+         "TA_Timing", "TA_Lever", "TA_LeverSigma")
+BASE = ("TA_Estimate", "TA_EstimatePsi", "TA_Sigma")
+TIMING = ("TA_Timing", "TA_Lever", "TA_LeverSigma")
 HEADER = ("t,dtheta_arcsec,dgamma_arcsec,dpsi_arcsec,sigma_dtheta_arcsec,sigma_dgamma_arcsec,"
           "sigma_dpsi_arcsec,converged,healthy")
+TIMING_COLUMNS = ("time_offset_ms", "sigma_time_offset_ms", "lever_x_m", "lever_y_m", "lever_z_m",
+                  "sigma_lever_x_m", "sigma_lever_y_m", "sigma_lever_z_m", "conv_time", "conv_lever",
+                  "time_unaligned")
 
 
 class Outputs:
@@ -63,30 +72,52 @@ def read(path, out_base=0x180, extended=False):
                     res.comp.append((m.timestamp, comp_att[1]["Heading"], comp_att[1]["Pitch"],
                                      v["Roll"]))
             else:
+                if name == "TA_Estimate":      # a new group: the ones before it are complete
+                    for k in [k for k in pending if k != rc]:
+                        _finish(res, pending.pop(k))
                 pending.setdefault(rc, {})[name] = v
-                got = pending[rc]
-                if len(got) == 3:
-                    e, p, s = got["TA_Estimate"], got["TA_EstimatePsi"], got["TA_Sigma"]
-                    res.rows.append({
-                        "t": p["Time_Tag_ms"] / 1000.0,
-                        "dtheta_arcsec": e["DTheta"], "dgamma_arcsec": e["DGamma"],
-                        "dpsi_arcsec": p["DPsi"],
-                        "sigma_dtheta_arcsec": s["Sigma_DTheta"],
-                        "sigma_dgamma_arcsec": s["Sigma_DGamma"],
-                        "sigma_dpsi_arcsec": s["Sigma_DPsi"],
-                        "converged": e["Conv_Theta"] | (e["Conv_Gamma"] << 1) | (e["Conv_Psi"] << 2),
-                        "healthy": e["Healthy"]})
-                    del pending[rc]
+    for k in list(pending):
+        _finish(res, pending.pop(k))
     return res
 
 
+def _finish(res, got):
+    """One output group -> an estimate row (only with its three estimate frames)."""
+    if not all(n in got for n in BASE):
+        return
+    e, p, s = got["TA_Estimate"], got["TA_EstimatePsi"], got["TA_Sigma"]
+    row = {"t": p["Time_Tag_ms"] / 1000.0,
+           "dtheta_arcsec": e["DTheta"], "dgamma_arcsec": e["DGamma"], "dpsi_arcsec": p["DPsi"],
+           "sigma_dtheta_arcsec": s["Sigma_DTheta"], "sigma_dgamma_arcsec": s["Sigma_DGamma"],
+           "sigma_dpsi_arcsec": s["Sigma_DPsi"],
+           "converged": e["Conv_Theta"] | (e["Conv_Gamma"] << 1) | (e["Conv_Psi"] << 2),
+           "healthy": e["Healthy"]}
+    if all(n in got for n in TIMING):
+        tm, lv, ls = got["TA_Timing"], got["TA_Lever"], got["TA_LeverSigma"]
+        row.update({"time_offset_ms": tm["Time_Offset"], "sigma_time_offset_ms": tm["Sigma_Time_Offset"],
+                    "lever_x_m": lv["Lever_X"], "lever_y_m": lv["Lever_Y"], "lever_z_m": lv["Lever_Z"],
+                    "sigma_lever_x_m": ls["Sigma_Lever_X"], "sigma_lever_y_m": ls["Sigma_Lever_Y"],
+                    "sigma_lever_z_m": ls["Sigma_Lever_Z"], "conv_time": tm["Conv_Time"],
+                    "conv_lever": tm["Conv_Lever"], "time_unaligned": tm["Time_Unaligned"]})
+    res.rows.append(row)
+
+
 def write_csv(rows, fp):
-    fp.write(HEADER + "\n")
+    timing = any("time_offset_ms" in r for r in rows)
+    fp.write(HEADER + ("," + ",".join(TIMING_COLUMNS) if timing else "") + "\n")
     for r in rows:
-        fp.write(f"{r['t']:.3f},{r['dtheta_arcsec']:.2f},{r['dgamma_arcsec']:.2f},"
-                 f"{r['dpsi_arcsec']:.2f},{r['sigma_dtheta_arcsec']:.2f},"
-                 f"{r['sigma_dgamma_arcsec']:.2f},{r['sigma_dpsi_arcsec']:.2f},"
-                 f"{r['converged']},{r['healthy']}\n")
+        line = (f"{r['t']:.3f},{r['dtheta_arcsec']:.2f},{r['dgamma_arcsec']:.2f},"
+                f"{r['dpsi_arcsec']:.2f},{r['sigma_dtheta_arcsec']:.2f},"
+                f"{r['sigma_dgamma_arcsec']:.2f},{r['sigma_dpsi_arcsec']:.2f},"
+                f"{r['converged']},{r['healthy']}")
+        if timing:
+            if "time_offset_ms" in r:
+                line += (f",{r['time_offset_ms']:.3f},{r['sigma_time_offset_ms']:.3f}," +
+                         ",".join(f"{r[c]:.4f}" for c in TIMING_COLUMNS[2:8]) +
+                         f",{r['conv_time']},{r['conv_lever']},{r['time_unaligned']}")
+            else:
+                line += ",nan" * 8 + ",0,0,0"
+        fp.write(line + "\n")
 
 
 def main(argv=None):

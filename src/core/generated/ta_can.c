@@ -2459,3 +2459,458 @@ bool ta_can_ta_comp_roll_roll_is_in_range(int32_t value)
 {
     return ((value >= -72000000) && (value <= 72000000));
 }
+
+int ta_can_ta_timing_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ta_timing_t *src_p,
+    size_t size)
+{
+    uint32_t time_offset;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    memset(&dst_p[0], 0, 8);
+
+    dst_p[0] |= pack_left_shift_u8(src_p->rolling_counter, 0u, 0x0fu);
+    time_offset = (uint32_t)src_p->time_offset;
+    dst_p[0] |= pack_left_shift_u32(time_offset, 4u, 0xf0u);
+    dst_p[1] |= pack_right_shift_u32(time_offset, 4u, 0xffu);
+    dst_p[2] |= pack_right_shift_u32(time_offset, 12u, 0xffu);
+    dst_p[3] |= pack_left_shift_u16(src_p->sigma_time_offset, 0u, 0xffu);
+    dst_p[4] |= pack_right_shift_u16(src_p->sigma_time_offset, 8u, 0xffu);
+    dst_p[5] |= pack_left_shift_u8(src_p->conv_time, 0u, 0x01u);
+    dst_p[5] |= pack_left_shift_u8(src_p->conv_lever, 1u, 0x02u);
+    dst_p[5] |= pack_left_shift_u8(src_p->time_unaligned, 2u, 0x04u);
+    dst_p[5] |= pack_left_shift_u8(src_p->time_estimated, 3u, 0x08u);
+    dst_p[5] |= pack_left_shift_u8(src_p->lever_estimated, 4u, 0x10u);
+
+    return (8);
+}
+
+int ta_can_ta_timing_unpack(
+    struct ta_can_ta_timing_t *dst_p,
+    const uint8_t *src_p,
+    size_t size)
+{
+    uint32_t time_offset;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    dst_p->rolling_counter = unpack_right_shift_u8(src_p[0], 0u, 0x0fu);
+    time_offset = unpack_right_shift_u32(src_p[0], 4u, 0xf0u);
+    time_offset |= unpack_left_shift_u32(src_p[1], 4u, 0xffu);
+    time_offset |= unpack_left_shift_u32(src_p[2], 12u, 0xffu);
+
+    if ((time_offset & (1u << 19)) != 0u) {
+        time_offset |= 0xfff00000u;
+    }
+
+    dst_p->time_offset = (int32_t)time_offset;
+    dst_p->sigma_time_offset = unpack_right_shift_u16(src_p[3], 0u, 0xffu);
+    dst_p->sigma_time_offset |= unpack_left_shift_u16(src_p[4], 8u, 0xffu);
+    dst_p->conv_time = unpack_right_shift_u8(src_p[5], 0u, 0x01u);
+    dst_p->conv_lever = unpack_right_shift_u8(src_p[5], 1u, 0x02u);
+    dst_p->time_unaligned = unpack_right_shift_u8(src_p[5], 2u, 0x04u);
+    dst_p->time_estimated = unpack_right_shift_u8(src_p[5], 3u, 0x08u);
+    dst_p->lever_estimated = unpack_right_shift_u8(src_p[5], 4u, 0x10u);
+
+    return (0);
+}
+
+int ta_can_ta_timing_init(struct ta_can_ta_timing_t *msg_p)
+{
+    if (msg_p == NULL) return -1;
+
+    memset(msg_p, 0, sizeof(struct ta_can_ta_timing_t));
+
+    return 0;
+}
+
+uint8_t ta_can_ta_timing_rolling_counter_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_timing_rolling_counter_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_timing_rolling_counter_is_in_range(uint8_t value)
+{
+    return (value <= 15u);
+}
+
+int32_t ta_can_ta_timing_time_offset_encode(double value)
+{
+    return (int32_t)(round(value / 0.001));
+}
+
+double ta_can_ta_timing_time_offset_decode(int32_t value)
+{
+    return ((double)value * 0.001);
+}
+
+bool ta_can_ta_timing_time_offset_is_in_range(int32_t value)
+{
+    return ((value >= -524288) && (value <= 524287));
+}
+
+uint16_t ta_can_ta_timing_sigma_time_offset_encode(double value)
+{
+    return (uint16_t)(round(value / 0.001));
+}
+
+double ta_can_ta_timing_sigma_time_offset_decode(uint16_t value)
+{
+    return ((double)value * 0.001);
+}
+
+bool ta_can_ta_timing_sigma_time_offset_is_in_range(uint16_t value)
+{
+    (void)value;
+
+    return (true);
+}
+
+uint8_t ta_can_ta_timing_conv_time_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_timing_conv_time_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_timing_conv_time_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+uint8_t ta_can_ta_timing_conv_lever_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_timing_conv_lever_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_timing_conv_lever_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+uint8_t ta_can_ta_timing_time_unaligned_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_timing_time_unaligned_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_timing_time_unaligned_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+uint8_t ta_can_ta_timing_time_estimated_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_timing_time_estimated_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_timing_time_estimated_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+uint8_t ta_can_ta_timing_lever_estimated_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_timing_lever_estimated_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_timing_lever_estimated_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+int ta_can_ta_lever_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ta_lever_t *src_p,
+    size_t size)
+{
+    uint32_t lever_x;
+    uint32_t lever_y;
+    uint32_t lever_z;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    memset(&dst_p[0], 0, 8);
+
+    dst_p[0] |= pack_left_shift_u8(src_p->rolling_counter, 0u, 0x0fu);
+    lever_x = (uint32_t)src_p->lever_x;
+    dst_p[0] |= pack_left_shift_u32(lever_x, 4u, 0xf0u);
+    dst_p[1] |= pack_right_shift_u32(lever_x, 4u, 0xffu);
+    dst_p[2] |= pack_right_shift_u32(lever_x, 12u, 0x3fu);
+    lever_y = (uint32_t)src_p->lever_y;
+    dst_p[2] |= pack_left_shift_u32(lever_y, 6u, 0xc0u);
+    dst_p[3] |= pack_right_shift_u32(lever_y, 2u, 0xffu);
+    dst_p[4] |= pack_right_shift_u32(lever_y, 10u, 0xffu);
+    lever_z = (uint32_t)src_p->lever_z;
+    dst_p[5] |= pack_left_shift_u32(lever_z, 0u, 0xffu);
+    dst_p[6] |= pack_right_shift_u32(lever_z, 8u, 0xffu);
+    dst_p[7] |= pack_right_shift_u32(lever_z, 16u, 0x03u);
+
+    return (8);
+}
+
+int ta_can_ta_lever_unpack(
+    struct ta_can_ta_lever_t *dst_p,
+    const uint8_t *src_p,
+    size_t size)
+{
+    uint32_t lever_x;
+    uint32_t lever_y;
+    uint32_t lever_z;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    dst_p->rolling_counter = unpack_right_shift_u8(src_p[0], 0u, 0x0fu);
+    lever_x = unpack_right_shift_u32(src_p[0], 4u, 0xf0u);
+    lever_x |= unpack_left_shift_u32(src_p[1], 4u, 0xffu);
+    lever_x |= unpack_left_shift_u32(src_p[2], 12u, 0x3fu);
+
+    if ((lever_x & (1u << 17)) != 0u) {
+        lever_x |= 0xfffc0000u;
+    }
+
+    dst_p->lever_x = (int32_t)lever_x;
+    lever_y = unpack_right_shift_u32(src_p[2], 6u, 0xc0u);
+    lever_y |= unpack_left_shift_u32(src_p[3], 2u, 0xffu);
+    lever_y |= unpack_left_shift_u32(src_p[4], 10u, 0xffu);
+
+    if ((lever_y & (1u << 17)) != 0u) {
+        lever_y |= 0xfffc0000u;
+    }
+
+    dst_p->lever_y = (int32_t)lever_y;
+    lever_z = unpack_right_shift_u32(src_p[5], 0u, 0xffu);
+    lever_z |= unpack_left_shift_u32(src_p[6], 8u, 0xffu);
+    lever_z |= unpack_left_shift_u32(src_p[7], 16u, 0x03u);
+
+    if ((lever_z & (1u << 17)) != 0u) {
+        lever_z |= 0xfffc0000u;
+    }
+
+    dst_p->lever_z = (int32_t)lever_z;
+
+    return (0);
+}
+
+int ta_can_ta_lever_init(struct ta_can_ta_lever_t *msg_p)
+{
+    if (msg_p == NULL) return -1;
+
+    memset(msg_p, 0, sizeof(struct ta_can_ta_lever_t));
+
+    return 0;
+}
+
+uint8_t ta_can_ta_lever_rolling_counter_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_lever_rolling_counter_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_lever_rolling_counter_is_in_range(uint8_t value)
+{
+    return (value <= 15u);
+}
+
+int32_t ta_can_ta_lever_lever_x_encode(double value)
+{
+    return (int32_t)(round(value / 0.001));
+}
+
+double ta_can_ta_lever_lever_x_decode(int32_t value)
+{
+    return ((double)value * 0.001);
+}
+
+bool ta_can_ta_lever_lever_x_is_in_range(int32_t value)
+{
+    return ((value >= -131072) && (value <= 131071));
+}
+
+int32_t ta_can_ta_lever_lever_y_encode(double value)
+{
+    return (int32_t)(round(value / 0.001));
+}
+
+double ta_can_ta_lever_lever_y_decode(int32_t value)
+{
+    return ((double)value * 0.001);
+}
+
+bool ta_can_ta_lever_lever_y_is_in_range(int32_t value)
+{
+    return ((value >= -131072) && (value <= 131071));
+}
+
+int32_t ta_can_ta_lever_lever_z_encode(double value)
+{
+    return (int32_t)(round(value / 0.001));
+}
+
+double ta_can_ta_lever_lever_z_decode(int32_t value)
+{
+    return ((double)value * 0.001);
+}
+
+bool ta_can_ta_lever_lever_z_is_in_range(int32_t value)
+{
+    return ((value >= -131072) && (value <= 131071));
+}
+
+int ta_can_ta_lever_sigma_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ta_lever_sigma_t *src_p,
+    size_t size)
+{
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    memset(&dst_p[0], 0, 8);
+
+    dst_p[0] |= pack_left_shift_u8(src_p->rolling_counter, 0u, 0x0fu);
+    dst_p[0] |= pack_left_shift_u32(src_p->sigma_lever_x, 4u, 0xf0u);
+    dst_p[1] |= pack_right_shift_u32(src_p->sigma_lever_x, 4u, 0xffu);
+    dst_p[2] |= pack_right_shift_u32(src_p->sigma_lever_x, 12u, 0x3fu);
+    dst_p[2] |= pack_left_shift_u32(src_p->sigma_lever_y, 6u, 0xc0u);
+    dst_p[3] |= pack_right_shift_u32(src_p->sigma_lever_y, 2u, 0xffu);
+    dst_p[4] |= pack_right_shift_u32(src_p->sigma_lever_y, 10u, 0xffu);
+    dst_p[5] |= pack_left_shift_u32(src_p->sigma_lever_z, 0u, 0xffu);
+    dst_p[6] |= pack_right_shift_u32(src_p->sigma_lever_z, 8u, 0xffu);
+    dst_p[7] |= pack_right_shift_u32(src_p->sigma_lever_z, 16u, 0x03u);
+
+    return (8);
+}
+
+int ta_can_ta_lever_sigma_unpack(
+    struct ta_can_ta_lever_sigma_t *dst_p,
+    const uint8_t *src_p,
+    size_t size)
+{
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    dst_p->rolling_counter = unpack_right_shift_u8(src_p[0], 0u, 0x0fu);
+    dst_p->sigma_lever_x = unpack_right_shift_u32(src_p[0], 4u, 0xf0u);
+    dst_p->sigma_lever_x |= unpack_left_shift_u32(src_p[1], 4u, 0xffu);
+    dst_p->sigma_lever_x |= unpack_left_shift_u32(src_p[2], 12u, 0x3fu);
+    dst_p->sigma_lever_y = unpack_right_shift_u32(src_p[2], 6u, 0xc0u);
+    dst_p->sigma_lever_y |= unpack_left_shift_u32(src_p[3], 2u, 0xffu);
+    dst_p->sigma_lever_y |= unpack_left_shift_u32(src_p[4], 10u, 0xffu);
+    dst_p->sigma_lever_z = unpack_right_shift_u32(src_p[5], 0u, 0xffu);
+    dst_p->sigma_lever_z |= unpack_left_shift_u32(src_p[6], 8u, 0xffu);
+    dst_p->sigma_lever_z |= unpack_left_shift_u32(src_p[7], 16u, 0x03u);
+
+    return (0);
+}
+
+int ta_can_ta_lever_sigma_init(struct ta_can_ta_lever_sigma_t *msg_p)
+{
+    if (msg_p == NULL) return -1;
+
+    memset(msg_p, 0, sizeof(struct ta_can_ta_lever_sigma_t));
+
+    return 0;
+}
+
+uint8_t ta_can_ta_lever_sigma_rolling_counter_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_lever_sigma_rolling_counter_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_lever_sigma_rolling_counter_is_in_range(uint8_t value)
+{
+    return (value <= 15u);
+}
+
+uint32_t ta_can_ta_lever_sigma_sigma_lever_x_encode(double value)
+{
+    return (uint32_t)(round(value / 0.0001));
+}
+
+double ta_can_ta_lever_sigma_sigma_lever_x_decode(uint32_t value)
+{
+    return ((double)value * 0.0001);
+}
+
+bool ta_can_ta_lever_sigma_sigma_lever_x_is_in_range(uint32_t value)
+{
+    return (value <= 262143u);
+}
+
+uint32_t ta_can_ta_lever_sigma_sigma_lever_y_encode(double value)
+{
+    return (uint32_t)(round(value / 0.0001));
+}
+
+double ta_can_ta_lever_sigma_sigma_lever_y_decode(uint32_t value)
+{
+    return ((double)value * 0.0001);
+}
+
+bool ta_can_ta_lever_sigma_sigma_lever_y_is_in_range(uint32_t value)
+{
+    return (value <= 262143u);
+}
+
+uint32_t ta_can_ta_lever_sigma_sigma_lever_z_encode(double value)
+{
+    return (uint32_t)(round(value / 0.0001));
+}
+
+double ta_can_ta_lever_sigma_sigma_lever_z_decode(uint32_t value)
+{
+    return ((double)value * 0.0001);
+}
+
+bool ta_can_ta_lever_sigma_sigma_lever_z_is_in_range(uint32_t value)
+{
+    return (value <= 262143u);
+}

@@ -62,6 +62,9 @@ extern "C" {
 #define TA_CAN_TA_STATUS_FRAME_ID (0x183u)
 #define TA_CAN_TA_COMP_ATTITUDE_FRAME_ID (0x184u)
 #define TA_CAN_TA_COMP_ROLL_FRAME_ID (0x185u)
+#define TA_CAN_TA_TIMING_FRAME_ID (0x186u)
+#define TA_CAN_TA_LEVER_FRAME_ID (0x187u)
+#define TA_CAN_TA_LEVER_SIGMA_FRAME_ID (0x188u)
 
 /* Frame lengths in bytes. */
 #define TA_CAN_INS1_TIME_LENGTH (8u)
@@ -82,6 +85,9 @@ extern "C" {
 #define TA_CAN_TA_STATUS_LENGTH (8u)
 #define TA_CAN_TA_COMP_ATTITUDE_LENGTH (8u)
 #define TA_CAN_TA_COMP_ROLL_LENGTH (8u)
+#define TA_CAN_TA_TIMING_LENGTH (8u)
+#define TA_CAN_TA_LEVER_LENGTH (8u)
+#define TA_CAN_TA_LEVER_SIGMA_LENGTH (8u)
 
 /* Extended or standard frame types. */
 #define TA_CAN_INS1_TIME_IS_EXTENDED (0)
@@ -102,6 +108,9 @@ extern "C" {
 #define TA_CAN_TA_STATUS_IS_EXTENDED (0)
 #define TA_CAN_TA_COMP_ATTITUDE_IS_EXTENDED (0)
 #define TA_CAN_TA_COMP_ROLL_IS_EXTENDED (0)
+#define TA_CAN_TA_TIMING_IS_EXTENDED (0)
+#define TA_CAN_TA_LEVER_IS_EXTENDED (0)
+#define TA_CAN_TA_LEVER_SIGMA_IS_EXTENDED (0)
 
 /* Frame cycle times in milliseconds. */
 #define TA_CAN_INS1_TIME_CYCLE_TIME_MS (5u)
@@ -122,6 +131,9 @@ extern "C" {
 #define TA_CAN_TA_STATUS_CYCLE_TIME_MS (1000u)
 #define TA_CAN_TA_COMP_ATTITUDE_CYCLE_TIME_MS (100u)
 #define TA_CAN_TA_COMP_ROLL_CYCLE_TIME_MS (100u)
+#define TA_CAN_TA_TIMING_CYCLE_TIME_MS (100u)
+#define TA_CAN_TA_LEVER_CYCLE_TIME_MS (100u)
+#define TA_CAN_TA_LEVER_SIGMA_CYCLE_TIME_MS (100u)
 
 /* Signal choices. */
 
@@ -145,6 +157,9 @@ extern "C" {
 #define TA_CAN_TA_STATUS_NAME "TA_Status"
 #define TA_CAN_TA_COMP_ATTITUDE_NAME "TA_CompAttitude"
 #define TA_CAN_TA_COMP_ROLL_NAME "TA_CompRoll"
+#define TA_CAN_TA_TIMING_NAME "TA_Timing"
+#define TA_CAN_TA_LEVER_NAME "TA_Lever"
+#define TA_CAN_TA_LEVER_SIGMA_NAME "TA_LeverSigma"
 
 /* Signal Names. */
 #define TA_CAN_INS1_TIME_EPOCH_COUNTER_NAME "Epoch_Counter"
@@ -219,6 +234,22 @@ extern "C" {
 #define TA_CAN_TA_COMP_ATTITUDE_PITCH_NAME "Pitch"
 #define TA_CAN_TA_COMP_ROLL_ROLLING_COUNTER_NAME "Rolling_Counter"
 #define TA_CAN_TA_COMP_ROLL_ROLL_NAME "Roll"
+#define TA_CAN_TA_TIMING_ROLLING_COUNTER_NAME "Rolling_Counter"
+#define TA_CAN_TA_TIMING_TIME_OFFSET_NAME "Time_Offset"
+#define TA_CAN_TA_TIMING_SIGMA_TIME_OFFSET_NAME "Sigma_Time_Offset"
+#define TA_CAN_TA_TIMING_CONV_TIME_NAME "Conv_Time"
+#define TA_CAN_TA_TIMING_CONV_LEVER_NAME "Conv_Lever"
+#define TA_CAN_TA_TIMING_TIME_UNALIGNED_NAME "Time_Unaligned"
+#define TA_CAN_TA_TIMING_TIME_ESTIMATED_NAME "Time_Estimated"
+#define TA_CAN_TA_TIMING_LEVER_ESTIMATED_NAME "Lever_Estimated"
+#define TA_CAN_TA_LEVER_ROLLING_COUNTER_NAME "Rolling_Counter"
+#define TA_CAN_TA_LEVER_LEVER_X_NAME "Lever_X"
+#define TA_CAN_TA_LEVER_LEVER_Y_NAME "Lever_Y"
+#define TA_CAN_TA_LEVER_LEVER_Z_NAME "Lever_Z"
+#define TA_CAN_TA_LEVER_SIGMA_ROLLING_COUNTER_NAME "Rolling_Counter"
+#define TA_CAN_TA_LEVER_SIGMA_SIGMA_LEVER_X_NAME "Sigma_Lever_X"
+#define TA_CAN_TA_LEVER_SIGMA_SIGMA_LEVER_Y_NAME "Sigma_Lever_Y"
+#define TA_CAN_TA_LEVER_SIGMA_SIGMA_LEVER_Z_NAME "Sigma_Lever_Z"
 
 /**
  * Signals in message INS1_Time.
@@ -908,6 +939,151 @@ struct ta_can_ta_comp_roll_t {
      * Offset: 0
      */
     int32_t roll;
+};
+
+/**
+ * Signals in message TA_Timing.
+ *
+ * twinalign: INS2's time offset (its record tagged t is of time t - offset, conventions.md) with its 1-sigma (saturates: at least), converged and alignment flags
+ *
+ * All signal values are as on the CAN bus.
+ */
+struct ta_can_ta_timing_t {
+    /**
+     * Range: 0..15 (0..15 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t rolling_counter;
+
+    /**
+     * Range: -524288..524287 (-524.288..524.287 ms)
+     * Scale: 0.001
+     * Offset: 0
+     */
+    int32_t time_offset;
+
+    /**
+     * Range: 0..65535 (0..65.535 ms)
+     * Scale: 0.001
+     * Offset: 0
+     */
+    uint16_t sigma_time_offset;
+
+    /**
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t conv_time;
+
+    /**
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t conv_lever;
+
+    /**
+     * the time offset is estimated and not converged after unaligned_after_s: the streams could not be aligned in time; no misalignment axis reads converged
+     *
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t time_unaligned;
+
+    /**
+     * 1: the time offset is estimated; 0: held at its configured value (Sigma_Time_Offset 0)
+     *
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t time_estimated;
+
+    /**
+     * 1: the lever arm is estimated; 0: held at its configured value
+     *
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t lever_estimated;
+};
+
+/**
+ * Signals in message TA_Lever.
+ *
+ * twinalign: lever arm, INS2's position relative to INS1 in INS1's body frame (right, forward, up)
+ *
+ * All signal values are as on the CAN bus.
+ */
+struct ta_can_ta_lever_t {
+    /**
+     * Range: 0..15 (0..15 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t rolling_counter;
+
+    /**
+     * Range: -131072..131071 (-131.072..131.071 m)
+     * Scale: 0.001
+     * Offset: 0
+     */
+    int32_t lever_x;
+
+    /**
+     * Range: -131072..131071 (-131.072..131.071 m)
+     * Scale: 0.001
+     * Offset: 0
+     */
+    int32_t lever_y;
+
+    /**
+     * Range: -131072..131071 (-131.072..131.071 m)
+     * Scale: 0.001
+     * Offset: 0
+     */
+    int32_t lever_z;
+};
+
+/**
+ * Signals in message TA_LeverSigma.
+ *
+ * twinalign: 1-sigma of the lever arm components (saturates: at least); 0 when held at the configured value
+ *
+ * All signal values are as on the CAN bus.
+ */
+struct ta_can_ta_lever_sigma_t {
+    /**
+     * Range: 0..15 (0..15 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t rolling_counter;
+
+    /**
+     * Range: 0..262143 (0..26.2143 m)
+     * Scale: 0.0001
+     * Offset: 0
+     */
+    uint32_t sigma_lever_x;
+
+    /**
+     * Range: 0..262143 (0..26.2143 m)
+     * Scale: 0.0001
+     * Offset: 0
+     */
+    uint32_t sigma_lever_y;
+
+    /**
+     * Range: 0..262143 (0..26.2143 m)
+     * Scale: 0.0001
+     * Offset: 0
+     */
+    uint32_t sigma_lever_z;
 };
 
 /**
@@ -3519,6 +3695,549 @@ double ta_can_ta_comp_roll_roll_decode(int32_t value);
  * @return true if in range, false otherwise.
  */
 bool ta_can_ta_comp_roll_roll_is_in_range(int32_t value);
+
+/**
+ * Pack message TA_Timing.
+ *
+ * @param[out] dst_p Buffer to pack the message into.
+ * @param[in] src_p Data to pack.
+ * @param[in] size Size of dst_p.
+ *
+ * @return Size of packed data, or negative error code.
+ */
+int ta_can_ta_timing_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ta_timing_t *src_p,
+    size_t size);
+
+/**
+ * Unpack message TA_Timing.
+ *
+ * @param[out] dst_p Object to unpack the message into.
+ * @param[in] src_p Message to unpack.
+ * @param[in] size Size of src_p.
+ *
+ * @return zero(0) or negative error code.
+ */
+int ta_can_ta_timing_unpack(
+    struct ta_can_ta_timing_t *dst_p,
+    const uint8_t *src_p,
+    size_t size);
+
+/**
+ * Init message fields to default values from TA_Timing.
+ *
+ * @param[in] msg_p Message to init.
+ *
+ * @return zero(0) on success or (-1) in case of nullptr argument.
+ */
+int ta_can_ta_timing_init(struct ta_can_ta_timing_t *msg_p);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_timing_rolling_counter_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_timing_rolling_counter_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_timing_rolling_counter_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int32_t ta_can_ta_timing_time_offset_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_timing_time_offset_decode(int32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_timing_time_offset_is_in_range(int32_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint16_t ta_can_ta_timing_sigma_time_offset_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_timing_sigma_time_offset_decode(uint16_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_timing_sigma_time_offset_is_in_range(uint16_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_timing_conv_time_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_timing_conv_time_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_timing_conv_time_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_timing_conv_lever_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_timing_conv_lever_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_timing_conv_lever_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_timing_time_unaligned_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_timing_time_unaligned_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_timing_time_unaligned_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_timing_time_estimated_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_timing_time_estimated_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_timing_time_estimated_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_timing_lever_estimated_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_timing_lever_estimated_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_timing_lever_estimated_is_in_range(uint8_t value);
+
+/**
+ * Pack message TA_Lever.
+ *
+ * @param[out] dst_p Buffer to pack the message into.
+ * @param[in] src_p Data to pack.
+ * @param[in] size Size of dst_p.
+ *
+ * @return Size of packed data, or negative error code.
+ */
+int ta_can_ta_lever_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ta_lever_t *src_p,
+    size_t size);
+
+/**
+ * Unpack message TA_Lever.
+ *
+ * @param[out] dst_p Object to unpack the message into.
+ * @param[in] src_p Message to unpack.
+ * @param[in] size Size of src_p.
+ *
+ * @return zero(0) or negative error code.
+ */
+int ta_can_ta_lever_unpack(
+    struct ta_can_ta_lever_t *dst_p,
+    const uint8_t *src_p,
+    size_t size);
+
+/**
+ * Init message fields to default values from TA_Lever.
+ *
+ * @param[in] msg_p Message to init.
+ *
+ * @return zero(0) on success or (-1) in case of nullptr argument.
+ */
+int ta_can_ta_lever_init(struct ta_can_ta_lever_t *msg_p);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_lever_rolling_counter_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_lever_rolling_counter_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_lever_rolling_counter_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int32_t ta_can_ta_lever_lever_x_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_lever_lever_x_decode(int32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_lever_lever_x_is_in_range(int32_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int32_t ta_can_ta_lever_lever_y_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_lever_lever_y_decode(int32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_lever_lever_y_is_in_range(int32_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int32_t ta_can_ta_lever_lever_z_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_lever_lever_z_decode(int32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_lever_lever_z_is_in_range(int32_t value);
+
+/**
+ * Pack message TA_LeverSigma.
+ *
+ * @param[out] dst_p Buffer to pack the message into.
+ * @param[in] src_p Data to pack.
+ * @param[in] size Size of dst_p.
+ *
+ * @return Size of packed data, or negative error code.
+ */
+int ta_can_ta_lever_sigma_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ta_lever_sigma_t *src_p,
+    size_t size);
+
+/**
+ * Unpack message TA_LeverSigma.
+ *
+ * @param[out] dst_p Object to unpack the message into.
+ * @param[in] src_p Message to unpack.
+ * @param[in] size Size of src_p.
+ *
+ * @return zero(0) or negative error code.
+ */
+int ta_can_ta_lever_sigma_unpack(
+    struct ta_can_ta_lever_sigma_t *dst_p,
+    const uint8_t *src_p,
+    size_t size);
+
+/**
+ * Init message fields to default values from TA_LeverSigma.
+ *
+ * @param[in] msg_p Message to init.
+ *
+ * @return zero(0) on success or (-1) in case of nullptr argument.
+ */
+int ta_can_ta_lever_sigma_init(struct ta_can_ta_lever_sigma_t *msg_p);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_lever_sigma_rolling_counter_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_lever_sigma_rolling_counter_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_lever_sigma_rolling_counter_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint32_t ta_can_ta_lever_sigma_sigma_lever_x_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_lever_sigma_sigma_lever_x_decode(uint32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_lever_sigma_sigma_lever_x_is_in_range(uint32_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint32_t ta_can_ta_lever_sigma_sigma_lever_y_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_lever_sigma_sigma_lever_y_decode(uint32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_lever_sigma_sigma_lever_y_is_in_range(uint32_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint32_t ta_can_ta_lever_sigma_sigma_lever_z_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_lever_sigma_sigma_lever_z_decode(uint32_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_lever_sigma_sigma_lever_z_is_in_range(uint32_t value);
 
 
 #ifdef __cplusplus
