@@ -198,7 +198,9 @@ enum {
     TA_BUS_HOST_BUS_FAULT = 1u << 0, /**< bus error, bus-off or interface down */
     TA_BUS_HOST_OVERRUN = 1u << 1,   /**< a missed deadline or an overrun */
     TA_BUS_HOST_RESUMED = 1u << 2,   /**< the calibration was resumed from saved state
-                                          (sticky: stays set until ta_bus_init) */
+                                          (sticky: stays set until ta_bus_init); reporting it
+                                          also gives the pairing the restored filter's time
+                                          shift (ta_time_shift) */
     TA_BUS_HOST_TX_LOST = 1u << 3    /**< output frames could not be sent (status Tx_Lost) */
 };
 

@@ -86,6 +86,9 @@ enum {
  * of two of them fits in 64 bits. ta_step refuses others (TA_ERR_RANGE). */
 #define TA_T_MAX_US ((int64_t)1 << 61)
 
+/** Largest time shift of a paired epoch (ta_epoch.ins2_shift_us) [us]: 2^40 us, 12.7 days. */
+#define TA_SHIFT_MAX_US ((int64_t)1 << 40)
+
 /** A gap up to this long [s] is propagated (in at most 100 sub-steps); after a longer one the
  * INS error states are re-opened, as on a new time line (ta_rebase), the static states and the
  * estimate kept. */
@@ -195,6 +198,10 @@ typedef struct {
     int has_specific_force; /**< nonzero: f_b1 below is INS1's specific force over the step */
     ta_real f_b1[3];        /**< [m/s^2] in b1; without it the filter uses INS1's velocity rate
                                  with gravity and Coriolis removed */
+    int64_t ins2_shift_us;  /**< the time shift the pairing applied [us]: ins2 is INS2's record
+                                 tagged t_us + ins2_shift_us (pair.h); 0 = paired by tag. The
+                                 filter estimates the offset that remains, and reports the sum;
+                                 |shift| <= 2^40 us */
 } ta_epoch;
 
 /** Counters; they only grow (until ta_init). */
@@ -292,6 +299,7 @@ typedef struct {
     ta_real w_mid[3], a_mid[3]; /* INS1's rates over the step to it */
     int mid_ok;               /* they are of the step just before */
     int64_t t_start_us;       /* first epoch of the current calibration (TIME_UNALIGNED) */
+    int64_t shift_us;         /* the pairing's time shift the state's dt is relative to */
     int initialised;
     int rebase;               /* ta_rebase called: the next epoch re-anchors the time */
     ta_counters count;
@@ -334,6 +342,11 @@ int ta_initialised(const ta_filter *f);
 
 /** Nonzero between ta_rebase and the epoch that starts the new time line. O(1). NULL: 0. */
 int ta_rebase_pending(const ta_filter *f);
+
+/** The pairing time shift [us] the filter's state is relative to (that of the epochs it last
+ * took, ta_epoch.ins2_shift_us). A resumed filter's pairing should start with it. O(1). 0 for
+ * NULL. */
+int64_t ta_time_shift(const ta_filter *f);
 
 /** The configuration the filter runs with. O(1). NULL for a NULL f. */
 const ta_config *ta_filter_config(const ta_filter *f);

@@ -7,6 +7,7 @@ set(TA_CORE_SOURCES
   config.c
   keys.c
   pair.c
+  coarse.c
   filter.c
   measurement.c
   estimate.c

@@ -174,7 +174,7 @@ static void walk_config(io_t *io, ta_config *cfg)
 static void walk(io_t *io, ta_filter *f, ta_config *cfg)
 {
     uint32_t init = (uint32_t)(f->initialised != 0), n_vel, n_att, n_f;
-    int64_t t_last, t_fused, acc_dt, t_start;
+    int64_t t_last, t_fused, acc_dt, t_start, shift;
     uint32_t *counters[] = {&f->count.epochs, &f->count.used, &f->count.rejected_input,
                             &f->count.rejected_time, &f->count.gaps, &f->count.gated,
                             &f->count.att_skipped, &f->count.bounded, &f->count.resets};
@@ -256,12 +256,14 @@ static void walk(io_t *io, ta_filter *f, ta_config *cfg)
         }
     }
     t_start = io_i64(io, &f->t_start_us);
+    shift = io_i64(io, &f->shift_us);
     n_vel = io_u32(io, &f->n_vel, 16);
     n_att = io_u32(io, &f->n_att, 16);
     n_f = io_u32(io, &f->n_f, 16);
     if (io->mode == IO_CHECK &&
         (!time_line_valid(t_last, t_fused, acc_dt, n_vel) || n_att > n_vel || n_f > n_vel ||
-         t_start > t_last || t_start < -TA_T_MAX_US)) {
+         t_start > t_last || t_start < -TA_T_MAX_US || shift > TA_SHIFT_MAX_US ||
+         shift < -TA_SHIFT_MAX_US)) {
         io->bad = 1;
     }
     for (i = 0; i < sizeof counters / sizeof counters[0]; ++i) {
@@ -273,7 +275,7 @@ static void walk(io_t *io, ta_filter *f, ta_config *cfg)
  * configuration's come from the key table. */
 #define N_STATE_REALS (TA_NX + TA_NX * (TA_NX - 1) / 2 + TA_NX + 4 + 3 + (TA_NX - TA_NY) + 5 + \
                        3 + 3 + 9 + 9 + 2 + 8 + 3 + 9 + 3 + 6)
-#define N_STATE_WORDS (4 * 2 + 9 + 9)
+#define N_STATE_WORDS (5 * 2 + 9 + 9)
 
 size_t ta_blob_size(void)
 {

@@ -37,6 +37,7 @@ ta_status ta_bus_init(ta_bus *b, const ta_bus_config *cfg, const ta_config *fcfg
     memset(b, 0, sizeof *b);
     b->cfg = *cfg;
     (void)ta_pair_init(&b->pair, cfg->pair_max_span_us); /* span > 0: checked above */
+    (void)ta_pair_time_config(&b->pair, fcfg);
     return ta_init(&b->filter, fcfg);
 }
 
@@ -54,6 +55,10 @@ void ta_bus_report(ta_bus *b, uint32_t flags, uint32_t latency_us)
         return;
     }
     b->host_flags |= flags;
+    if ((flags & TA_BUS_HOST_RESUMED) && ta_initialised(&b->filter)) {
+        /* a restored filter's time offset is relative to the shift it was paired with */
+        (void)ta_pair_set_shift(&b->pair, ta_time_shift(&b->filter));
+    }
     if (latency_us > b->worst_latency_us) {
         b->worst_latency_us = latency_us;
     }

@@ -37,6 +37,11 @@ int ta_rebase_pending(const ta_filter *f)
     return f != NULL && f->rebase;
 }
 
+int64_t ta_time_shift(const ta_filter *f)
+{
+    return f == NULL ? 0 : f->shift_us;
+}
+
 const ta_config *ta_filter_config(const ta_filter *f)
 {
     return f == NULL ? NULL : &f->cfg;
@@ -78,7 +83,7 @@ void ta_get_estimate(const ta_filter *f, ta_estimate *out)
             out->sigma[i] = ta_sqrt(ta_ud_element(&f->cov, TA_X_MU_THETA + i, TA_X_MU_THETA + i));
         }
     }
-    out->time_offset = f->x[TA_X_DT];
+    out->time_offset = f->x[TA_X_DT] + (ta_real)f->shift_us * TA_R(1e-6);
     out->sigma_time_offset = f->cfg.time_offset_sigma_ms > 0
                                  ? ta_sqrt(ta_ud_element(&f->cov, TA_X_DT, TA_X_DT)) : 0;
     for (i = 0; i < TA_N_LEV; ++i) {

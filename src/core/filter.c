@@ -409,6 +409,26 @@ static void propagate_and_fuse(ta_filter *f, int gap)
     restart_if_broken(f);
 }
 
+/* The pairing moved INS2's data by another shift: the offset that remains moves the other way
+ * (exact: a known change of the state's mean). If that puts it beyond three prior sigmas, the
+ * epochs so far were paired with an offset the filter's linear model cannot bridge (the coarse
+ * search has just found it): the calibration starts again, on the new pairing. */
+static void follow_shift(ta_filter *f, int64_t shift_us)
+{
+    const ta_real moved = (ta_real)(shift_us - f->shift_us) * TA_R(1e-6);
+    const ta_real rest = f->x[TA_X_DT] - moved - f->cfg.time_offset_ms * TA_R(1e-3);
+    const ta_real lim = 3 * f->cfg.time_offset_sigma_ms * TA_R(1e-3);
+    f->shift_us = shift_us;
+    f->x[TA_X_DT] -= moved;
+    if (rest * rest > lim * lim + TA_R(1e-12)) {
+        ta_counters kept = f->count;
+        ta_config cfg = f->cfg;
+        (void)ta_init(f, &cfg);
+        f->count = kept;
+        f->count.resets++;   /* this epoch initialises it, with its shift */
+    }
+}
+
 /* This epoch starts the time line: nothing to propagate from. */
 static void start_time_line(ta_filter *f, const ta_epoch *e)
 {
@@ -443,9 +463,13 @@ ta_status ta_step(ta_filter *f, const ta_epoch *e)
             }
         }
     }
-    if (e->t_us > TA_T_MAX_US || e->t_us < -TA_T_MAX_US) {
+    if (e->t_us > TA_T_MAX_US || e->t_us < -TA_T_MAX_US || e->ins2_shift_us > TA_SHIFT_MAX_US ||
+        e->ins2_shift_us < -TA_SHIFT_MAX_US) {
         f->count.rejected_input++;
         return TA_ERR_RANGE;
+    }
+    if (f->initialised && e->ins2_shift_us != f->shift_us) {
+        follow_shift(f, e->ins2_shift_us);
     }
     if (f->initialised && f->rebase) {
         /* a new time line: this epoch starts it, as after a gap of no known length */
@@ -481,6 +505,8 @@ ta_status ta_step(ta_filter *f, const ta_epoch *e)
         initialise(f, &c1, &c2);
         f->t_fused_us = e->t_us;
         f->t_start_us = e->t_us;
+        f->shift_us = e->ins2_shift_us;
+        f->x[TA_X_DT] -= (ta_real)e->ins2_shift_us * TA_R(1e-6);
         first = 1;
     }
     if (result == TA_GAP) {

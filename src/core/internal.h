@@ -56,6 +56,12 @@ uint32_t ta_crc32(const uint8_t *p, size_t n);
 int ta_scalar_update(ta_filter *f, const int *idx, const ta_real *val, int m, ta_real innov,
                      ta_real r, ta_real dx[TA_NX]);
 
+/* The pairing's coarse search (coarse.c): start afresh; take one epoch of INS ins (returns
+ * the ta_coarse_state after it). */
+#include "twinalign/pair.h"
+void ta_coarse_start(ta_coarse *c);
+int ta_coarse_push(ta_coarse *c, int ins, const ta_timed_sample *e);
+
 /** INS1's motion at an epoch, from the step since the previous one (measurement.c): what the
  * time offset and the lever arm act through. All zero (ok = 0) on a time line's first epoch. */
 typedef struct {

@@ -546,7 +546,7 @@ static int feed_csv(csv_run *r)
             break;
         }
         ++r->n1;
-        if (feed_ins2(r, e1.t_us) != 0) {
+        if (feed_ins2(r, e1.t_us + ta_pair_shift(&r->pair)) != 0) { /* INS2 data of t */
             return 1;
         }
         (void)ta_pair_push(&r->pair, 0, &e1);
@@ -564,7 +564,8 @@ static int run_csv(const ta_settings *s, const options *o)
     int rc;
     memset(&r, 0, sizeof r);
     if (ta_init(&r.f, &s->filter) != TA_OK ||
-        ta_pair_init(&r.pair, s->bus.pair_max_span_us) != TA_OK) {
+        ta_pair_init(&r.pair, s->bus.pair_max_span_us) != TA_OK ||
+        ta_pair_time_config(&r.pair, &s->filter) != TA_OK) {
         fprintf(stderr, "%s: invalid configuration\n", prog);
         return 2;
     }

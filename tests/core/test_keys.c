@@ -180,7 +180,7 @@ static void test_blob_layout_is_stable(void **state)
     const size_t reals = 21 + 9 + TA_NX + TA_NX * (TA_NX - 1) / 2 + TA_NX + 4 + 3 + (TA_NX - TA_NY) +
                          5 + 3 + 3 + 9 + 9 + 2 + 8 + 3 + 9 + 3 + 6;
     (void)state;
-    assert_int_equal(ta_blob_size(), 8 + reals * sizeof(ta_real) + 4 * (2 + 8 + 9 + 9) + 4);
+    assert_int_equal(ta_blob_size(), 8 + reals * sizeof(ta_real) + 4 * (2 + 10 + 9 + 9) + 4);
     ta_config_default(&c);
     c.model = TA_MODEL_PAPER;
     c.fuse_every = 3;
