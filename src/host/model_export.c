@@ -12,7 +12,7 @@ int ta_export_nx(void);
 void ta_export_F(double lat, double alt, const double vel[3], const double f_n[3],
                  const double c_b1n[9], double *F);
 int ta_export_H(int model, const double c_b1n[9], const double c_b2n[9], const double c_hat[9],
-                double *H);
+                const double w[3], const double a[3], double *H);
 void ta_export_prior(double *p0, double *r);
 
 int ta_export_nx(void)
@@ -54,9 +54,11 @@ void ta_export_F(double lat, double alt, const double vel[3], const double f_n[3
 }
 
 /* H (5 x TA_NX): dV_E, dV_N, then the three attitude residual rows of the model, about
- * phi = 0 and the misalignment estimate c_hat. Returns 0, or -1 where the model is singular. */
+ * phi = 0, dt = 0 and the misalignment estimate c_hat, with INS1's body rate w (w_nb^n [rad/s])
+ * and velocity rate a [m/s^2] in n for the time offset and lever arm columns (measurement.c's
+ * rows at dt = 0). Returns 0, or -1 where the model is singular. */
 int ta_export_H(int model, const double c_b1n[9], const double c_b2n[9], const double c_hat[9],
-                double *H)
+                const double w[3], const double a[3], double *H)
 {
     ta_mat3 c1, c2, ch, eye;
     ta_real r[3], j[3][3];
@@ -69,6 +71,13 @@ int ta_export_H(int model, const double c_b1n[9], const double c_b2n[9], const d
     memset(H, 0, sizeof(double) * 5 * TA_NX);
     H[0 * TA_NX + TA_X_VE] = 1;
     H[1 * TA_NX + TA_X_VN] = 1;
+    for (i = 0; i < 2; ++i) {
+        const int a1 = i == 0 ? 1 : 2, a2 = i == 0 ? 2 : 0; /* (w x u)_i = w_a1 u_a2 - w_a2 u_a1 */
+        H[i * TA_NX + TA_X_DT] = -a[i];
+        for (k = 0; k < 3; ++k) {
+            H[i * TA_NX + TA_X_LEV + k] = w[a1] * (double)c1.m[a2][k] - w[a2] * (double)c1.m[a1][k];
+        }
+    }
     if (ta_attitude_residual(model == 1 ? TA_MODEL_PAPER : TA_MODEL_DCM, &c1, &c2, &eye, &ch, r, j) != 0) {
         return -1;
     }
@@ -78,6 +87,8 @@ int ta_export_H(int model, const double c_b1n[9], const double c_b2n[9], const d
             H[(2 + i) * TA_NX + TA_X_MU_THETA + k] =
                 (double)(j[i][0] * c1.m[0][k] + j[i][1] * c1.m[1][k] + j[i][2] * c1.m[2][k]);
         }
+        H[(2 + i) * TA_NX + TA_X_DT] = -((double)j[i][0] * w[0] + (double)j[i][1] * w[1] +
+                                          (double)j[i][2] * w[2]);
     }
     return 0;
 }

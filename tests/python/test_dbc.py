@@ -49,12 +49,19 @@ def test_resolution(db):
                 assert s.scale <= 1e-4
             elif s.name in ("Latitude", "Longitude"):
                 assert s.scale <= 1e-7
-            elif s.name in ("DTheta", "DGamma", "DPsi") or s.name.startswith("Sigma_"):
+            elif s.name in ("DTheta", "DGamma", "DPsi", "Sigma_DTheta", "Sigma_DGamma", "Sigma_DPsi"):
                 assert s.scale <= 0.01 and s.unit == "arcsec"
+            elif s.name in ("Time_Offset", "Sigma_Time_Offset"):
+                assert s.scale <= 0.001 and s.unit == "ms"      # 1 us: the 0.1 ms bar, 100x
+            elif s.name.startswith("Lever_") or s.name.startswith("Sigma_Lever_"):
+                assert s.scale <= 0.001 and s.unit == "m"       # 1 mm: the 5 cm bar, 50x
     # the ranges reach what an INS reports
     att = db.get_message_by_name("INS1_Attitude")
     assert att.get_signal_by_name("Heading").maximum >= 360.0
     assert db.get_message_by_name("INS1_Time").get_signal_by_name("Time_Tag").length >= 32
+    timing = db.get_message_by_name("TA_Timing")                # the coarse search's +-0.5 s
+    assert timing.get_signal_by_name("Time_Offset").maximum >= 500.0
+    assert db.get_message_by_name("TA_Lever").get_signal_by_name("Lever_X").maximum >= 100.0
 
 
 def test_ins1_and_ins2_share_one_layout(db):

@@ -137,7 +137,10 @@ def test_outputs_never_overwrite_inputs(tmp_path):
     assert cap.read_bytes() == (F / "cap_jump3e6.log").read_bytes()
 
 
-@pytest.mark.parametrize("name, why", [("corrupt.state", "corrupt"), ("trunc.state", "truncated"),
+# The findings are blobs of version 2 (before the time-offset and lever-arm states): every one is
+# now "not a state of this build"; the same damage to a state of this build is named as such.
+@pytest.mark.parametrize("name, why", [("corrupt.state", "not a state of this build"),
+                                       ("trunc.state", "not a state of this build"),
                                        ("float.state", "not a state of this build"),
                                        ("nan.state", "not a state of this build")])
 def test_bad_state_files_are_ignored(tmp_path, name, why):
@@ -146,6 +149,24 @@ def test_bad_state_files_are_ignored(tmp_path, name, why):
     rc, err, _ = run_briefly("-i", "vcan0", "--state-file", f)
     assert rc == 0 and "ignored" in err and why in err, err
     assert f.read_bytes() == (F / name).read_bytes()
+
+
+@pytest.mark.parametrize("damage, why", [("corrupt", "corrupt"), ("truncate", "truncated")])
+def test_damaged_state_of_this_build_is_ignored(tmp_path, damage, why):
+    good = tmp_path / "good.state"
+    r = run("--ins1", F / "ins1_ok.csv", "--ins2", F / "ins2_ok.csv", "--out", tmp_path / "e.csv",
+            "--state-out", good)
+    assert r.returncode == 0, r.stderr
+    blob = bytearray(good.read_bytes())
+    if damage == "corrupt":
+        blob[len(blob) // 2] ^= 0x40
+    else:
+        blob = blob[: len(blob) - 7]
+    f = tmp_path / "x.state"
+    f.write_bytes(bytes(blob))
+    rc, err, _ = run_briefly("-i", "vcan0", "--state-file", f)
+    assert rc == 0 and "ignored" in err and why in err, err
+    assert f.read_bytes() == bytes(blob)
 
 
 def test_daemon_cleans_a_stale_temporary_and_says_what_it_saved(tmp_path):

@@ -21,6 +21,15 @@ EXPECTED_UNOBSERVABLE = {
     "static": {"dtheta", "dgamma", "dpsi"},
 }
 ESTIMABILITY_SPLIT = 100.0   # SOM estimability (prior-sigma units) separating the two classes
+# the time offset and the lever arm: which manoeuvres make them observable
+EXPECTED_UNOBSERVABLE_EXTRA = {
+    "paper": set(),
+    # no yaw rate: a sideways lever arm is still; a forward one moves along the track as the pitch
+    # rate turns it on a hill (sin(pitch) w_x r_y: 2 cm at the end), a vertical one too
+    "straight": {"lever_x"},
+    "level": {"lever_x", "lever_y", "lever_z"},    # no rotation at all; speed changes give dt
+    "static": {"time_offset", "lever_x", "lever_y", "lever_z"},
+}
 
 
 @pytest.fixture(scope="module")
@@ -34,11 +43,17 @@ def analyses(tmp_path_factory):
 
 def test_core_matrices_match_the_filters_structure():
     F = model.F(0.7, 50.0, [10.0, 5.0, 0.1], [0.3, -0.2, 9.8], np.eye(3))
-    assert F.shape == (16, 16)
-    assert np.all(F[7:] == 0)                     # static tail: drifts, biases, misalignment
+    assert F.shape == (20, 20)
+    assert np.all(F[7:] == 0)                     # static tail: drifts, biases, misalignment, dt, r
     assert F[0, 3] == pytest.approx(-9.8)         # dV_E' = -f_U phi_N
     H = model.H("dcm", np.eye(3), np.eye(3), np.eye(3))
     assert np.allclose(H[2:, 2:5], -np.eye(3)) and np.allclose(H[2:, 13:16], np.eye(3))
+    assert np.all(H[:, 16:] == 0)                 # no motion: neither dt nor r is seen
+    w, a = np.array([0.0, 0.0, 0.1]), np.array([1.0, -0.5, 0.0])   # a left turn, accelerating
+    H = model.H("dcm", np.eye(3), np.eye(3), np.eye(3), w, a)
+    assert np.allclose(H[:2, model.DT], -a[:2]) and np.allclose(H[2:, model.DT], -w)
+    # v2 - v1 = w x r: a forward lever arm moves left in a left turn (E component -0.1 r_y)
+    assert np.allclose(H[:2, 17:20], [[0.0, -0.1, 0.0], [0.1, 0.0, 0.0]])
     from twinalign.rotation import euler_to_dcm
     c = euler_to_dcm(0.3, np.pi / 2, 0.0)
     assert model.H("paper", c, c, np.eye(3)) is None   # pitch 90 deg: Euler model singular
@@ -49,8 +64,10 @@ def test_core_matrices_match_the_filters_structure():
 def test_verdict_matches_physics_and_svd(analyses, name):
     res = analyses[name]
     print(name, "rank", res["rank"][-1], observability.verdict_lines(res))
-    unobs = {a for a, v in res["verdict"].items() if not v["observable"]}
+    unobs = {a for a, v in res["verdict"].items() if not v["observable"] and a in observability.AXES}
     assert unobs == EXPECTED_UNOBSERVABLE[name]
+    extra = {a for a, v in res["verdict"].items() if not v["observable"] and a in observability.EXTRA}
+    assert extra == EXPECTED_UNOBSERVABLE_EXTRA[name]
     est = np.array(res["estimability"][-1])
     for a, j in zip(observability.AXES, model.MU):
         assert (est[j] > ESTIMABILITY_SPLIT) == (a not in unobs), (name, a, est[j])
@@ -58,7 +75,7 @@ def test_verdict_matches_physics_and_svd(analyses, name):
 
 def test_rank(analyses):
     assert analyses["static"]["rank"][-1] < analyses["paper"]["rank"][-1]
-    assert analyses["paper"]["rank"][-1] <= 16
+    assert analyses["paper"]["rank"][-1] <= 20
 
 
 @pytest.mark.parametrize("name", ["straight", "level"])
@@ -77,6 +94,8 @@ def test_cli_writes_figure_and_json(tmp_path):
     assert r.returncode == 0, r.stderr
     assert "dtheta not observable: add a turn" in r.stdout
     assert "dpsi observable from t =" in r.stdout
+    assert "time_offset observable from t =" in r.stdout
+    assert "lever_z not observable: add roll or pitch motion" in r.stdout
     png = (tmp_path / "observability.png").read_bytes()
     assert png[:4] == b"\x89PNG" and len(png) > 30000
     assert (tmp_path / "observability.json").stat().st_size > 1000

@@ -17,8 +17,10 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[2]
 STATES = ("dV_E", "dV_N", "phi_E", "phi_N", "phi_U", "dlon", "dlat", "eps_x", "eps_y", "eps_z",
-          "nab_x", "nab_y", "nab_z", "mu_theta", "mu_gamma", "mu_psi")
+          "nab_x", "nab_y", "nab_z", "mu_theta", "mu_gamma", "mu_psi", "dt", "r_x", "r_y", "r_z")
 MU = (13, 14, 15)
+DT = 16
+LEVER = (17, 18, 19)
 MODELS = {"dcm": 0, "paper": 1}
 
 
@@ -49,7 +51,7 @@ def _lib():
     lib = ctypes.CDLL(library_path())
     dp = np.ctypeslib.ndpointer(dtype=np.float64, flags="C_CONTIGUOUS")
     lib.ta_export_F.argtypes = [ctypes.c_double, ctypes.c_double, dp, dp, dp, dp]
-    lib.ta_export_H.argtypes = [ctypes.c_int, dp, dp, dp, dp]
+    lib.ta_export_H.argtypes = [ctypes.c_int, dp, dp, dp, dp, dp, dp]
     lib.ta_export_H.restype = ctypes.c_int
     lib.ta_export_prior.argtypes = [dp, dp]
     if lib.ta_export_nx() != len(STATES):
@@ -62,17 +64,19 @@ def _c(a):
 
 
 def F(lat, alt, vel, f_n, c_b1n):
-    """Continuous-time error dynamics (16 x 16) at INS1's state (SI, rad)."""
+    """Continuous-time error dynamics (n x n, n = len(STATES)) at INS1's state (SI, rad)."""
     out = np.zeros((len(STATES), len(STATES)))
     _lib().ta_export_F(float(lat), float(alt), _c(vel), _c(f_n), _c(np.reshape(c_b1n, 9)), out)
     return out
 
 
-def H(model, c_b1n, c_b2n, c_hat):
-    """Measurement matrix (5 x 16): dV_E, dV_N, attitude residual x3. None where singular."""
+def H(model, c_b1n, c_b2n, c_hat, w=(0.0, 0.0, 0.0), a=(0.0, 0.0, 0.0)):
+    """Measurement matrix (5 x n): dV_E, dV_N, attitude residual x3, with INS1's body rate w
+    (w_nb^n, rad/s) and velocity rate a (m/s^2) for the time-offset and lever-arm columns.
+    None where singular."""
     out = np.zeros((5, len(STATES)))
     rc = _lib().ta_export_H(MODELS[model], _c(np.reshape(c_b1n, 9)), _c(np.reshape(c_b2n, 9)),
-                            _c(np.reshape(c_hat, 9)), out)
+                            _c(np.reshape(c_hat, 9)), _c(w), _c(a), out)
     return None if rc != 0 else out
 
 

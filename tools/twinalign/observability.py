@@ -36,6 +36,16 @@ from .rotation import attitude_to_dcm, misalignment_to_dcm
 AXES = ("dtheta", "dgamma", "dpsi")
 HINT = {"dtheta": "a turn (a pitch change alone does not do it)",
         "dgamma": "a turn or a hill", "dpsi": "a turn or an acceleration"}
+# the time offset and the lever arm (the filter's converged thresholds: 0.5 ms, 5 cm)
+EXTRA = ("time_offset", "lever_x", "lever_y", "lever_z")
+EXTRA_COLUMN = {"time_offset": "sigma_time_offset_ms", "lever_x": "sigma_lever_x_m",
+                "lever_y": "sigma_lever_y_m", "lever_z": "sigma_lever_z_m"}
+EXTRA_UNIT = {"time_offset": "ms", "lever_x": "m", "lever_y": "m", "lever_z": "m"}
+EXTRA_THRESHOLD = {"time_offset": 0.5, "lever_x": 0.05, "lever_y": 0.05, "lever_z": 0.05}
+HINT.update({"time_offset": "an acceleration or a turn (the offset shows as a rate times it)",
+             "lever_x": "a turn (yaw rate moves a sideways lever arm)",
+             "lever_y": "a turn (yaw rate moves a forward lever arm)",
+             "lever_z": "roll or pitch motion (a hill, a lane change: it moves a vertical lever arm)"})
 
 
 def _specific_force(t, lat, alt, v):
@@ -86,13 +96,22 @@ def filter_sigma(inputs, model_name="dcm"):
                     "--out", str(out), "--model", model_name, "--rate", "1", "-q"], check=True)
     est = estimate.read(out)
     sig = np.column_stack([est[f"sigma_{a}_arcsec"] for a in AXES])
-    return est["t"], sig, est["converged"].astype(int)
+    extra = np.column_stack([est[EXTRA_COLUMN[a]] for a in EXTRA]) if EXTRA_COLUMN["time_offset"] in est \
+        else np.zeros((len(est["t"]), 0))
+    return est["t"], sig, est["converged"].astype(int), extra
 
 
 def interval_blocks(drive, interval_s=2.0, model_name="dcm"):
     """Yield (t_end, Q_i) for consecutive intervals of the drive."""
     t, lat, alt, v, c1, c2, c_hat = drive[:7]
     f_all = _specific_force(t, lat, alt, v)
+    # INS1's body rate w_nb^n (skew part of C_k C_{k-1}^T over the step) and velocity rate
+    d = np.einsum("kij,klj->kil", c1[1:], c1[:-1])
+    h = np.diff(t)[:, None]
+    w_all = np.zeros((len(t), 3))
+    w_all[1:] = 0.5 * np.column_stack([d[:, 2, 1] - d[:, 1, 2], d[:, 0, 2] - d[:, 2, 0],
+                                       d[:, 1, 0] - d[:, 0, 1]]) / h
+    a_all = np.gradient(v, t, axis=0)
     p0, r = model.prior()
     s = np.sqrt(p0)                       # states in units of their prior sigma
     w = 1.0 / np.sqrt(r)                  # measurements in units of their noise
@@ -103,7 +122,7 @@ def interval_blocks(drive, interval_s=2.0, model_name="dcm"):
         sel = (t >= a) & (t < b)
         fn = f_all[sel].mean(axis=0)
         Fm = model.F(lat[i], alt[i], v[sel].mean(axis=0), fn, c1[i])
-        Hm = model.H(model_name, c1[i], c2[i], c_hat)
+        Hm = model.H(model_name, c1[i], c2[i], c_hat, w_all[sel].mean(axis=0), a_all[sel].mean(axis=0))
         if Hm is None:
             continue
         Fs = (Fm * s[None, :] / s[:, None]) * (b - a)
@@ -145,7 +164,7 @@ def analyse(drive, interval_s=2.0, model_name="dcm", threshold=2.0, every_s=10.0
         rank.append(r)
         degree.append(deg.tolist())
         estim.append(est.tolist())
-    ts, sig, _ = filter_sigma(drive[8], model_name)
+    ts, sig, _, extra = filter_sigma(drive[8], model_name)
     verdict = {}
     for k, name in enumerate(AXES):
         below = sig[:, k] < threshold
@@ -156,10 +175,18 @@ def analyse(drive, interval_s=2.0, model_name="dcm", threshold=2.0, every_s=10.0
             verdict[name] = {"observable": True, "from_s": float(ts[i]), "sigma_arcsec": float(sig[-1, k])}
         else:
             verdict[name] = {"observable": False, "from_s": None, "sigma_arcsec": float(sig[-1, k])}
+    for k, name in enumerate(EXTRA if extra.shape[1] else ()):
+        below = extra[:, k] < EXTRA_THRESHOLD[name]
+        i = len(below) - 1
+        while below[-1] and i > 0 and below[i - 1]:
+            i -= 1
+        verdict[name] = {"observable": bool(below[-1]), "from_s": float(ts[i]) if below[-1] else None,
+                         "sigma": float(extra[-1, k]), "unit": EXTRA_UNIT[name]}
     return {"name": drive[7], "interval_s": interval_s, "model": model_name,
             "threshold_arcsec": threshold, "states": list(model.STATES), "n_states": len(model.STATES),
             "times_s": times, "rank": rank, "degree": degree, "estimability": estim,
-            "filter_t_s": ts.tolist(), "filter_sigma_arcsec": sig.tolist(), "verdict": verdict}
+            "filter_t_s": ts.tolist(), "filter_sigma_arcsec": sig.tolist(),
+            "filter_sigma_extra": extra.tolist(), "verdict": verdict}
 
 
 def verdict_lines(result):
@@ -172,6 +199,16 @@ def verdict_lines(result):
         else:
             out.append(f"{name} not observable: add {HINT[name]} "
                        f"(sigma stays {v['sigma_arcsec']:.1f} arcsec)")
+    for name in EXTRA:
+        v = result["verdict"].get(name)
+        if v is None:
+            continue
+        if v["observable"]:
+            out.append(f"{name} observable from t = {v['from_s']:.0f} s "
+                       f"(sigma {v['sigma']:.3g} {v['unit']} at the end)")
+        else:
+            out.append(f"{name} not observable: add {HINT[name]} "
+                       f"(sigma stays {v['sigma']:.3g} {v['unit']})")
     return out
 
 
@@ -186,7 +223,9 @@ def figure(result, path):
     est = np.array(result["estimability"])
     tf = np.array(result["filter_t_s"])
     sig = np.array(result["filter_sigma_arcsec"])
-    fig, axs = plt.subplots(3, 1, figsize=(9, 8.5), sharex=True)
+    extra = np.array(result.get("filter_sigma_extra") or [])
+    rows = 4 if extra.size else 3
+    fig, axs = plt.subplots(rows, 1, figsize=(9, 2.8 * rows + 0.1), sharex=True)
     for k, (ax, name, j) in enumerate(zip(axs, AXES, model.MU)):
         ax.semilogy(t, np.maximum(deg[:, j], 1e-12), "C0", lw=1.5, label="observable degree (SVD, Eq. 30)")
         ax.semilogy(t, np.maximum(est[:, j], 1e-12), "C1", lw=1.5, label="estimability (SOM information)")
@@ -199,8 +238,20 @@ def figure(result, path):
         ax2.axhline(result["threshold_arcsec"], color="C2", ls="--", lw=0.8)
         ax2.set_ylim(1e-2, 1e4)
         ax2.set_ylabel("sigma [arcsec]", color="C2")
+    if extra.size:
+        ax = axs[3]
+        ax.semilogy(tf, np.maximum(extra[:, 0], 1e-6), "C3", lw=1.5, label="time offset sigma [ms]")
+        for k, c in zip(range(1, 4), ("C4", "C5", "C6")):
+            ax.semilogy(tf, np.maximum(extra[:, k], 1e-6), c, lw=1.2,
+                        label=f"lever {'xyz'[k - 1]} sigma [m]")
+        ax.axhline(0.5, color="C3", ls="--", lw=0.8)
+        ax.axhline(0.05, color="C5", ls="--", lw=0.8)
+        ax.set_ylabel("time offset, lever arm")
+        ax.grid(True, alpha=0.3, which="both")
+        ax.legend(loc="upper right", fontsize=8)
+        ax.set_title("; ".join(verdict_lines(result)[3:5]), fontsize=8, loc="left")
     axs[0].legend(loc="upper left", fontsize=8)
-    fig.suptitle(f"Observability of the misalignment ({result['name']}): stripped observability "
+    fig.suptitle(f"Observability of the misalignment, time offset and lever arm ({result['name']}): SOM "
                  f"matrix rank {result['rank'][-1]} of {result['n_states']}", fontsize=11)
     axs[-1].set_xlabel("time [s]")
     fig.tight_layout()

@@ -3,7 +3,9 @@
 Takes an estimate CSV (twinalign --out) and, when there are, the simulator's truth.json and the
 two INS CSVs, and writes into --out: convergence.png (estimates with +-1 sigma; the paper's
 Fig. 9), residual.png (estimate - truth; Fig. 10), attitude_difference.png (INS2 against INS1
-before and after compensating the final estimate; Fig. 14), and index.md / index.html.
+before and after compensating the final estimate; Fig. 14), time_lever.png (the time offset and
+the lever arm with +-1 sigma, and their truth, when the estimate has them), and index.md /
+index.html.
 """
 
 import argparse
@@ -69,6 +71,45 @@ def figure_attitude(t, before, after, path):
     return path
 
 
+def figure_time_lever(est, truth_path, path):
+    """Time offset [ms] and lever arm [m] with +-1 sigma (and the truth of truth.json)."""
+    import json
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    dt_true, lever_true = None, None
+    if truth_path is not None:
+        doc = json.loads(Path(truth_path).read_text())
+        dt_true = 1e3 * float(doc.get("time_offset_s", 0.0))
+        lever_true = list(doc.get("lever_arm_m", [0.0, 0.0, 0.0]))
+    t = est["t"]
+    fig, axs = plt.subplots(4, 1, figsize=(9, 9), sharex=True)
+    series = [("time_offset_ms", "sigma_time_offset_ms", "time offset [ms]", dt_true)]
+    series += [(f"lever_{a}_m", f"sigma_lever_{a}_m", f"lever {a} [m]",
+                lever_true[i] if lever_true else None) for i, a in enumerate("xyz")]
+    for ax, (col, sig, label, true) in zip(axs, series):
+        ax.plot(t, est[col], "C0", lw=1.2, label="estimate")
+        ax.fill_between(t, est[col] - est[sig], est[col] + est[sig], color="C0", alpha=0.25,
+                        label="+-1 sigma")
+        if true is not None:
+            ax.axhline(true, color="k", ls="--", lw=0.8, label="truth")
+        ax.set_ylabel(label)
+        ax.grid(True, alpha=0.3)
+        lo, hi = np.percentile(est[col][len(t) // 10:], [1, 99]) if len(t) > 10 else (est[col].min(), est[col].max())
+        pad = max(hi - lo, 1e-3) * 2
+        ax.set_ylim(lo - pad, hi + pad)
+    axs[0].legend(loc="upper right", fontsize=8)
+    axs[0].set_title("INS2's time offset and lever arm (INS1's body frame)", fontsize=10)
+    axs[-1].set_xlabel("time [s]")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110, metadata={"Software": None})
+    plt.close(fig)
+    return path
+
+
 def write_page(out, rows, figures, title):
     md = [f"# {title}", "", "| axis | estimate [arcsec] | sigma [arcsec] | truth [arcsec] | error [arcsec] | converged |",
           "|---|---|---|---|---|---|"]
@@ -113,6 +154,8 @@ def main(argv=None):
         if args.ins1:
             t, before, after = attitude_differences(args.ins1, args.ins2, final)
             figures.append(figure_attitude(t, before, after, args.out / "attitude_difference.png"))
+        if "time_offset_ms" in est:
+            figures.append(figure_time_lever(est, args.truth, args.out / "time_lever.png"))
     except (OSError, ValueError, KeyError) as e:
         print(f"twinalign-report: error: {e}", file=sys.stderr)
         return 1
@@ -123,6 +166,18 @@ def main(argv=None):
                      f"{truth[k]:.3f}" if truth is not None else "-",
                      f"{final[k] - truth[k]:+.3f}" if truth is not None else "-",
                      "yes" if conv & (1 << k) else "no"])
+    if "time_offset_ms" in est:
+        import json
+        tdoc = json.loads(args.truth.read_text()) if args.truth else None
+        items = [("time offset [ms]", "time_offset_ms", "sigma_time_offset_ms", "conv_time",
+                  1e3 * float(tdoc.get("time_offset_s", 0.0)) if tdoc else None)]
+        items += [(f"lever {a} [m]", f"lever_{a}_m", f"sigma_lever_{a}_m", "conv_lever",
+                   float(tdoc.get("lever_arm_m", [0, 0, 0])[i]) if tdoc else None) for i, a in enumerate("xyz")]
+        for label, col, sig, flag, true in items:
+            v = est[col][-1]
+            rows.append([label, f"{v:.4f}", f"{est[sig][-1]:.4f}", f"{true:.4f}" if true is not None else "-",
+                         f"{v - true:+.4f}" if true is not None else "-",
+                         "yes" if flag in est and est[flag][-1] else "no"])
     write_page(args.out, rows, figures, args.title)
     for f in figures + [args.out / "index.html"]:
         print(f"wrote {f}")

@@ -14,7 +14,7 @@ from pathlib import Path
 from .imu import ImuErrors
 from .trajectory import Initial, Profile, Segment
 
-PRESETS = ("paper", "straight", "level", "static", "figure8")
+PRESETS = ("paper", "straight", "level", "static", "figure8", "installed")
 DEG = math.pi / 180.0
 
 

@@ -9,7 +9,7 @@ from . import scenario, sim
 
 EPILOG = """\
 scenarios:
-  presets: paper (default), straight, level, static, figure8
+  presets: paper (default), straight, level, static, figure8, installed
   --show NAME prints a preset as JSON: copy it, edit it, pass the file to --scenario.
   Fields are documented in docs/scenarios.md.
 
