@@ -200,8 +200,9 @@ typedef struct {
                                  with gravity and Coriolis removed */
     int64_t ins2_shift_us;  /**< the time shift the pairing applied [us]: ins2 is INS2's record
                                  tagged t_us + ins2_shift_us (pair.h); 0 = paired by tag. The
-                                 filter estimates the offset that remains, and reports the sum;
-                                 |shift| <= 2^40 us */
+                                 filter estimates the offset that remains, and reports the sum
+                                 (the first epoch's nonzero shift is the prior mean: the
+                                 remaining offset starts at 0); |shift| <= 2^40 us */
 } ta_epoch;
 
 /** Counters; they only grow (until ta_init). */

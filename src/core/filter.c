@@ -505,8 +505,12 @@ ta_status ta_step(ta_filter *f, const ta_epoch *e)
         initialise(f, &c1, &c2);
         f->t_fused_us = e->t_us;
         f->t_start_us = e->t_us;
+        /* a pairing that applies a shift (configured, or found by its coarse search) has put
+         * INS2 where it expects it: the offset that remains starts at 0 */
         f->shift_us = e->ins2_shift_us;
-        f->x[TA_X_DT] -= (ta_real)e->ins2_shift_us * TA_R(1e-6);
+        if (e->ins2_shift_us != 0) {
+            f->x[TA_X_DT] = 0;
+        }
         first = 1;
     }
     if (result == TA_GAP) {

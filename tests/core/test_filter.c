@@ -4,6 +4,7 @@
  */
 #include "test_util.h"
 
+#include <math.h>
 #include <string.h>
 
 #include "internal.h"
@@ -583,6 +584,160 @@ static void test_blob_rejects_damage(void **state)
     assert_int_equal(ta_crc32((const uint8_t *)"123456789", 9), 0xCBF43926u);
 }
 
+/* A manoeuvring drive (heading, pitch, roll and speed all changing) at continuous time t [s]:
+ * INS1's sample, its C_b1^n, and its body rate w_nb^n (central difference of C). */
+static void manoeuvre(double t, ta_ins_sample *s, ta_mat3 *c, double w[3])
+{
+    const double hd = 0.3 + 3 * DEG * t + 20 * DEG * sin(0.05 * t), sp = 10 + 2 * sin(0.03 * t);
+    ta_mat3 a, b;
+    double d[3][3];
+    int i, k;
+    memset(s, 0, sizeof *s);
+    s->lat = TA_R(0.7);
+    s->lon = TA_R(2.0);
+    s->alt = 100;
+    s->vel[0] = TA_R(sp * sin(hd));
+    s->vel[1] = TA_R(sp * cos(hd));
+    s->pitch = TA_R(0.03 * sin(0.1 * t));
+    s->roll = TA_R(0.01 + 0.03 * sin(0.07 * t));
+    s->heading = TA_R(fmod(hd, 2 * 3.14159265358979323846));
+    ta_euler_to_dcm(-(ta_real)hd, s->pitch, s->roll, c);
+    ta_euler_to_dcm(-(ta_real)(hd + (3 * DEG + DEG * cos(0.05 * t)) * 1e-4),
+                    TA_R(0.03 * sin(0.1 * (t + 1e-4))), TA_R(0.01 + 0.03 * sin(0.07 * (t + 1e-4))), &a);
+    ta_euler_to_dcm(-(ta_real)(hd - (3 * DEG + DEG * cos(0.05 * t)) * 1e-4),
+                    TA_R(0.03 * sin(0.1 * (t - 1e-4))), TA_R(0.01 + 0.03 * sin(0.07 * (t - 1e-4))), &b);
+    for (i = 0; i < 3; ++i) {
+        for (k = 0; k < 3; ++k) {   /* dC/dt C^T = [w x] */
+            d[i][k] = ((double)(a.m[i][0] - b.m[i][0]) * (double)c->m[k][0] +
+                       (double)(a.m[i][1] - b.m[i][1]) * (double)c->m[k][1] +
+                       (double)(a.m[i][2] - b.m[i][2]) * (double)c->m[k][2]) / 2e-4;
+        }
+    }
+    w[0] = 0.5 * (d[2][1] - d[1][2]);
+    w[1] = 0.5 * (d[0][2] - d[2][0]);
+    w[2] = 0.5 * (d[1][0] - d[0][1]);
+}
+
+/* Epoch k of the manoeuvring drive with INS2 lev metres away (in b1) and its records dt_s old:
+ * its record tagged t is the vehicle at t - dt_s, seen from INS2's point. */
+static void installed_epoch(int k, double dt_s, const double lev[3], ta_epoch *e)
+{
+    ta_mat3 c1, c21, c2;
+    double w[3], u[3];
+    ta_ins_sample s2;
+    ta_real psi, th, ga;
+    int i;
+    memset(e, 0, sizeof *e);
+    e->t_us = (int64_t)k * 5000;
+    manoeuvre(0.005 * k, &e->ins1, &c1, w);
+    manoeuvre(0.005 * k - dt_s, &s2, &c1, w);
+    for (i = 0; i < 3; ++i) {
+        u[i] = (double)c1.m[i][0] * lev[0] + (double)c1.m[i][1] * lev[1] + (double)c1.m[i][2] * lev[2];
+    }
+    s2.vel[0] += TA_R(w[1] * u[2] - w[2] * u[1]);
+    s2.vel[1] += TA_R(w[2] * u[0] - w[0] * u[2]);
+    s2.vel[2] += TA_R(w[0] * u[1] - w[1] * u[0]);
+    ta_euler_to_dcm(TA_R(MIS[2]), TA_R(MIS[0]), TA_R(MIS[1]), &c21);
+    ta_mat3_mul(&c1, &c21, &c2);
+    ta_dcm_to_euler(&c2, &psi, &th, &ga);
+    s2.heading = psi > 0 ? 2 * TA_PI - psi : -psi;
+    s2.pitch = th;
+    s2.roll = ga;
+    e->ins2 = s2;
+}
+
+/* A known time offset and lever arm (8 ms, 1.7 m) are compensated: the estimate is as good as
+ * without them; held at zero instead (the paper's filter) the same data give a worse one. The
+ * estimation of both is measured on simulated drives (tests/python/test_timing.py). */
+static void test_time_offset_and_lever_arm(void **state)
+{
+    static const double lev[3] = {0.8, 1.5, 0.3};
+    static ta_filter f;
+    ta_config c;
+    ta_epoch e;
+    ta_estimate est;
+    double known_err = 0, ignored_err = 0;
+    int k, i;
+    (void)state;
+    ta_config_default(&c);
+    c.time_offset_ms = 8;
+    c.time_offset_sigma_ms = 0;
+    c.lever_m[0] = TA_R(lev[0]);
+    c.lever_m[1] = TA_R(lev[1]);
+    c.lever_m[2] = TA_R(lev[2]);
+    c.lever_sigma_m = 0;
+    assert_int_equal(ta_init(&f, &c), TA_OK);
+    for (k = 0; k < 40000; ++k) {              /* 200 s */
+        installed_epoch(k, 0.008, lev, &e);
+        assert_true(ta_step(&f, &e) >= 0);
+    }
+    ta_get_estimate(&f, &est);
+    assert_true(est.flags & TA_FLAG_HEALTHY);
+    assert_true(est.sigma_time_offset == 0 && est.sigma_lever[0] == 0);
+    assert_true((est.flags & (TA_FLAG_CONV_TIME | TA_FLAG_CONV_LEVER)) == (TA_FLAG_CONV_TIME | TA_FLAG_CONV_LEVER));
+    assert_close((double)est.time_offset, 0.008, 1e-9);
+    for (i = 0; i < 3; ++i) {
+        assert_close((double)est.lever[i], lev[i], 1e-6);
+        assert_close((double)est.angle[i], MIS[i], 1.0 * 4.848e-6);
+        known_err += fabs((double)est.angle[i] - MIS[i]);
+    }
+    c.time_offset_ms = 0;                     /* ignored: held at 0 */
+    c.lever_m[0] = c.lever_m[1] = c.lever_m[2] = 0;
+    assert_int_equal(ta_init(&f, &c), TA_OK);
+    for (k = 0; k < 40000; ++k) {
+        installed_epoch(k, 0.008, lev, &e);
+        assert_true(ta_step(&f, &e) >= 0);
+    }
+    ta_get_estimate(&f, &est);
+    for (i = 0; i < 3; ++i) {
+        ignored_err += fabs((double)est.angle[i] - MIS[i]);
+    }
+    print_message("sum of |errors|: compensated %.3f, ignored %.3f arcsec; gated %u\n",
+                  known_err / 4.848e-6, ignored_err / 4.848e-6, est.count.gated);
+    assert_true(ignored_err > 5 * known_err || est.count.gated > 100);
+}
+
+/* The pairing's shift: epochs paired with another shift move the offset the state holds the
+ * other way, so the reported offset is continuous; one that the filter cannot bridge restarts. */
+static void test_time_shift_is_followed(void **state)
+{
+    static const double lev[3] = {0, 0, 0};
+    static ta_filter f;
+    ta_config c;
+    ta_epoch e;
+    ta_estimate a, b;
+    int k;
+    uint32_t resets;
+    (void)state;
+    ta_config_default(&c);
+    assert_int_equal(ta_init(&f, &c), TA_OK);
+    for (k = 0; k < 20000; ++k) {
+        installed_epoch(k, 0.012, lev, &e);
+        assert_true(ta_step(&f, &e) >= 0);
+    }
+    ta_get_estimate(&f, &a);
+    resets = a.count.resets;
+    for (k = 20000; k < 24000; ++k) {        /* the pairing now takes INS2 12 ms later */
+        installed_epoch(k, 0.0, lev, &e);
+        e.ins2_shift_us = 12000;
+        assert_true(ta_step(&f, &e) >= 0);
+    }
+    ta_get_estimate(&f, &b);
+    assert_int_equal(ta_time_shift(&f), 12000);
+    /* the same offset, reported: continuous across the change of shift */
+    assert_close((double)b.time_offset, (double)a.time_offset, 1e-3);
+    assert_int_equal(b.count.resets, resets);
+    e.ins2_shift_us = 400000;                 /* 0.4 s more: beyond 3 prior sigmas, a restart */
+    installed_epoch(24000, -0.388, lev, &e);
+    e.ins2_shift_us = 400000;
+    assert_true(ta_step(&f, &e) >= 0);
+    ta_get_estimate(&f, &b);
+    assert_int_equal(b.count.resets, resets + 1);
+    assert_close((double)b.time_offset, 0.4, 1e-7);             /* the new shift, prior 0 */
+    e.ins2_shift_us = (int64_t)1 << 41;                          /* out of range */
+    assert_int_equal(ta_step(&f, &e), TA_ERR_RANGE);
+}
+
 static void test_status_strings(void **state)
 {
     int s;
@@ -611,6 +766,8 @@ int main(void)
         cmocka_unit_test(test_long_gap_keeps_the_estimate),
         cmocka_unit_test(test_nan_state_never_an_estimate),
         cmocka_unit_test(test_gap_after_a_partial_batch),
+        cmocka_unit_test(test_time_offset_and_lever_arm),
+        cmocka_unit_test(test_time_shift_is_followed),
         cmocka_unit_test(test_status_strings),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

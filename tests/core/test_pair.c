@@ -3,6 +3,8 @@
  * waiting, the queue limit, reset and flush, with the counters. The bus layer's tests
  * (test_bus.c) run it again behind CAN frames, the runner's (test_runner.py) behind CSVs.
  */
+#include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "test_util.h"
@@ -94,11 +96,91 @@ static void test_queue_reset_flush_and_errors(void **state)
     assert_int_equal(ta_pair_waiting(NULL), 0);
 }
 
+/* The vehicle's yaw at true time t [s]: turning back and forth (the coarse search needs it). */
+static void yawing(double t, double still, ta_timed_sample *e)
+{
+    const double yaw = still ? 0.3 : 0.3 + 0.3 * sin(0.5 * t) + 0.2 * sin(1.3 * t);
+    memset(&e->s, 0, sizeof e->s);
+    e->s.lat = TA_R(0.7);
+    e->s.alt = 50;
+    e->s.heading = TA_R(yaw);
+    e->s.vel[0] = TA_R(still ? 0.0 : 10 * sin(yaw));
+    e->s.vel[1] = TA_R(still ? 0.0 : 10 * cos(yaw));
+}
+
+/* INS2 300 ms late (its record tagged t is of t - 0.3 s) and -120 ms: the coarse search finds
+ * it, the shift follows, the paired INS2 is then of INS1's time; a still vehicle never decides. */
+static void test_coarse_search_finds_the_offset(void **state)
+{
+    static ta_pair p;
+    static const int64_t offsets[2] = {300000, -120000};
+    ta_config c;
+    ta_epoch out;
+    int j, k, n;
+    (void)state;
+    ta_config_default(&c);
+    for (j = 0; j < 2; ++j) {
+        double worst = 0;
+        assert_int_equal(ta_pair_init(&p, 20000), TA_OK);
+        assert_int_equal(ta_pair_time_config(&p, &c), TA_OK);
+        assert_int_equal(ta_pair_coarse_state(&p), TA_COARSE_SEARCHING);
+        n = 0;
+        for (k = 0; k < 8000; ++k) {          /* 40 s at 200 Hz, pushed in tag order */
+            ta_timed_sample a, b;
+            const int64_t t = (int64_t)k * 5000;
+            yawing((double)t * 1e-6, 0, &a);
+            yawing((double)(t - offsets[j]) * 1e-6, 0, &b);
+            a.t_us = b.t_us = t;
+            assert_int_equal(ta_pair_push(&p, 1, &b), TA_OK);
+            assert_int_equal(ta_pair_push(&p, 0, &a), TA_OK);
+            while (ta_pair_next(&p, &out) > 0) {
+                if (ta_pair_coarse_state(&p) == TA_COARSE_FOUND && out.ins2_shift_us != 0) {
+                    double d = fmod(fabs((double)(out.ins2.heading - out.ins1.heading)), 2 * 3.14159265358979323846);
+                    d = d > 3.14159265358979323846 ? 2 * 3.14159265358979323846 - d : d;
+                    worst = d > worst ? d : worst;
+                    ++n;
+                }
+            }
+        }
+        print_message("offset %ld us: found %ld us, shift %ld, %d epochs after, worst heading %.2e rad\n",
+                      (long)offsets[j], (long)ta_pair_coarse_offset(&p), (long)ta_pair_shift(&p), n, worst);
+        assert_int_equal(ta_pair_coarse_state(&p), TA_COARSE_FOUND);
+        assert_true(llabs(ta_pair_coarse_offset(&p) - offsets[j]) <= 5000);   /* within 5 ms */
+        assert_true(ta_pair_shift(&p) == ta_pair_coarse_offset(&p));
+        assert_true(n > 4000);
+        assert_true(worst < 0.005 * 0.8);    /* yaw rate <= 0.41 rad/s: 5 ms of it at most */
+    }
+    /* a vehicle that does not move: nothing to align by */
+    assert_int_equal(ta_pair_init(&p, 20000), TA_OK);
+    assert_int_equal(ta_pair_time_config(&p, &c), TA_OK);
+    for (k = 0; k < 8000; ++k) {
+        ta_timed_sample a, b;
+        yawing(0.005 * k, 1, &a);
+        b = a;
+        a.t_us = b.t_us = (int64_t)k * 5000;
+        (void)ta_pair_push(&p, 1, &b);
+        (void)ta_pair_push(&p, 0, &a);
+        while (ta_pair_next(&p, &out) > 0) {
+        }
+    }
+    assert_int_equal(ta_pair_coarse_state(&p), TA_COARSE_SEARCHING);
+    assert_true(ta_pair_shift(&p) == 0);
+    /* a known offset: no search, the configured shift */
+    c.time_offset_ms = TA_R(12.5);
+    c.time_offset_sigma_ms = 0;
+    assert_int_equal(ta_pair_time_config(&p, &c), TA_OK);
+    assert_int_equal(ta_pair_coarse_state(&p), TA_COARSE_OFF);
+    assert_true(ta_pair_shift(&p) == 12500);
+    assert_int_equal(ta_pair_set_shift(&p, (int64_t)1 << 41), TA_ERR_ARG);
+    assert_int_equal(ta_pair_time_config(NULL, &c), TA_ERR_ARG);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_exact_interpolated_and_span),
         cmocka_unit_test(test_queue_reset_flush_and_errors),
+        cmocka_unit_test(test_coarse_search_finds_the_offset),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
