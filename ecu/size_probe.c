@@ -25,7 +25,9 @@ volatile ta_any_fn ta_size_probe_keep[] = {
     (ta_any_fn)ta_keys_equal,     (ta_any_fn)ta_config_problem, (ta_any_fn)ta_bus_config_problem,
     (ta_any_fn)ta_pair_init,      (ta_any_fn)ta_pair_reset,   (ta_any_fn)ta_pair_push,
     (ta_any_fn)ta_pair_next,      (ta_any_fn)ta_pair_waiting, (ta_any_fn)ta_pair_waiting_t,
-    (ta_any_fn)ta_pair_flush,     (ta_any_fn)ta_pair_counts,
+    (ta_any_fn)ta_pair_flush,     (ta_any_fn)ta_pair_counts,  (ta_any_fn)ta_pair_set_shift,
+    (ta_any_fn)ta_pair_shift,     (ta_any_fn)ta_pair_coarse_enable, (ta_any_fn)ta_pair_coarse_state,
+    (ta_any_fn)ta_pair_coarse_offset, (ta_any_fn)ta_pair_time_config, (ta_any_fn)ta_time_shift,
 };
 
 int main(void)

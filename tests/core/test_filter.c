@@ -693,7 +693,7 @@ static void test_time_offset_and_lever_arm(void **state)
         ignored_err += fabs((double)est.angle[i] - MIS[i]);
     }
     print_message("sum of |errors|: compensated %.3f, ignored %.3f arcsec; gated %u\n",
-                  known_err / 4.848e-6, ignored_err / 4.848e-6, est.count.gated);
+                  known_err / 4.848e-6, ignored_err / 4.848e-6, (unsigned)est.count.gated);
     assert_true(ignored_err > 5 * known_err || est.count.gated > 100);
 }
 
