@@ -97,6 +97,7 @@ typedef struct {
     ta_real ssd[TA_COARSE_RING];
     uint32_t cnt[TA_COARSE_RING];
     uint32_t centers;
+    ta_real mean[TA_COARSE_RING]; /* scratch of a decision: the mean squared difference per lag */
     int64_t offset_us;          /* what it found */
 } ta_coarse;
 

@@ -255,6 +255,7 @@ typedef struct {
     ta_ud_meas z;                        /* scalar update: the projected measurement, */
     ta_real kg[TA_NX];                   /* and its gain */
     ta_real dx[TA_NX], half[TA_NX];      /* state propagation; a fusion's correction (dx) */
+    ta_real x0[TA_NX];                   /* a fusion: the state its residuals were taken at */
 } ta_work;
 
 /** Covariance factors P = U D U^T, U unit upper triangular, stored by columns:

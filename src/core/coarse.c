@@ -172,7 +172,7 @@ int ta_coarse_push(ta_coarse *c, int ins, const ta_timed_sample *e)
         compare(c, c->center);
         c->center++;
         if (c->centers >= MIN_CENTERS && c->centers % DECIDE_EVERY == 0) {
-            ta_real m[RING];
+            ta_real *m = c->mean;              /* scratch in the state: a small stack */
             const int b = best_lag(c, m);
             if (b >= 0) {
                 const ta_real den = m[b - 1] - 2 * m[b] + m[b + 1];

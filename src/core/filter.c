@@ -230,12 +230,9 @@ ta_status ta_rebase(ta_filter *f)
  * the INS1 quantities the propagation to their mean time needs. */
 static void accumulate(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1, const ta_mat3 *c2)
 {
-    ta_motion mid, m;
+    ta_motion m;
     int i, k;
-    ta_ins1_motion(f, e, c1, &mid, &m);
-    memcpy(f->w_mid, mid.w, sizeof f->w_mid);
-    memcpy(f->a_mid, mid.a, sizeof f->a_mid);
-    f->mid_ok = mid.ok;
+    ta_ins1_motion(f, e, c1, &m);
     ta_velocity_residual(f, e, c1, &m);
     ta_attitude_residual_sum(f, e, c1, c2, &m);
     f->acc_dt_us += e->t_us - f->t_fused_us;
@@ -354,7 +351,7 @@ static void restart_if_broken(ta_filter *f)
  */
 static void propagate_and_fuse(ta_filter *f, int gap)
 {
-    ta_real x0[TA_NX], vmean[3];
+    ta_real *x0 = f->work.x0, vmean[3];
     const ta_real n = (ta_real)f->n_vel;
     const int64_t t_mean = f->t_fused_us + f->acc_dt_us / (int64_t)f->n_vel;
     const ta_real dt = (ta_real)(t_mean - f->t_fused_us) * TA_R(1e-6);
@@ -367,7 +364,7 @@ static void propagate_and_fuse(ta_filter *f, int gap)
             c1.m[i][k] = f->acc_c1[i][k] / n;
         }
     }
-    memcpy(x0, f->x, sizeof x0);
+    memcpy(x0, f->x, sizeof f->work.x0);
     if (dt > 0) {
         ta_nav nav;
         int steps = 1;

@@ -71,10 +71,10 @@ typedef struct {
     int ok;
 } ta_motion;
 
-/** mid: the rates of the step since the previous epoch (its middle, t - h/2); m: the same
- * brought to t - dt/2, where the measurements need them. */
-void ta_ins1_motion(const ta_filter *f, const ta_epoch *e, const ta_mat3 *c1, ta_motion *mid,
-                    ta_motion *m);
+/** INS1's rates over the step since the previous epoch (of its middle, t - h/2), brought to
+ * t - dt/2 where the measurements need them (w, a) and to t - dt (wl); the step's own rates are
+ * kept in f for the next epoch's extrapolation. */
+void ta_ins1_motion(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1, ta_motion *m);
 
 /** The lever arm estimate in n: C_b1^n r. */
 void ta_lever_n(const ta_filter *f, const ta_mat3 *c1, ta_real r_n[3]);

@@ -11,48 +11,48 @@
 
 /* ---- INS1's motion: the rates the time offset and the lever arm act through -------------- */
 
-void ta_ins1_motion(const ta_filter *f, const ta_epoch *e, const ta_mat3 *c1, ta_motion *mid,
-                    ta_motion *m)
+void ta_ins1_motion(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1, ta_motion *m)
 {
     const ta_real (*p)[3] = (const ta_real (*)[3])f->c1_prev;
     const ta_real h = (ta_real)(e->t_us - f->t_last_us) * TA_R(1e-6);
-    ta_real d[3][3], inv, c, cl;
-    int i, k;
-    memset(mid, 0, sizeof *mid);
+    ta_real inv, c, cl, w[3], acc[3];
+    int i;
     memset(m, 0, sizeof *m);
     if (!f->prev_ok || !(h > 0)) {
-        return;            /* the first epoch of a time line: no rate yet (one epoch of it) */
+        f->mid_ok = 0;     /* the first epoch of a time line: no rate yet (one epoch of it) */
+        return;
     }
     inv = 1 / h;
     /* C1 C1_prev^T = exp([w h x]) with w = w_nb^n (dC/dt = [w_nb^n x] C): w from its skew
      * part, exact to third order in the step's rotation (1e-6 relative at 0.5 rad/s) */
+#define D(i, k) (c1->m[i][0] * p[k][0] + c1->m[i][1] * p[k][1] + c1->m[i][2] * p[k][2])
+    w[0] = (D(2, 1) - D(1, 2)) * TA_R(0.5) * inv;
+    w[1] = (D(0, 2) - D(2, 0)) * TA_R(0.5) * inv;
+    w[2] = (D(1, 0) - D(0, 1)) * TA_R(0.5) * inv;
+#undef D
     for (i = 0; i < 3; ++i) {
-        for (k = 0; k < 3; ++k) {
-            d[i][k] = c1->m[i][0] * p[k][0] + c1->m[i][1] * p[k][1] + c1->m[i][2] * p[k][2];
+        acc[i] = (e->ins1.vel[i] - f->v1_prev[i]) * inv;
+        m->w[i] = m->wl[i] = w[i];
+        m->a[i] = acc[i];
+    }
+    m->ok = 1;
+    if (f->mid_ok) {
+        /* these are the rates of the step's middle, t - h/2; the measurement wants them
+         * averaged over [t - dt, t], at t - dt/2 (at 15 ms, in a turn's onset, the difference is
+         * an arcsecond): extrapolated along the change since the previous step */
+        c = (h / 2 - f->x[TA_X_DT] / 2) * inv;
+        c = c > 8 ? 8 : (c < -8 ? -8 : c);
+        cl = (h / 2 - f->x[TA_X_DT]) * inv;   /* the lever arm's velocity: at t - dt itself */
+        cl = cl > 8 ? 8 : (cl < -8 ? -8 : cl);
+        for (i = 0; i < 3; ++i) {
+            m->w[i] += c * (w[i] - f->w_mid[i]);
+            m->a[i] += c * (acc[i] - f->a_mid[i]);
+            m->wl[i] += cl * (w[i] - f->w_mid[i]);
         }
-        mid->a[i] = (e->ins1.vel[i] - f->v1_prev[i]) * inv;
     }
-    mid->w[0] = (d[2][1] - d[1][2]) * TA_R(0.5) * inv;
-    mid->w[1] = (d[0][2] - d[2][0]) * TA_R(0.5) * inv;
-    mid->w[2] = (d[1][0] - d[0][1]) * TA_R(0.5) * inv;
-    mid->ok = 1;
-    *m = *mid;
-    memcpy(m->wl, mid->w, sizeof m->wl);
-    if (!f->mid_ok) {
-        return;
-    }
-    /* these are the rates of the step's middle, t - h/2; the measurement wants them averaged
-     * over [t - dt, t], at t - dt/2 (at 15 ms, in a turn's onset, the difference is an
-     * arcsecond): extrapolated along the change since the previous step */
-    c = (h / 2 - f->x[TA_X_DT] / 2) * inv;
-    c = c > 8 ? 8 : (c < -8 ? -8 : c);
-    cl = (h / 2 - f->x[TA_X_DT]) * inv;   /* the lever arm's velocity: at t - dt itself */
-    cl = cl > 8 ? 8 : (cl < -8 ? -8 : cl);
-    for (i = 0; i < 3; ++i) {
-        m->w[i] += c * (mid->w[i] - f->w_mid[i]);
-        m->a[i] += c * (mid->a[i] - f->a_mid[i]);
-        m->wl[i] = mid->w[i] + cl * (mid->w[i] - f->w_mid[i]);
-    }
+    memcpy(f->w_mid, w, sizeof f->w_mid);
+    memcpy(f->a_mid, acc, sizeof f->a_mid);
+    f->mid_ok = 1;
 }
 
 void ta_lever_n(const ta_filter *f, const ta_mat3 *c1, ta_real r_n[3])
@@ -98,6 +98,8 @@ void ta_velocity_residual(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1, co
     }
 }
 
+#define VEL_ROW_MAX (1 + 8 + 1 + TA_N_LEV)
+
 int ta_velocity_fuse(ta_filter *f, ta_real dx[TA_NX])
 {
     const ta_real n = (ta_real)f->n_vel, dt = f->x[TA_X_DT];
@@ -105,8 +107,8 @@ int ta_velocity_fuse(ta_filter *f, ta_real dx[TA_NX])
     int i, j, k, gated = 0;
     for (i = 0; i < TA_N_VEL && f->n_vel > 0; ++i) {
         const ta_real *frow = f->work.rows[TA_X_VEL + i];
-        int idx[TA_NX], m = 0;
-        ta_real val[TA_NX], pred = 0;
+        int idx[VEL_ROW_MAX], m = 0;   /* 1 + F's velocity row (<= 8 more) + dt + r */
+        ta_real val[VEL_ROW_MAX], pred = 0;
         /* INS2's record is of dt earlier, and so are its errors: dV(t - dt) = dV - dt dV',
          * dV' = F_v x (the velocity rows of the last propagation). At 15 ms and 50 ug it is
          * 1e-5 m/s, which in a turn moves dpsi by 0.1 arcsec. */
@@ -115,7 +117,7 @@ int ta_velocity_fuse(ta_filter *f, ta_real dx[TA_NX])
         for (j = 0; j < TA_X_DT; ++j) {
             if (frow[j] != 0) {
                 pred += frow[j] * f->x[j];   /* f->x: the state the residuals were taken at */
-                if (j != TA_X_VEL + i) {
+                if (j != TA_X_VEL + i && m < VEL_ROW_MAX - 1 - TA_N_LEV) {
                     idx[m] = j;
                     val[m++] = -dt * frow[j];
                 }
@@ -141,26 +143,20 @@ int ta_velocity_fuse(ta_filter *f, ta_real dx[TA_NX])
  * (-r_N / R, r_E / R, r_E tan(lat) / R) from INS1's, r_n = C_b1^n r).
  * H = J [-I | C_b1^n | -w] on (phi, mu, dt). */
 
-/* exp([rho x]) c to second order in rho (|rho| < 0.02 rad: error below 0.3 arcsec x |rho|/0.02) */
+/* exp([rho x]) c to second order in rho (|rho| < 0.02 rad: error below 0.3 arcsec x |rho|/0.02):
+ * I + K + K^2 / 2 with K = [rho x], K^2 = rho rho^T - |rho|^2 I */
 static void rotate_small(const ta_real rho[3], const ta_mat3 *c, ta_mat3 *out)
 {
-    ta_real k[3][3], e[3][3];
+    const ta_real h = TA_R(0.5) * (rho[0] * rho[0] + rho[1] * rho[1] + rho[2] * rho[2]);
     int i, j;
-    k[0][0] = k[1][1] = k[2][2] = 0;
-    k[0][1] = -rho[2]; k[0][2] = rho[1];
-    k[1][0] = rho[2]; k[1][2] = -rho[0];
-    k[2][0] = -rho[1]; k[2][1] = rho[0];
-    for (i = 0; i < 3; ++i) {
-        for (j = 0; j < 3; ++j) {
-            e[i][j] = (i == j ? 1 : 0) + k[i][j] +
-                      TA_R(0.5) * (k[i][0] * k[0][j] + k[i][1] * k[1][j] + k[i][2] * k[2][j]);
-        }
+    for (j = 0; j < 3; ++j) {
+        const ta_real c0 = c->m[0][j], c1 = c->m[1][j], c2 = c->m[2][j];
+        const ta_real dot = TA_R(0.5) * (rho[0] * c0 + rho[1] * c1 + rho[2] * c2);
+        out->m[0][j] = (1 - h) * c0 - rho[2] * c1 + rho[1] * c2 + rho[0] * dot;
+        out->m[1][j] = rho[2] * c0 + (1 - h) * c1 - rho[0] * c2 + rho[1] * dot;
+        out->m[2][j] = -rho[1] * c0 + rho[0] * c1 + (1 - h) * c2 + rho[2] * dot;
     }
-    for (i = 0; i < 3; ++i) {
-        for (j = 0; j < 3; ++j) {
-            out->m[i][j] = e[i][0] * c->m[0][j] + e[i][1] * c->m[1][j] + e[i][2] * c->m[2][j];
-        }
-    }
+    (void)i;
 }
 
 void ta_attitude_residual_sum(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1,

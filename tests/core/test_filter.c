@@ -678,7 +678,8 @@ static void test_time_offset_and_lever_arm(void **state)
     assert_close((double)est.time_offset, 0.008, 1e-9);
     for (i = 0; i < 3; ++i) {
         assert_close((double)est.lever[i], lev[i], 1e-6);
-        assert_close((double)est.angle[i], MIS[i], 1.0 * 4.848e-6);
+        /* float: the 8 ms compensated by the rates, 1e-7 relative, on a 1.7 m lever arm */
+        assert_close((double)est.angle[i], MIS[i], (sizeof(ta_real) == 4 ? 1.5 : 0.5) * 4.848e-6);
         known_err += fabs((double)est.angle[i] - MIS[i]);
     }
     c.time_offset_ms = 0;                     /* ignored: held at 0 */
