@@ -299,6 +299,17 @@ static void print_estimate(const ta_settings *s, const ta_estimate *est)
                (double)est->angle[i] * ARCSEC_PER_RAD, (double)est->sigma[i] * ARCSEC_PER_RAD,
                (est->flags & (TA_FLAG_CONV_THETA << i)) ? "converged" : "not converged");
     }
+    printf("time offset %9.4f ms  sigma %8.4f  %s\n", (double)est->time_offset * 1e3,
+           (double)est->sigma_time_offset * 1e3,
+           s->filter.time_offset_sigma_ms > 0
+               ? ((est->flags & TA_FLAG_TIME_UNALIGNED) ? "NOT aligned: too little motion to find it"
+                  : (est->flags & TA_FLAG_CONV_TIME) ? "converged" : "not converged")
+               : "configured");
+    printf("lever arm   %.4f %.4f %.4f m  sigma %.4f %.4f %.4f  %s\n", (double)est->lever[0],
+           (double)est->lever[1], (double)est->lever[2], (double)est->sigma_lever[0],
+           (double)est->sigma_lever[1], (double)est->sigma_lever[2],
+           s->filter.lever_sigma_m > 0 ? ((est->flags & TA_FLAG_CONV_LEVER) ? "converged" : "not converged")
+                                       : "configured");
 }
 
 /* ---- capture mode -------------------------------------------------------------------- */

@@ -322,7 +322,8 @@ static void log_status(const char *head)
            "duplicates %lu); epochs %lu/%lu, incomplete %lu, invalid %lu, late %lu, paired %lu, "
            "unpaired %lu, clock restarts %lu; steps %lu, gated %lu, rejected %lu; missed %lu, "
            "overruns %lu, worst latency %u us; error frames %lu, reconnects %lu, saves %lu; "
-           "output frames lost %lu, send errors %lu",
+           "output frames lost %lu, send errors %lu; time offset %.3f ms (sigma %.3f), lever arm "
+           "%.3f %.3f %.3f m (sigma %.3f %.3f %.3f)",
            head, (double)e.angle[0] * ARCSEC_PER_RAD, (double)e.angle[1] * ARCSEC_PER_RAD,
            (double)e.angle[2] * ARCSEC_PER_RAD, (double)e.sigma[0] * ARCSEC_PER_RAD,
            (double)e.sigma[1] * ARCSEC_PER_RAD, (double)e.sigma[2] * ARCSEC_PER_RAD,
@@ -336,7 +337,10 @@ static void log_status(const char *head)
            (unsigned long)e.count.used, (unsigned long)e.count.gated,
            (unsigned long)e.count.rejected_input, D.missed, D.overruns,
            (unsigned)D.worst_latency_us, D.error_frames, D.reconnects > 0 ? D.reconnects - 1 : 0,
-           D.saves, D.tx_lost, D.tx_errors);
+           D.saves, D.tx_lost, D.tx_errors, (double)e.time_offset * 1e3,
+           (double)e.sigma_time_offset * 1e3, (double)e.lever[0], (double)e.lever[1],
+           (double)e.lever[2], (double)e.sigma_lever[0], (double)e.sigma_lever[1],
+           (double)e.sigma_lever[2]);
 }
 
 /* Read up to max frames; returns 1 if the socket is drained. */
