@@ -41,7 +41,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         FUZZ_REQUIRE(n >= 0 && n <= TA_BUS_MAX_OUT);
         for (i = 0; i < n; ++i) {
             FUZZ_REQUIRE(out[i].len == 8 && out[i].id >= bc.out_base &&
-                         out[i].id < bc.out_base + TA_BUS_MSGS);
+                         out[i].id < bc.out_base + TA_BUS_OUT_MSGS);
         }
         fuzz_check_estimate(&bus.filter);
     }
