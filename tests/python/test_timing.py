@@ -71,3 +71,14 @@ def test_capture_path_carries_the_columns(tmp_path):
     for i, a in enumerate("xyz"):
         assert abs(est[f"lever_{a}_m"][-1] - truth["lever_arm_m"][i]) <= 0.05
     assert np.all(np.abs(final(est, truth)) <= ARCSEC_TOL + 0.01)
+
+
+def test_standing_still_says_the_streams_cannot_be_aligned(tmp_path):
+    """Nothing moves: no offset can be seen; after unaligned_after_s the status says so, and no
+    misalignment axis reads converged."""
+    d, truth = drive(tmp_path, "st", base="static", time_offset_s=0.2)
+    est = accuracy.run_one(d, "dcm", "double")
+    t = est["t"] - est["t"][0]
+    assert est["time_unaligned"][-1] == 1 and est["conv_time"][-1] == 0
+    assert int(est["converged"][-1]) == 0
+    assert np.all(est["time_unaligned"][t < 100] == 0)       # not before unaligned_after_s
