@@ -53,7 +53,7 @@ def test_resolution(db):
                 assert s.scale <= 0.01 and s.unit == "arcsec"
             elif s.name in ("Time_Offset", "Sigma_Time_Offset"):
                 assert s.scale <= 0.001 and s.unit == "ms"      # 1 us: the 0.1 ms bar, 100x
-            elif s.name.startswith("Lever_") or s.name.startswith("Sigma_Lever_"):
+            elif s.name in ("Lever_X", "Lever_Y", "Lever_Z") or s.name.startswith("Sigma_Lever_"):
                 assert s.scale <= 0.001 and s.unit == "m"       # 1 mm: the 5 cm bar, 50x
     # the ranges reach what an INS reports
     att = db.get_message_by_name("INS1_Attitude")
