@@ -191,24 +191,18 @@ def analyse(drive, interval_s=2.0, model_name="dcm", threshold=2.0, every_s=10.0
 
 def verdict_lines(result):
     out = []
-    for name in AXES:
-        v = result["verdict"][name]
-        if v["observable"]:
-            out.append(f"{name} observable from t = {v['from_s']:.0f} s "
-                       f"(sigma {v['sigma_arcsec']:.2f} arcsec at the end)")
-        else:
-            out.append(f"{name} not observable: add {HINT[name]} "
-                       f"(sigma stays {v['sigma_arcsec']:.1f} arcsec)")
-    for name in EXTRA:
+    for name in AXES + EXTRA:
         v = result["verdict"].get(name)
         if v is None:
             continue
-        if v["observable"]:
-            out.append(f"{name} observable from t = {v['from_s']:.0f} s "
-                       f"(sigma {v['sigma']:.3g} {v['unit']} at the end)")
+        if "sigma_arcsec" in v:      # the misalignment axes: arcsec, 2 and 1 decimals
+            end, stays = f"{v['sigma_arcsec']:.2f} arcsec", f"{v['sigma_arcsec']:.1f} arcsec"
         else:
-            out.append(f"{name} not observable: add {HINT[name]} "
-                       f"(sigma stays {v['sigma']:.3g} {v['unit']})")
+            end = stays = f"{v['sigma']:.3g} {v['unit']}"
+        if v["observable"]:
+            out.append(f"{name} observable from t = {v['from_s']:.0f} s (sigma {end} at the end)")
+        else:
+            out.append(f"{name} not observable: add {HINT[name]} (sigma stays {stays})")
     return out
 
 
