@@ -100,7 +100,8 @@ static void noise(ta_filter *f, int reset)
             lo = sq(TA_R(1e-4) * TA_ARCSEC);
         } else if (i == TA_X_DT) {
             /* a state held at its configured value keeps the floor, and no measurement or
-             * dynamics row touches it (ta_time_offset_on): it stays uncorrelated */
+             * dynamics row touches it (measurement.c leaves it out of H when its sigma is 0):
+             * it stays uncorrelated */
             lo = sq(TA_R(1e-7));      /* 0.1 us */
             p0 = c->time_offset_sigma_ms > 0 ? sq(c->time_offset_sigma_ms * TA_R(1e-3)) : lo;
             q = 0;

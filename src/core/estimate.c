@@ -93,11 +93,11 @@ void ta_get_estimate(const ta_filter *f, ta_estimate *out)
     }
     out->flags = TA_FLAG_INITIALISED;
     if (ta_filter_finite(f)) { /* not healthy: nothing may claim convergence */
-        const int unaligned = f->cfg.time_offset_sigma_ms > 0 &&
-                              !(out->sigma_time_offset < f->cfg.converged_time_offset_ms * TA_R(1e-3)) &&
+        const int conv_time = out->sigma_time_offset < f->cfg.converged_time_offset_ms * TA_R(1e-3);
+        const int unaligned = f->cfg.time_offset_sigma_ms > 0 && !conv_time &&
                               (ta_real)(f->t_last_us - f->t_start_us) * TA_R(1e-6) > f->cfg.unaligned_after_s;
         out->flags |= TA_FLAG_HEALTHY;
-        if (out->sigma_time_offset < f->cfg.converged_time_offset_ms * TA_R(1e-3)) {
+        if (conv_time) {
             out->flags |= TA_FLAG_CONV_TIME;
         }
         if (out->sigma_lever[0] < f->cfg.converged_lever_m && out->sigma_lever[1] < f->cfg.converged_lever_m &&

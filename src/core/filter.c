@@ -323,25 +323,29 @@ static void initialise(ta_filter *f, const ta_mat3 *c1, const ta_mat3 *c2)
     ta_refresh_derived(f);
 }
 
+/* The calibration starts again at the next epoch, with the same configuration; the counters
+ * go on (one more reset). */
+static void restart(ta_filter *f)
+{
+    const ta_counters kept = f->count;
+    const ta_config cfg = f->cfg;
+    (void)ta_init(f, &cfg);
+    f->count = kept;
+    f->count.resets++;
+}
+
 /* The last line of defence: a state or factor that is no longer finite (a cause not yet
  * known) restarts the calibration at the next epoch rather than poison every later one. */
 static void restart_if_broken(ta_filter *f)
 {
-    ta_counters kept;
-    ta_config cfg;
     ta_real sum = f->q_hat[0] + f->q_hat[1] + f->q_hat[2] + f->q_hat[3];
     int i;
     for (i = 0; i < TA_NX; ++i) {  /* a NaN anywhere in the factors reaches x and D at once */
         sum += f->x[i] + f->cov.d[i];
     }
-    if (ta_finite(sum)) {
-        return;
+    if (!ta_finite(sum)) {
+        restart(f);
     }
-    kept = f->count;
-    cfg = f->cfg;
-    (void)ta_init(f, &cfg);
-    f->count = kept;
-    f->count.resets++;
 }
 
 /*
@@ -418,11 +422,7 @@ static void follow_shift(ta_filter *f, int64_t shift_us)
     f->shift_us = shift_us;
     f->x[TA_X_DT] -= moved;
     if (rest * rest > lim * lim + TA_R(1e-12)) {
-        ta_counters kept = f->count;
-        ta_config cfg = f->cfg;
-        (void)ta_init(f, &cfg);
-        f->count = kept;
-        f->count.resets++;   /* this epoch initialises it, with its shift */
+        restart(f);          /* this epoch initialises it, with its shift */
     }
 }
 

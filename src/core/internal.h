@@ -63,12 +63,11 @@ void ta_coarse_start(ta_coarse *c);
 int ta_coarse_push(ta_coarse *c, int ins, const ta_timed_sample *e);
 
 /** INS1's motion at an epoch, from the step since the previous one (measurement.c): what the
- * time offset and the lever arm act through. All zero (ok = 0) on a time line's first epoch. */
+ * time offset and the lever arm act through. All zero on a time line's first epoch. */
 typedef struct {
     ta_real w[3];  /**< body rate relative to n, in n, w_nb^n [rad/s] */
     ta_real a[3];  /**< velocity rate in n [m/s^2] */
     ta_real wl[3]; /**< w at t - dt (the lever arm's velocity at INS2's record) */
-    int ok;
 } ta_motion;
 
 /** INS1's rates over the step since the previous epoch (of its middle, t - h/2), brought to

@@ -35,7 +35,6 @@ void ta_ins1_motion(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1, ta_motio
         m->w[i] = m->wl[i] = w[i];
         m->a[i] = acc[i];
     }
-    m->ok = 1;
     if (f->mid_ok) {
         /* these are the rates of the step's middle, t - h/2; the measurement wants them
          * averaged over [t - dt, t], at t - dt/2 (at 15 ms, in a turn's onset, the difference is
@@ -67,7 +66,8 @@ void ta_lever_n(const ta_filter *f, const ta_mat3 *c1, ta_real r_n[3])
 /* ---- velocity difference -----------------------------------------------------------------
  * z = v2 - v1 (E, N) = dV + (w x C_b1^n r) - a dt + noise: INS2's point moves with the rigid
  * body (w_eb ~ w_nb: the transport rate adds 1e-5 m/s at 2 m), and its record is of dt earlier
- * (a = INS1's velocity rate). H = [I_2 | -a | [w x] C_b1^n] on (dV, dt, r). */
+ * (a = INS1's velocity rate), and so are its errors: dV(t - dt) = dV - dt F_v x (fused in
+ * ta_velocity_fuse). H = [I_2 - dt F_v | -a | [w x] C_b1^n(t - dt)] on (the states, dt, r). */
 
 void ta_velocity_residual(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1, const ta_motion *m)
 {
@@ -148,7 +148,7 @@ int ta_velocity_fuse(ta_filter *f, ta_real dx[TA_NX])
 static void rotate_small(const ta_real rho[3], const ta_mat3 *c, ta_mat3 *out)
 {
     const ta_real h = TA_R(0.5) * (rho[0] * rho[0] + rho[1] * rho[1] + rho[2] * rho[2]);
-    int i, j;
+    int j;
     for (j = 0; j < 3; ++j) {
         const ta_real c0 = c->m[0][j], c1 = c->m[1][j], c2 = c->m[2][j];
         const ta_real dot = TA_R(0.5) * (rho[0] * c0 + rho[1] * c1 + rho[2] * c2);
@@ -156,7 +156,6 @@ static void rotate_small(const ta_real rho[3], const ta_mat3 *c, ta_mat3 *out)
         out->m[1][j] = rho[2] * c0 + (1 - h) * c1 - rho[0] * c2 + rho[1] * dot;
         out->m[2][j] = -rho[1] * c0 + rho[0] * c1 + (1 - h) * c2 + rho[2] * dot;
     }
-    (void)i;
 }
 
 void ta_attitude_residual_sum(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1,

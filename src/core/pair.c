@@ -160,9 +160,7 @@ int ta_pair_next(ta_pair *p, ta_epoch *out)
             }
         }
         if (lo >= 0 && abs64(t - hist_t(p, lo)) <= 1) {
-            out->ins2 = *hist_s(p, lo);
-        } else if (lo >= 0 && lo + 1 < p->h_n && abs64(t - hist_t(p, lo + 1)) <= 1) {
-            out->ins2 = *hist_s(p, lo + 1);
+            out->ins2 = *hist_s(p, lo);     /* (the next one is after t + 1 us: never exact) */
         } else if (lo >= 0 && lo + 1 < p->h_n &&
                    hist_t(p, lo + 1) - hist_t(p, lo) <= (int64_t)p->max_span_us) {
             const int64_t ta = hist_t(p, lo), tb = hist_t(p, lo + 1);
