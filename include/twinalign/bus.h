@@ -52,6 +52,18 @@
  * status at the first call. Each message has its own 4-bit
  * rolling counter. Values outside a signal's range are saturated before the generated pack
  * (counted in encode_clamped); a sigma that saturates reads 655.35 arcsec, "at least".
+ *
+ * Vendor profiles (profile[i] != TA_PROFILE_TWINALIGN). That INS's frames are the vendor's
+ * (dbc/vendor/, decoded by code cantools generates from it), at the vendor's IDs plus
+ * id_offset[i]; the assembly is in bus.c's "vendor groups" comment: a group opened by its time
+ * stamp frame, complete with attitude and velocity (position joining when it comes), its
+ * validity from the vendor's last solution status (at most status_max_age_us old: otherwise
+ * counted no_clock), its time the unit's stamp carried to GPS time (clock[i] = TA_CLOCK_OWN) or
+ * the receive time of its opener (TA_CLOCK_RECEIVE; for the twinalign profile the receive time
+ * of the epoch's first frame). Wrong lengths and FD/RTR frames count as wrong_layout, values
+ * outside their range as out_of_range, the vendor's frames twinalign does not use as nothing.
+ * ta_bus_init sets the filter's att_lsb_arcsec / vel_lsb_mps of a vendor INS to the profile's
+ * resolution where they are 0 (ta_filter_config(&b->filter) is the configuration in effect).
  */
 #ifndef TWINALIGN_BUS_H
 #define TWINALIGN_BUS_H
@@ -90,9 +102,27 @@ typedef struct {
 #define TA_BUS_PAIR_QUEUE TA_PAIR_QUEUE /**< INS1 epochs waiting for INS2 (pair.h) */
 #define TA_BUS_MAX_OUT 9       /**< frames one call returns at most */
 
+/** What an INS speaks on the bus (bus.insN_profile). */
+typedef enum {
+    TA_PROFILE_TWINALIGN = 0, /**< dbc/twinalign.dbc: this header's contract (default) */
+    TA_PROFILE_SBG = 1        /**< SBG Systems, dbc/vendor/sbg.dbc (see "Vendor profiles") */
+} ta_profile;
+
+/** Which clock an INS's epochs are placed on (bus.insN_clock). */
+typedef enum {
+    TA_CLOCK_OWN = 0,    /**< the profile's time: twinalign's Time_Tag; SBG's TIME_STAMP carried
+                              to GPS time by its UTC_0 frames (default) */
+    TA_CLOCK_RECEIVE = 1 /**< the receive time of the frame that opens the epoch (an INS without
+                              a usable time tag; the time-offset state takes up its delay) */
+} ta_clock;
+
 /** Bus configuration. Fill with ta_bus_config_default(), then change what differs. */
 typedef struct {
     uint32_t ins_base[2];       /**< first ID of INS1's / INS2's six messages; 0x100, 0x110 */
+    int profile[2];             /**< ta_profile of INS1 / INS2; default twinalign */
+    uint32_t id_offset[2];      /**< added to every ID of that INS's profile; default 0 */
+    int clock[2];               /**< ta_clock of INS1 / INS2; default own */
+    uint32_t status_max_age_us; /**< a vendor's solution status is trusted this long; 2000000 */
     uint32_t out_base;          /**< first ID of the nine outputs; 0x180 */
     int extended;               /**< nonzero: all IDs are 29-bit; default 0 (11-bit) */
     uint32_t epoch_timeout_us;  /**< incomplete epoch dropped after; default 20000 */
@@ -122,6 +152,9 @@ typedef struct {
     uint32_t step_errors;      /**< paired epochs ta_step refused */
     uint32_t encode_clamped;   /**< output values saturated to their signal's range */
     uint32_t outputs;          /**< frames returned for transmission */
+    uint32_t no_clock;         /**< vendor epochs before their unit's clock was tied to GPS time
+                                    (SBG: no UTC_0 yet since power-up), or without a solution
+                                    status within status_max_age_us */
 } ta_bus_counters;
 
 /** An INS epoch as assembled: unwrapped time tag and sample (pair.h). */
@@ -154,6 +187,23 @@ typedef struct {
     ta_real pos_vel[3];        /* velocity at pos_t_us */
     int alive;
     int64_t last_rx_us;        /* receive time of the last complete epoch */
+    /* a vendor profile's group being assembled (bus.c, "vendor groups") */
+    int grp_open;
+    uint8_t grp_have;          /* bit per TA_VP_* part */
+    int64_t grp_t_us;          /* the group's time stamp, unwrapped on the unit's clock */
+    int64_t grp_rx_us;         /* receive time of the frame that opened it */
+    ta_real grp_att[3], grp_vel[3], grp_pos[2], grp_alt;
+    int have_status;           /* the unit's last solution status, and when it came */
+    uint32_t status;
+    int64_t status_rx_us;
+    int have_stamp;            /* the unit's clock: its last raw stamp, unwrapped */
+    uint32_t last_stamp;
+    int64_t stamp_us;
+    int have_map;              /* GPS time - unwrapped stamp [us] */
+    int64_t map_us;
+    int have_tow;              /* GPS time of week, unwrapped across weeks [ms] */
+    uint32_t last_tow;
+    int64_t tow_ms;
 } ta_bus_ins;
 
 /** The hook's view of a filter step. */
@@ -188,6 +238,7 @@ typedef struct {
     uint32_t worst_latency_us; /* since the last status */
     ta_epoch step;             /* scratch: the epoch being stepped (off the stack for ECUs) */
     ta_bus_epoch incoming;     /* scratch: the epoch being delivered */
+    ta_bus_slot vendor_slot;   /* scratch: a vendor group as an assembled epoch */
     ta_bus_step_hook hook;
     void *hook_user;
     ta_bus_counters count;

@@ -12,7 +12,7 @@
  * Kinds and the units the text form uses:
  *   TA_KEY_REAL   a ta_real in the unit the row names; range [lo, hi]
  *   TA_KEY_UINT   a uint32_t, whole numbers in [ilo, ihi]
- *   TA_KEY_ENUM   a ta_model (int): one of the row's names ("dcm|paper"), index in [ilo, ihi]
+ *   TA_KEY_ENUM   an int: one of the row's names ("dcm|paper"), index in [ilo, ihi]
  *   TA_KEY_FLAG   an int, 0 or 1
  *   TA_KEY_ID     a uint32_t CAN identifier (printed in hex); [ilo, ihi], bus rules on top
  *   TA_KEY_MS     a uint32_t held in microseconds, written in milliseconds; [ilo, ihi] us

@@ -23,7 +23,8 @@
  * minimum below a twentieth of the mean, every lag three bins or more away at least three
  * times as high, not at the edge, with 5 s of bins in. Sub-bin by a parabola through the
  * minimum (a few ms). The shift becomes the found offset if it differs from the shift by more
- * than TA_COARSE_APPLY_US (smaller offsets are the filter's time-offset state's). A stream
+ * than TA_COARSE_APPLY_US (TA_COARSE_APPLY_QUANTISED_US for quantised outputs; smaller offsets
+ * are the filter's time-offset state's). A stream
  * without rotation or acceleration changes never decides: ta_pair_coarse_state says so. The
  * paired epoch carries the shift it was paired with (ta_epoch.ins2_shift_us): the filter adds
  * it to its estimate of the remaining offset.
@@ -57,6 +58,11 @@ extern "C" {
 #endif
 #define TA_COARSE_BIN_US 20000   /**< coarse search bin [us] */
 #define TA_COARSE_APPLY_US 10000 /**< a found offset further than this from the shift moves it */
+#define TA_COARSE_APPLY_QUANTISED_US 60000 /**< the same for quantised outputs (ta_config's
+                                      att_lsb_arcsec, vel_lsb_mps): their rates, from rounded
+                                      values 5 ms apart, cannot tell lags within 3 bins apart
+                                      (the paper drive through SBG frames: one seed in ten found
+                                      -30 ms for 0); the time-offset state takes such offsets */
 #define TA_COARSE_CH 6           /**< channels: rotation rate (3), 0.05 s x acceleration (3) */
 #define TA_COARSE_RING (2 * TA_COARSE_LAGS + 1)
 
@@ -112,6 +118,7 @@ typedef enum {
 typedef struct {
     uint32_t max_span_us;
     int64_t shift_us;                     /* INS2's epoch tagged t counts as of t - shift */
+    int64_t apply_us;                     /* a coarse offset further than this moves it */
     ta_timed_sample queue[TA_PAIR_QUEUE]; /* INS1 epochs waiting, oldest at head */
     int head, n;
     ta_timed_sample hist[TA_PAIR_HISTORY]; /* INS2's newest epochs (raw tags), oldest at h_head */

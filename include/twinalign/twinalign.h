@@ -141,7 +141,7 @@ enum {
  * initial covariance of the relative drift and bias states.
  */
 typedef struct {
-    ta_model model;               /**< default TA_MODEL_DCM */
+    int model;                    /**< a ta_model; default TA_MODEL_DCM */
     ta_real rate_hz;              /**< nominal epoch rate, (0, 10000]; default 200 */
     ta_real max_gap_s;            /**< longer steps re-anchor (TA_GAP); default 0.1 s */
     ta_real gyro_bias_dph[2];     /**< constant drift, 1 sigma [deg/h]; default 0.01 */
@@ -178,6 +178,12 @@ typedef struct {
     ta_real converged_time_offset_ms; /**< TA_FLAG_CONV_TIME below this sigma [ms]; 0.5 */
     ta_real converged_lever_m;    /**< TA_FLAG_CONV_LEVER below this sigma [m]; 0.05 */
     ta_real unaligned_after_s;    /**< TA_FLAG_TIME_UNALIGNED after this long [s]; 120 */
+    ta_real att_lsb_arcsec[2];    /**< the INS's attitude output resolution (its Euler angles'
+                                       LSB) [arcsec], [0, 3600]; 0 = not quantised (default).
+                                       Set, the rounding is weighed as the correlated error it
+                                       is (docs/filter.md, "Quantised outputs") */
+    ta_real vel_lsb_mps[2];       /**< its velocity resolution per NED axis [m/s], [0, 1];
+                                       0 = not quantised (default) */
 } ta_config;
 
 /** One INS output epoch (the INS output CSV of docs/conventions.md, in SI). */
@@ -294,6 +300,10 @@ typedef struct {
     ta_real acc_c1[3][3];     /* INS1's attitude C_b1^n, */
     ta_real acc_lat, acc_alt; /* INS1's latitude and height */
     uint32_t n_vel, n_att, n_f; /* epochs in those sums (n_vel: all of them) */
+    ta_real acc_w[5];         /* the residuals' weights summed (1 per epoch unless quantised) */
+    ta_real qz_prev[2][5];    /* each INS's pitch, roll, heading, v_E, v_N at the last epoch, */
+    ta_real qz_nu[2][5];      /* their mean change per epoch [LSB] and */
+    uint32_t qz_run[2][5];    /* the epochs since each last moved (quantisation.c) */
     ta_real jac[3][3];        /* attitude residual Jacobian of the last epoch */
     ta_real e_phi[3][3];      /* derived at each fusion: exp(-[phi x]) */
     ta_real c_est[3][3];      /* derived at each fusion: exp([mu x]) C_hat */

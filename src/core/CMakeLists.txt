@@ -10,13 +10,17 @@ set(TA_CORE_SOURCES
   coarse.c
   filter.c
   measurement.c
+  quantisation.c
   estimate.c
   blob.c
   interp.c
   ud.c
   bus.c
   can_codec.c
+  vendor.c
+  vendor_sbg.c
   generated/ta_can.c
+  generated/ta_sbg.c
 )
 
 if(TA_ENABLE_ASSERT)

@@ -14,7 +14,7 @@
 #include "internal.h"
 #include "twinalign/keys.h"
 
-#define TA_BLOB_VERSION 4u
+#define TA_BLOB_VERSION 5u
 #define HEADER 8
 
 enum io_mode { IO_SAVE, IO_CHECK, IO_LOAD };
@@ -153,10 +153,10 @@ static void walk_config(io_t *io, ta_config *cfg)
                     *(ta_real *)p = v;
                 }
             } else if (keys[i].kind == TA_KEY_ENUM) {
-                uint32_t v = (uint32_t)*(ta_model *)p;
+                uint32_t v = (uint32_t)*(int *)p;
                 v = io_u32(io, &v, keys[i].ihi);
                 if (io->mode != IO_SAVE) {
-                    *(ta_model *)p = v <= keys[i].ihi ? (ta_model)v : TA_MODEL_DCM;
+                    *(int *)p = v <= keys[i].ihi ? (int)v : TA_MODEL_DCM;
                 }
             } else {
                 uint32_t v = *(uint32_t *)p;
@@ -273,13 +273,22 @@ static void walk(io_t *io, ta_filter *f, ta_config *cfg)
     for (i = 0; i < sizeof counters / sizeof counters[0]; ++i) {
         io_u32(io, counters[i], 0xFFFFFFFFu);
     }
+    /* version 5: the quantisation weights (quantisation.c) */
+    io_reals(io, f->acc_w, 5, NONNEG);
+    for (j = 0; j < 2; ++j) {
+        io_reals(io, f->qz_prev[j], 5, FINITE);
+        io_reals(io, f->qz_nu[j], 5, NONNEG);
+        for (k = 0; k < 5; ++k) {
+            io_u32(io, &f->qz_run[j][k], 0xFFFFFFFFu);
+        }
+    }
 }
 
 /* The walk's state fields, counted (tests hold the total equal to what ta_save writes); the
  * configuration's come from the key table. */
 #define N_STATE_REALS (TA_NX + TA_NX * (TA_NX - 1) / 2 + TA_NX + 4 + 3 + 3 + (TA_NX - TA_NY) + \
-                       5 + 3 + 3 + 9 + 9 + 2 + 8 + 3 + 9 + 3 + 6)
-#define N_STATE_WORDS (5 * 2 + 9 + 9 + 1)
+                       5 + 3 + 3 + 9 + 9 + 2 + 8 + 3 + 5 + 20 + 9 + 3 + 6)
+#define N_STATE_WORDS (5 * 2 + 9 + 9 + 1 + 10)
 
 size_t ta_blob_size(void)
 {

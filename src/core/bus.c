@@ -7,11 +7,15 @@
 #include "earth.h"
 #include "internal.h"
 #include "twinalign/keys.h"
+#include "vendor.h"
 
 #define TAG_MASK 0xFFFFFFFFFFFFull /* 48-bit time tag */
 #define NEED_CORE 0x0Fu            /* Time, Attitude, RollVelE, VelNU */
 #define NEED_POS 0x30u             /* LatAlt, Longitude */
 #define CLOCK_RESTART_US 1000000   /* a tag this far back: the INS clock restarted */
+#define STAMP_JUMP_US 10000000     /* a vendor stamp this far ahead of the last: restarted too */
+#define MAP_RESET_US 100000        /* a GPS tie this far from the last: the clock jumped */
+#define MAP_GAIN_SHIFT 4           /* each GPS tie moves the clock map by 1/16 of its residual */
 
 enum { SLOT_FREE, SLOT_OPEN, SLOT_WAITING, SLOT_DONE };
 
@@ -37,8 +41,19 @@ ta_status ta_bus_init(ta_bus *b, const ta_bus_config *cfg, const ta_config *fcfg
     memset(b, 0, sizeof *b);
     b->cfg = *cfg;
     (void)ta_pair_init(&b->pair, cfg->pair_max_span_us); /* span > 0: checked above */
-    (void)ta_pair_time_config(&b->pair, fcfg);
-    return ta_init(&b->filter, fcfg);
+    (void)ta_init(&b->filter, fcfg);
+    {   /* a vendor INS's resolution, where the configuration leaves it 0 */
+        ta_config *c = &b->filter.cfg;
+        int i;
+        for (i = 0; i < 2; ++i) {
+            ta_real att, vel;
+            ta_vendor_lsb(cfg->profile[i], &att, &vel);
+            c->att_lsb_arcsec[i] = c->att_lsb_arcsec[i] > 0 ? c->att_lsb_arcsec[i] : att;
+            c->vel_lsb_mps[i] = c->vel_lsb_mps[i] > 0 ? c->vel_lsb_mps[i] : vel;
+        }
+        (void)ta_pair_time_config(&b->pair, c);
+    }
+    return TA_OK;
 }
 
 void ta_bus_set_hook(ta_bus *b, ta_bus_step_hook fn, void *user)
@@ -242,6 +257,9 @@ static void flush(ta_bus *b, int ins, int64_t now)
             }
         }
         sl[w].state = SLOT_DONE;
+        if (b->cfg.clock[ins] == TA_CLOCK_RECEIVE) { /* the epoch's first frame's receive time */
+            sl[w].tag = (uint64_t)sl[w].first_rx_us & TAG_MASK;
+        }
         deliver(b, ins, &sl[w], now);
     }
 }
@@ -334,6 +352,198 @@ static ta_bus_slot *slot_for(ta_bus *b, int ins, uint8_t counter, int64_t now)
     return &sl[pick];
 }
 
+/* ---- vendor groups ------------------------------------------------------------------------
+ * A vendor unit sends an output group as consecutive frames without a counter: the frame
+ * with the group's time stamp opens it (SBG: EKF_INFO), attitude and velocity frames complete
+ * it, position frames join it when they come (they may come at a lower rate). A group is
+ * delivered once every part is in, when the next group opens, or epoch_timeout_us after it
+ * opened; without attitude or velocity it is incomplete. Frames before any opener open a group
+ * without a time stamp, which is incomplete. The unit's raw 32-bit stamps are unwrapped; a
+ * stamp more than 1 s back or 10 s ahead of the last is a restart of the unit, and its clock
+ * is then tied to GPS time anew. The tie (SBG: UTC_0, a stamp and the GPS time of week in ms)
+ * is taken from the first such frame and then moved by 1/16 of each later one's residual (the
+ * millisecond rounding averages out), and taken anew when one is 100 ms off. */
+
+static int64_t unit_time(ta_bus_ins *s, uint32_t raw)
+{
+    int64_t d;
+    if (!s->have_stamp) {
+        s->have_stamp = 1;
+        s->last_stamp = raw;
+        s->stamp_us = (int64_t)raw;
+        return s->stamp_us;
+    }
+    d = (int64_t)(uint32_t)(raw - s->last_stamp);
+    if (d >= (int64_t)1 << 31) {
+        d -= (int64_t)1 << 32;
+    }
+    if (d < -CLOCK_RESTART_US || d > STAMP_JUMP_US) {  /* the unit restarted: a new clock */
+        s->have_map = 0;
+        s->last_stamp = raw;
+        s->stamp_us = (int64_t)raw;
+        return s->stamp_us;
+    }
+    if (d > 0) {
+        s->last_stamp = raw;
+        s->stamp_us += d;
+        return s->stamp_us;
+    }
+    return s->stamp_us + d;
+}
+
+static void tie_clock(ta_bus_ins *s, uint32_t stamp, uint32_t tow_ms)
+{
+    const int64_t week_ms = INT64_C(604800000);
+    const int64_t t = unit_time(s, stamp);
+    int64_t m;
+    if (!s->have_tow) {
+        s->have_tow = 1;
+        s->tow_ms = (int64_t)tow_ms;
+    } else {
+        int64_t d = (int64_t)tow_ms - (int64_t)s->last_tow;
+        if (d < -week_ms / 2) {
+            d += week_ms;  /* a new week */
+        } else if (d > week_ms / 2) {
+            d -= week_ms;
+        }
+        s->tow_ms += d;
+    }
+    s->last_tow = tow_ms;
+    m = s->tow_ms * 1000 - t;
+    if (!s->have_map || m - s->map_us > MAP_RESET_US || s->map_us - m > MAP_RESET_US) {
+        s->have_map = 1;
+        s->map_us = m;
+    } else {
+        const int64_t r = m - s->map_us;  /* shifted as a magnitude: no rounding of negatives */
+        s->map_us += r >= 0 ? r >> MAP_GAIN_SHIFT : -((-r) >> MAP_GAIN_SHIFT);
+    }
+}
+
+#define GRP_STAMP (1u << TA_VP_GROUP)
+#define GRP_CORE ((1u << TA_VP_ATT) | (1u << TA_VP_VEL))
+#define GRP_POS ((1u << TA_VP_POS) | (1u << TA_VP_ALT))
+
+static void close_group(ta_bus *b, int ins, int64_t now)
+{
+    ta_bus_ins *s = &b->ins[ins];
+    ta_bus_slot *sl = &b->vendor_slot;
+    int64_t t;
+    if (!s->grp_open) {
+        return;
+    }
+    s->grp_open = 0;
+    if ((s->grp_have & (GRP_STAMP | GRP_CORE)) != (GRP_STAMP | GRP_CORE)) {
+        ++b->count.incomplete;
+        return;
+    }
+    if (!s->have_status || now - s->status_rx_us > (int64_t)b->cfg.status_max_age_us) {
+        ++b->count.no_clock;
+        return;
+    }
+    if (b->cfg.clock[ins] == TA_CLOCK_RECEIVE) {
+        t = s->grp_rx_us;
+    } else if (s->have_map) {
+        t = s->grp_t_us + s->map_us;
+    } else {
+        ++b->count.no_clock;
+        return;
+    }
+    memset(sl, 0, sizeof *sl);
+    sl->flags = (uint8_t)ta_vendor_validity(b->cfg.profile[ins], s->status);
+    sl->need = (s->grp_have & GRP_POS) == GRP_POS && (sl->flags & TA_VALID_POS) ? NEED_POS : 0u;
+    sl->tag = (uint64_t)t & TAG_MASK;
+    memcpy(sl->att, s->grp_att, sizeof sl->att);
+    memcpy(sl->vel, s->grp_vel, sizeof sl->vel);
+    sl->lat = s->grp_pos[0];
+    sl->lon = s->grp_pos[1];
+    sl->alt = s->grp_alt;
+    deliver(b, ins, sl, now);
+}
+
+static void open_group(ta_bus_ins *s, int64_t now)
+{
+    s->grp_open = 1;
+    s->grp_have = 0;
+    s->grp_rx_us = now;
+}
+
+static void take_vendor(ta_bus *b, int ins, const ta_vendor_part *p, int64_t now)
+{
+    ta_bus_ins *s = &b->ins[ins];
+    const uint8_t bit = (uint8_t)(1u << p->kind);
+    switch (p->kind) {
+    case TA_VP_GROUP:
+        close_group(b, ins, now);
+        open_group(s, now);
+        s->grp_have = bit;
+        s->grp_t_us = unit_time(s, p->stamp);
+        return;
+    case TA_VP_STATUS:
+        s->have_status = 1;
+        s->status = p->word;
+        s->status_rx_us = now;
+        return;
+    case TA_VP_CLOCK:
+        tie_clock(s, p->stamp, p->word);
+        return;
+    case TA_VP_UNUSED:
+        return;
+    default:
+        break;
+    }
+    if (!s->grp_open) {
+        open_group(s, now);     /* its opener was missed: incomplete when it closes */
+    }
+    if (s->grp_have & bit) {
+        ++b->count.duplicates;
+        return;
+    }
+    s->grp_have = (uint8_t)(s->grp_have | bit);
+    switch (p->kind) {
+    case TA_VP_ATT: memcpy(s->grp_att, p->v, sizeof s->grp_att); break;
+    case TA_VP_VEL: memcpy(s->grp_vel, p->v, sizeof s->grp_vel); break;
+    case TA_VP_POS: s->grp_pos[0] = p->v[0]; s->grp_pos[1] = p->v[1]; break;
+    default: s->grp_alt = p->v[0]; break;
+    }
+    if ((s->grp_have & (GRP_STAMP | GRP_CORE | GRP_POS)) == (GRP_STAMP | GRP_CORE | GRP_POS)) {
+        close_group(b, ins, now);
+    }
+}
+
+static void expire_vendor(ta_bus *b, int64_t now)
+{
+    int ins;
+    for (ins = 0; ins < 2; ++ins) {
+        if (b->ins[ins].grp_open &&
+            now - b->ins[ins].grp_rx_us > (int64_t)b->cfg.epoch_timeout_us) {
+            close_group(b, ins, now);
+        }
+    }
+}
+
+/* A frame of a vendor INS: 1 taken (or counted), 0 not this INS's. */
+static int take_vendor_frame(ta_bus *b, int ins, const ta_can_frame *fr, int64_t now)
+{
+    ta_vendor_part p;
+    int r;
+    if (fr->id < b->cfg.id_offset[ins]) {
+        return 0;
+    }
+    r = ta_vendor_decode(b->cfg.profile[ins], fr->id - b->cfg.id_offset[ins], fr->data,
+                         fr->len, &p);
+    if (r == 0) {
+        return 0;
+    }
+    if (r == -1 || (fr->flags & (TA_CAN_FD | TA_CAN_RTR))) {
+        ++b->count.wrong_layout;
+    } else if (r == -2) {
+        ++b->count.out_of_range;
+    } else {
+        take_vendor(b, ins, &p, now);
+    }
+    return 1;
+}
+
 static void take_frame(ta_bus *b, const ta_can_frame *fr, int64_t now)
 {
     const int ext = (fr->flags & TA_CAN_EXT) != 0;
@@ -342,9 +552,14 @@ static void take_frame(ta_bus *b, const ta_can_frame *fr, int64_t now)
     int ins = -1, msg = 0, i;
     if (!(fr->flags & TA_CAN_ERR) && ext == (b->cfg.extended != 0)) {
         for (i = 0; i < 2; ++i) {
-            if (fr->id >= b->cfg.ins_base[i] && fr->id - b->cfg.ins_base[i] < TA_BUS_MSGS) {
+            const uint32_t base = b->cfg.ins_base[i] + b->cfg.id_offset[i];
+            if (b->cfg.profile[i] != TA_PROFILE_TWINALIGN) {
+                if (take_vendor_frame(b, i, fr, now)) {
+                    return;
+                }
+            } else if (fr->id >= base && fr->id - base < TA_BUS_MSGS) {
                 ins = i;
-                msg = (int)(fr->id - b->cfg.ins_base[i]);
+                msg = (int)(fr->id - base);
             }
         }
     }
@@ -508,6 +723,7 @@ int ta_bus_on_frame(ta_bus *b, const ta_can_frame *frame, int64_t rx_us, ta_can_
     now = clock_advance(b, rx_us);
     ++b->count.frames;
     expire(b, now);
+    expire_vendor(b, now);
     take_frame(b, frame, now);
     return emit(b, now, out);
 }
@@ -520,5 +736,6 @@ int ta_bus_poll(ta_bus *b, int64_t rx_us, ta_can_frame *out)
     }
     now = clock_advance(b, rx_us);
     expire(b, now);
+    expire_vendor(b, now);
     return emit(b, now, out);
 }

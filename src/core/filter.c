@@ -192,6 +192,7 @@ static void clear_sums(ta_filter *f)
     memset(f->acc_f, 0, sizeof f->acc_f);
     memset(f->acc_v, 0, sizeof f->acc_v);
     memset(f->acc_c1, 0, sizeof f->acc_c1);
+    memset(f->acc_w, 0, sizeof f->acc_w);
     f->acc_lat = f->acc_alt = 0;
     f->acc_dt_us = 0;
     f->n_vel = f->n_att = f->n_f = 0;
@@ -233,10 +234,14 @@ ta_status ta_rebase(ta_filter *f)
 static void accumulate(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1, const ta_mat3 *c2)
 {
     ta_motion m;
+    ta_real w[5] = {1, 1, 1, 1, 1};
     int i, k;
+    if (ta_quantised(&f->cfg)) {
+        ta_quantisation_weights(f, e, w);   /* before ta_ins1_motion: prev_ok of this step */
+    }
     ta_ins1_motion(f, e, c1, &m);
-    ta_velocity_residual(f, e, c1, &m);
-    ta_attitude_residual_sum(f, e, c1, c2, &m);
+    ta_velocity_residual(f, e, c1, &m, w);
+    ta_attitude_residual_sum(f, e, c1, c2, &m, w);
     f->acc_dt_us += e->t_us - f->t_fused_us;
     for (i = 0; i < 3; ++i) {
         f->acc_v[i] += e->ins1.vel[i];

@@ -83,10 +83,16 @@ void ta_rotate_small(const ta_real rho[3], const ta_mat3 *c, ta_mat3 *out);
 
 /* The measurements (measurement.c): a residual into the sums at every epoch, a fusion of the
  * averages at every fusion (each returns nonzero if an update was gated). */
-void ta_velocity_residual(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1, const ta_motion *m);
+/* Quantised outputs (quantisation.c): whether any LSB is set, and this epoch's weights of the
+ * five residuals (dV_E, dV_N, theta, gamma, psi), r / (r + rounding variance), in (0, 1]. */
+int ta_quantised(const ta_config *c);
+void ta_quantisation_weights(ta_filter *f, const ta_epoch *e, ta_real w[5]);
+
+void ta_velocity_residual(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1, const ta_motion *m,
+                          const ta_real wq[5]);
 int ta_velocity_fuse(ta_filter *f, ta_real dx[TA_NX]);
 void ta_attitude_residual_sum(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1,
-                              const ta_mat3 *c2, const ta_motion *m);
+                              const ta_mat3 *c2, const ta_motion *m, const ta_real wq[5]);
 int ta_attitude_fuse(ta_filter *f, const ta_mat3 *c1, ta_real dx[TA_NX]);
 
 #endif

@@ -2,6 +2,7 @@
 
 #include "internal.h"
 #include "twinalign/keys.h"
+#include "vendor.h"
 
 #define F(field) ((uint16_t)offsetof(ta_config, field))
 #define B(field) ((uint16_t)offsetof(ta_bus_config, field))
@@ -67,10 +68,30 @@ static const ta_key KEYS[] = {
     REAL(converged_lever_m, 0, 27, "m", 0.05, 1e-5, 100, "lever arm converged below this sigma [m]"),
     REAL(unaligned_after_s, 0, 28, "s", 120, 1, 1e6,
          "time offset not converged this long: streams flagged unaligned [s]"),
+    REAL(att_lsb_arcsec, 1, 29, "arcsec", 0, 0, 3600,
+         "attitude output resolution (Euler LSB) [arcsec], 0 = not quantised"),
+    REAL(vel_lsb_mps, 1, 30, "m/s", 0, 0, 1, "velocity output resolution [m/s], 0 = not quantised"),
     BUSKEY("ins1_base", TA_KEY_ID, B(ins_base[0]), "", 0x100u, 0, 0x1FFFFFFFu,
            "first ID of INS1's six messages"),
     BUSKEY("ins2_base", TA_KEY_ID, B(ins_base[1]), "", 0x110u, 0, 0x1FFFFFFFu,
            "first ID of INS2's six messages"),
+    {"bus.ins1_profile", TA_KEYS_BUS, TA_KEY_ENUM, 0, 0, B(profile[0]), "", 0, 0, 0,
+     TA_PROFILE_TWINALIGN, TA_PROFILE_TWINALIGN, TA_PROFILE_SBG, "twinalign|sbg",
+     HELP("what INS1 speaks: twinalign (dbc/twinalign.dbc) or a vendor's (dbc/vendor/)")},
+    {"bus.ins2_profile", TA_KEYS_BUS, TA_KEY_ENUM, 0, 0, B(profile[1]), "", 0, 0, 0,
+     TA_PROFILE_TWINALIGN, TA_PROFILE_TWINALIGN, TA_PROFILE_SBG, "twinalign|sbg",
+     HELP("what INS2 speaks")},
+    BUSKEY("ins1_id_offset", TA_KEY_ID, B(id_offset[0]), "", 0, 0, 0x1FFFFFFFu,
+           "added to every ID of INS1's profile"),
+    BUSKEY("ins2_id_offset", TA_KEY_ID, B(id_offset[1]), "", 0, 0, 0x1FFFFFFFu,
+           "added to every ID of INS2's profile"),
+    {"bus.ins1_clock", TA_KEYS_BUS, TA_KEY_ENUM, 0, 0, B(clock[0]), "", 0, 0, 0, TA_CLOCK_OWN,
+     TA_CLOCK_OWN, TA_CLOCK_RECEIVE, "own|receive",
+     HELP("INS1's epochs on its own time (tag; SBG: TIME_STAMP via UTC_0) or the receive time")},
+    {"bus.ins2_clock", TA_KEYS_BUS, TA_KEY_ENUM, 0, 0, B(clock[1]), "", 0, 0, 0, TA_CLOCK_OWN,
+     TA_CLOCK_OWN, TA_CLOCK_RECEIVE, "own|receive", HELP("INS2's epochs: own or receive time")},
+    BUSKEY("status_max_age_ms", TA_KEY_MS, B(status_max_age_us), "ms", 2000000u, 1, 1000000000u,
+           "a vendor's solution status is trusted this long [ms]"),
     BUSKEY("out_base", TA_KEY_ID, B(out_base), "", 0x180u, 0, 0x1FFFFFFFu,
            "first ID of the nine output messages"),
     BUSKEY("extended", TA_KEY_FLAG, B(extended), "", 0, 0, 1, "1: 29-bit IDs, 0: 11-bit"),
@@ -143,7 +164,7 @@ size_t ta_key_value_size(const ta_key *k)
     }
     switch (k->kind) {
     case TA_KEY_REAL: return sizeof(ta_real);
-    case TA_KEY_ENUM: return sizeof(ta_model);
+    case TA_KEY_ENUM: /* an int, like a flag */
     case TA_KEY_FLAG: return sizeof(int);
     default: return sizeof(uint32_t);
     }
@@ -169,8 +190,7 @@ void *ta_key_field(const ta_key *k, void *cfg, int ins)
 static uint32_t get_u32(const ta_key *k, const void *p)
 {
     switch (k->kind) {
-    case TA_KEY_ENUM: /* a negative value (where enums are signed) becomes out of range */
-        return (uint32_t)*(const ta_model *)p;
+    case TA_KEY_ENUM: /* a negative value becomes out of range */
     case TA_KEY_FLAG: {
         const int v = *(const int *)p;
         return v < 0 ? 0xFFFFFFFFu : (uint32_t)v;
@@ -208,7 +228,7 @@ void ta_keys_default(int group, void *cfg)
             void *p = ta_key_field(k, cfg, ins);
             switch (k->kind) {
             case TA_KEY_REAL: *(ta_real *)p = k->def; break;
-            case TA_KEY_ENUM: *(ta_model *)p = (ta_model)k->idef; break;
+            case TA_KEY_ENUM:
             case TA_KEY_FLAG: *(int *)p = (int)k->idef; break;
             default: *(uint32_t *)p = k->idef; break;
             }
@@ -279,8 +299,8 @@ static int overlap(uint32_t a, uint32_t na, uint32_t b, uint32_t nb)
 const char *ta_bus_config_problem(const ta_bus_config *c)
 {
     static const char *const beyond[3] = {
-        "bus.ins1_base, bus.extended: INS1's six IDs do not fit in the ID width",
-        "bus.ins2_base, bus.extended: INS2's six IDs do not fit in the ID width",
+        "bus.ins1_base, bus.ins1_id_offset, bus.extended: INS1's IDs do not fit in the ID width",
+        "bus.ins2_base, bus.ins2_id_offset, bus.extended: INS2's IDs do not fit in the ID width",
         "bus.out_base, bus.extended: the nine output IDs do not fit in the ID width"};
     const char *bad;
     uint32_t limit;
@@ -293,22 +313,40 @@ const char *ta_bus_config_problem(const ta_bus_config *c)
     }
     limit = c->extended ? (1ul << 29) : (1ul << 11);
     {
-        const uint32_t base[3] = {c->ins_base[0], c->ins_base[1], c->out_base};
-        const uint32_t count[3] = {TA_BUS_MSGS, TA_BUS_MSGS, TA_BUS_OUT_MSGS};
-        for (i = 0; i < 3; ++i) {
-            if (base[i] >= limit || limit - base[i] < count[i]) {
+        static const char *const clash[3] = {
+            "bus.ins1_base, bus.ins2_base, bus.insN_id_offset, bus.insN_profile: INS1's and "
+            "INS2's IDs overlap",
+            "bus.ins1_base, bus.ins1_id_offset, bus.out_base: INS1's and the output IDs overlap",
+            "bus.ins2_base, bus.ins2_id_offset, bus.out_base: INS2's and the output IDs overlap"};
+        uint32_t lo[3], hi[3];
+        for (i = 0; i < 2; ++i) {      /* each INS's IDs: [lo, hi] */
+            ta_vendor_ids(c->profile[i], &lo[i], &hi[i]);
+            if (c->profile[i] == TA_PROFILE_TWINALIGN) {
+                if (c->ins_base[i] >= limit || limit - c->ins_base[i] < TA_BUS_MSGS) {
+                    return beyond[i];
+                }
+                lo[i] += c->ins_base[i];
+                hi[i] += c->ins_base[i];
+            }
+            if (c->id_offset[i] >= limit || limit - c->id_offset[i] <= hi[i]) {
                 return beyond[i];
             }
+            lo[i] += c->id_offset[i];
+            hi[i] += c->id_offset[i];
         }
-    }
-    if (overlap(c->ins_base[0], TA_BUS_MSGS, c->ins_base[1], TA_BUS_MSGS)) {
-        return "bus.ins1_base, bus.ins2_base: INS1's and INS2's six IDs overlap";
-    }
-    if (overlap(c->ins_base[0], TA_BUS_MSGS, c->out_base, TA_BUS_OUT_MSGS)) {
-        return "bus.ins1_base, bus.out_base: INS1's and the output IDs overlap";
-    }
-    if (overlap(c->ins_base[1], TA_BUS_MSGS, c->out_base, TA_BUS_OUT_MSGS)) {
-        return "bus.ins2_base, bus.out_base: INS2's and the output IDs overlap";
+        if (c->out_base >= limit || limit - c->out_base < TA_BUS_OUT_MSGS) {
+            return beyond[2];
+        }
+        lo[2] = c->out_base;
+        hi[2] = c->out_base + TA_BUS_OUT_MSGS - 1;
+        if (overlap(lo[0], hi[0] - lo[0] + 1, lo[1], hi[1] - lo[1] + 1)) {
+            return clash[0];
+        }
+        for (i = 0; i < 2; ++i) {
+            if (overlap(lo[i], hi[i] - lo[i] + 1, lo[2], hi[2] - lo[2] + 1)) {
+                return clash[1 + i];
+            }
+        }
     }
     return NULL;
 }

@@ -69,7 +69,8 @@ void ta_lever_n(const ta_filter *f, const ta_mat3 *c1, ta_real r_n[3])
  * (a = INS1's velocity rate), and so are its errors: dV(t - dt) = dV - dt F_v x (fused in
  * ta_velocity_fuse). H = [I_2 - dt F_v | -a | [w x] C_b1^n(t - dt)] on (the states, dt, r). */
 
-void ta_velocity_residual(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1, const ta_motion *m)
+void ta_velocity_residual(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1, const ta_motion *m,
+                          const ta_real wq[5])
 {
     const ta_real dt = f->x[TA_X_DT];
     const ta_real *w = m->wl;
@@ -89,12 +90,13 @@ void ta_velocity_residual(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1, co
     lev[1] = w[2] * r_n[0] - w[0] * r_n[2];
     for (i = 0; i < TA_N_VEL; ++i) {
         const int a1 = i == 0 ? 1 : 2, a2 = i == 0 ? 2 : 0;  /* (w x u)_i = w_a1 u_a2 - w_a2 u_a1 */
-        f->acc_r[i] += (e->ins2.vel[i] - e->ins1.vel[i]) - f->x[TA_X_VEL + i] - lev[i] +
-                       m->a[i] * dt;
-        f->acc_hv[i][0] -= m->a[i];
+        f->acc_r[i] += wq[i] * ((e->ins2.vel[i] - e->ins1.vel[i]) - f->x[TA_X_VEL + i] - lev[i] +
+                                m->a[i] * dt);
+        f->acc_hv[i][0] -= wq[i] * m->a[i];
         for (k = 0; k < 3; ++k) {
-            f->acc_hv[i][1 + k] += w[a1] * u[a2][k] - w[a2] * u[a1][k];
+            f->acc_hv[i][1 + k] += wq[i] * (w[a1] * u[a2][k] - w[a2] * u[a1][k]);
         }
+        f->acc_w[i] += wq[i];
     }
 }
 
@@ -102,11 +104,12 @@ void ta_velocity_residual(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1, co
 
 int ta_velocity_fuse(ta_filter *f, ta_real dx[TA_NX])
 {
-    const ta_real n = (ta_real)f->n_vel, dt = f->x[TA_X_DT];
+    const ta_real dt = f->x[TA_X_DT];
     const int dt_on = f->cfg.time_offset_sigma_ms > 0, lev_on = f->cfg.lever_sigma_m > 0;
     int i, j, k, gated = 0;
     for (i = 0; i < TA_N_VEL && f->n_vel > 0; ++i) {
         const ta_real *frow = f->work.rows[TA_X_VEL + i];
+        const ta_real n = f->acc_w[i];  /* the epochs' weights: their number unless quantised */
         int idx[VEL_ROW_MAX], m = 0;   /* 1 + F's velocity row (<= 8 more) + dt + r */
         ta_real val[VEL_ROW_MAX], pred = 0;
         /* INS2's record is of dt earlier, and so are its errors: dV(t - dt) = dV - dt dV',
@@ -159,7 +162,7 @@ void ta_rotate_small(const ta_real rho[3], const ta_mat3 *c, ta_mat3 *out)
 }
 
 void ta_attitude_residual_sum(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1,
-                              const ta_mat3 *c2, const ta_motion *m)
+                              const ta_mat3 *c2, const ta_motion *m, const ta_real wq[5])
 {
     ta_real r[3], rho[3], r_n[3];
     ta_mat3 chat, ephi, c2c;
@@ -181,9 +184,28 @@ void ta_attitude_residual_sum(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1
         f->count.att_skipped++;
         return;
     }
+    if (f->cfg.model == TA_MODEL_DCM && ta_quantised(&f->cfg)) {
+        /* rounded Euler angles: their errors are independent per angle, not per axis of n, so
+         * the rows become Euler increments (J r, J: the paper model's Jacobian) */
+        ta_real j[3][3], rr[3];
+        ta_mat3 pr;
+        ta_mat3_mul(c1, &chat, &pr);
+        ta_mat3_mul(&ephi, &pr, &chat);
+        if (ta_euler_jacobian(&chat, j) != 0) {
+            f->count.att_skipped++;
+            return;
+        }
+        for (i = 0; i < 3; ++i) {
+            rr[i] = j[i][0] * r[0] + j[i][1] * r[1] + j[i][2] * r[2];
+        }
+        memcpy(r, rr, sizeof rr);
+        memcpy(f->jac, j, sizeof j);
+    }
     for (i = 0; i < 3; ++i) {
-        f->acc_r[TA_N_VEL + i] += r[i];
-        f->acc_ha[i] -= f->jac[i][0] * m->w[0] + f->jac[i][1] * m->w[1] + f->jac[i][2] * m->w[2];
+        f->acc_r[TA_N_VEL + i] += wq[TA_N_VEL + i] * r[i];
+        f->acc_ha[i] -= wq[TA_N_VEL + i] *
+                        (f->jac[i][0] * m->w[0] + f->jac[i][1] * m->w[1] + f->jac[i][2] * m->w[2]);
+        f->acc_w[TA_N_VEL + i] += wq[TA_N_VEL + i];
     }
     f->n_att++;
 }
@@ -191,10 +213,10 @@ void ta_attitude_residual_sum(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1
 int ta_attitude_fuse(ta_filter *f, const ta_mat3 *c1, ta_real dx[TA_NX])
 {
     const ta_real (*jac)[3] = (const ta_real (*)[3])f->jac;
-    const ta_real n = (ta_real)f->n_att;
     const int dt_on = f->cfg.time_offset_sigma_ms > 0;
     int i, k, gated = 0;
     for (i = 0; i < 3 && f->n_att > 0; ++i) {
+        const ta_real n = f->acc_w[TA_N_VEL + i];
         int idx[TA_N_PHI + TA_N_MU + 1];
         ta_real val[TA_N_PHI + TA_N_MU + 1];
         for (k = 0; k < 3; ++k) {

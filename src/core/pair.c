@@ -13,6 +13,7 @@ ta_status ta_pair_init(ta_pair *p, uint32_t max_span_us)
     }
     memset(p, 0, sizeof *p);
     p->max_span_us = max_span_us;
+    p->apply_us = TA_COARSE_APPLY_US;
     return TA_OK;
 }
 
@@ -56,6 +57,7 @@ ta_status ta_pair_time_config(ta_pair *p, const ta_config *cfg)
     ms = ms > 1000 ? 1000 : (ms < -1000 ? -1000 : ms);
     p->shift_us = (int64_t)(ms * 1000 + (ms >= 0 ? TA_R(0.5) : TA_R(-0.5)));
     ta_pair_coarse_enable(p, cfg->time_offset_sigma_ms > 0);
+    p->apply_us = ta_quantised(cfg) ? TA_COARSE_APPLY_QUANTISED_US : TA_COARSE_APPLY_US;
     return TA_OK;
 }
 
@@ -110,7 +112,7 @@ ta_status ta_pair_push(ta_pair *p, int ins, const ta_timed_sample *e)
     if (p->coarse.state == TA_COARSE_SEARCHING &&
         ta_coarse_push(&p->coarse, ins, e) == TA_COARSE_FOUND) {
         const int64_t d = p->coarse.offset_us - p->shift_us;
-        if (d > TA_COARSE_APPLY_US || d < -TA_COARSE_APPLY_US) {
+        if (d > p->apply_us || d < -p->apply_us) {
             p->shift_us = p->coarse.offset_us;
         }
     }

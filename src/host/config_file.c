@@ -63,7 +63,7 @@ static int parse_value(const ta_key *k, const char *value, void *p)
         for (i = 0; n != NULL && *n != '\0'; ++i) {
             const size_t w = strcspn(n, "|");
             if (w == len && strncmp(n, value, w) == 0) {
-                *(ta_model *)p = (ta_model)i;
+                *(int *)p = (int)i;
                 return 0;
             }
             n += w + (n[w] == '|');
@@ -333,7 +333,7 @@ static void print_value(FILE *fp, const ta_key *k, const void *p)
     case TA_KEY_REAL: print_real(fp, *(const ta_real *)p); break;
     case TA_KEY_ENUM: {
         const char *n = k->names;
-        int i = (int)*(const ta_model *)p;
+        int i = *(const int *)p;
         while (i-- > 0 && strchr(n, '|') != NULL) {
             n = strchr(n, '|') + 1;
         }

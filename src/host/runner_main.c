@@ -380,10 +380,10 @@ static void print_log_summary(const log_run *r, const ta_settings *s, const ta_e
            r->frames, r->skipped, (unsigned long)c->foreign, (unsigned long)c->wrong_layout,
            (unsigned long)c->out_of_range, (unsigned long)c->duplicates);
     printf("epochs: %lu INS1, %lu INS2 (%lu incomplete, %lu invalid, %lu late, %lu without "
-           "position); %lu paired (%lu interpolated), %lu unpaired\n",
+           "position, %lu without clock or status); %lu paired (%lu interpolated), %lu unpaired\n",
            (unsigned long)c->epochs[0], (unsigned long)c->epochs[1],
            (unsigned long)c->incomplete, (unsigned long)c->invalid, (unsigned long)c->late,
-           (unsigned long)c->no_position, (unsigned long)c->paired,
+           (unsigned long)c->no_position, (unsigned long)c->no_clock, (unsigned long)c->paired,
            (unsigned long)c->interpolated, (unsigned long)c->unpaired);
     printf("filter: %lu steps, %lu rejected, %lu gaps, %lu updates gated; %lu frames out\n",
            r->rows.steps, r->rows.step_errors, r->rows.gaps, (unsigned long)est->count.gated,

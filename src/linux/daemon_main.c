@@ -612,7 +612,10 @@ static void resume_state(int reset)
                D.o.state_file);
         return;
     }
-    got = ta_state_load(D.o.state_file, &D.s.filter, &D.bus.filter, why, sizeof why);
+    {   /* compared with the configuration in effect: the bus adds a vendor's resolution */
+        const ta_config in_effect = *ta_filter_config(&D.bus.filter);
+        got = ta_state_load(D.o.state_file, &in_effect, &D.bus.filter, why, sizeof why);
+    }
     if (got > 0) {
         ta_estimate e;
         (void)ta_rebase(&D.bus.filter);

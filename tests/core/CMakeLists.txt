@@ -7,6 +7,7 @@ set(TA_CORE_TESTS
   test_bus
   test_keys
   test_pair
+  test_vendor
 )
 
 foreach(scalar float double)

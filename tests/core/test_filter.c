@@ -71,7 +71,7 @@ static void test_config(void **state)
     c.att_noise_arcsec = c.att_noise_arcsec != c.att_noise_arcsec ? c.att_noise_arcsec : (ta_real)NAN;
     assert_int_equal(ta_init(&f, &c), TA_ERR_ARG);
     ta_config_default(&c);
-    c.model = (ta_model)7;
+    c.model = 7;
     assert_int_equal(ta_init(&f, &c), TA_ERR_ARG);
     ta_config_default(&c);
     c.max_gap_s = TA_R(0.001);   /* shorter than one nominal period */

@@ -36,7 +36,7 @@ static void test_table_is_consistent(void **state)
         bytes[k[i].group] += ta_key_value_size(&k[i]) * (k[i].per_ins ? 2u : 1u);
         assert_int_equal(ta_key_value_size(&k[i]),
                          k[i].kind == TA_KEY_REAL   ? sizeof(ta_real)
-                         : k[i].kind == TA_KEY_ENUM ? sizeof(ta_model)
+                         : k[i].kind == TA_KEY_ENUM ? sizeof(int)
                          : k[i].kind == TA_KEY_FLAG ? sizeof(int)
                                                     : sizeof(uint32_t));
         for (j = 0; j < i; ++j) {
@@ -123,7 +123,7 @@ static void test_ranges_and_rules(void **state)
     c.accel_bias_ug[1] = -1;
     assert_string_equal(ta_config_problem(&c), "accel_bias_ug");
     ta_config_default(&c);
-    c.model = (ta_model)7;
+    c.model = 7;
     assert_string_equal(ta_config_problem(&c), "model");
     /* each value in range, together not: the rule names both keys */
     ta_config_default(&c);
@@ -141,6 +141,25 @@ static void test_ranges_and_rules(void **state)
     b.ins_base[0] = 0x110;
     b.ins_base[1] = 0x100;                      /* swapped: fine in either order */
     assert_null(ta_bus_config_problem(&b));
+    {   /* vendor profiles: their IDs (SBG 0x100..0x137) moved by the offsets */
+        ta_bus_config v = b;
+        v.profile[0] = v.profile[1] = TA_PROFILE_SBG;
+        assert_non_null(strstr(ta_bus_config_problem(&v), "INS1's and INS2's IDs overlap"));
+        v.id_offset[1] = 0x200;                 /* INS2 at 0x300..0x337 */
+        assert_null(ta_bus_config_problem(&v));
+        v.profile[0] = TA_PROFILE_TWINALIGN;    /* INS1 at 0x110..0x115: clear of 0x300 */
+        assert_null(ta_bus_config_problem(&v));
+        v.id_offset[1] = 0;                     /* 0x100..0x137 holds 0x110 */
+        assert_non_null(strstr(ta_bus_config_problem(&v), "IDs overlap"));
+        v.id_offset[1] = 0x60;                  /* 0x160..0x197 holds the outputs' 0x180 */
+        assert_non_null(strstr(ta_bus_config_problem(&v), "bus.ins2_id_offset, bus.out_base"));
+        v.id_offset[1] = 0x6C9;                 /* 0x7C9..0x800: beyond 11 bits */
+        assert_non_null(strstr(ta_bus_config_problem(&v), "bus.ins2_id_offset, bus.extended"));
+        v.extended = 1;
+        assert_null(ta_bus_config_problem(&v));
+        v.profile[1] = 2;                       /* no such profile */
+        assert_non_null(strstr(ta_bus_config_problem(&v), "bus.ins2_profile"));
+    }
     b.out_base = 0x7FC;                         /* 0x7FC..0x801 does not fit in 11 bits */
     assert_non_null(strstr(ta_bus_config_problem(&b), "bus.out_base, bus.extended"));
     b.extended = 1;
@@ -177,17 +196,17 @@ static void test_blob_layout_is_stable(void **state)
     static uint8_t buf[8192];
     ta_config c;
     ta_real r;
-    const size_t reals = 21 + 9 + TA_NX + TA_NX * (TA_NX - 1) / 2 + TA_NX + 4 + 3 + (TA_NX - TA_NY) +
-                         3 + 5 + 3 + 3 + 9 + 9 + 2 + 8 + 3 + 9 + 3 + 6;
+    const size_t reals = 21 + 9 + 4 + TA_NX + TA_NX * (TA_NX - 1) / 2 + TA_NX + 4 + 3 + (TA_NX - TA_NY) +
+                         3 + 5 + 3 + 3 + 9 + 9 + 2 + 8 + 3 + 9 + 3 + 6 + 5 + 20;
     (void)state;
-    assert_int_equal(ta_blob_size(), 8 + reals * sizeof(ta_real) + 4 * (2 + 10 + 9 + 9 + 1) + 4);
+    assert_int_equal(ta_blob_size(), 8 + reals * sizeof(ta_real) + 4 * (2 + 10 + 9 + 9 + 1 + 10) + 4);
     ta_config_default(&c);
     c.model = TA_MODEL_PAPER;
     c.fuse_every = 3;
     c.gyro_bias_dph[1] = TA_R(0.25);
     assert_int_equal(ta_init(&f, &c), TA_OK);
     assert_int_equal(ta_save(&f, buf, sizeof buf), ta_blob_size());
-    assert_memory_equal(buf, "TAFS\x04\x00", 6);            /* version 4 */
+    assert_memory_equal(buf, "TAFS\x05\x00", 6);            /* version 5 */
     memcpy(&r, buf + 8, sizeof r);
     assert_true(r == 200);                                  /* rate_hz first */
     memcpy(&r, buf + 8 + 3 * sizeof r, sizeof r);

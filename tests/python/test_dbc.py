@@ -85,7 +85,11 @@ def test_bus_load_with_worst_case_stuffing(db):
 
 def test_generated_codec_is_up_to_date(tmp_path):
     subprocess.run([str(bus.ROOT / "tools" / "gen-can-codec"), str(tmp_path)], check=True)
-    for name in ("ta_can.h", "ta_can.c"):
+    vendors = sorted(p.stem for p in (bus.ROOT / "dbc" / "vendor").glob("*.dbc"))
+    assert vendors, "no vendor profile DBC"
+    names = [f"ta_{v}.{x}" for v in ["can", *vendors] for x in "hc"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(names)
+    for name in names:
         fresh = (tmp_path / name).read_text()
         ours = (bus.ROOT / "src" / "core" / "generated" / name).read_text()
         assert fresh == ours, f"{name}: regenerate with tools/gen-can-codec"

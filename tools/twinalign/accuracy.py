@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import estimate, scenario, sim
+from . import estimate, scenario, sim, vendor
 
 ROOT = Path(__file__).resolve().parents[2]
 TIMES = (100.0, 200.0, 300.0, 600.0)
@@ -48,12 +48,40 @@ def simulate_all(doc, seeds, work, jobs=2):
     return [Path(_simulate(j)) for j in todo]
 
 
-def run_one(data_dir, model, scalar, extra=()):
+VENDOR_ID_OFFSET2 = 0x200   # a second unit of the same vendor sits here (bus.ins2_id_offset)
+
+
+def capture_for(data_dir, profiles, seed=0):
+    """The seed's INS CSVs as the profiles' CAN capture (cached): (path, runner options)."""
+    from . import ins2can
+    off2 = VENDOR_ID_OFFSET2 if profiles[1] != "twinalign" else 0
+    path = data_dir / f"capture-{profiles[0]}-{profiles[1]}.log"
+    if not path.is_file():
+        tmp = path.with_suffix(".tmp.log")
+        ins2can.convert(data_dir / "ins1.csv", data_dir / "ins2.csv", tmp, profiles=profiles,
+                        id_offsets=(0, off2), seed=seed)
+        tmp.rename(path)
+    opts = ["--set", f"bus.ins1_profile={profiles[0]}", "--set", f"bus.ins2_profile={profiles[1]}",
+            "--set", f"bus.ins2_id_offset=0x{off2:X}"]
+    return path, opts
+
+
+def run_one(data_dir, model, scalar, extra=(), profiles=None):
+    """The runner on a seed's CSVs, or (profiles given) on their capture in those profiles; the
+    estimate's t from the start of the drive."""
     out = data_dir / f"est-{model}-{scalar}.csv"
-    cmd = [str(runner(scalar)), "--ins1", str(data_dir / "ins1.csv"), "--ins2",
-           str(data_dir / "ins2.csv"), "--out", str(out), "--model", model, "-q", *extra]
+    if profiles is None:
+        cmd = [str(runner(scalar)), "--ins1", str(data_dir / "ins1.csv"), "--ins2",
+               str(data_dir / "ins2.csv"), "--out", str(out), "--model", model, "-q", *extra]
+    else:
+        log, opts = capture_for(data_dir, profiles)
+        cmd = [str(runner(scalar)), "--log", str(log), "--out", str(out), "--model", model, "-q",
+               *opts, *extra]
     subprocess.run(cmd, check=True)
-    return estimate.read(out)
+    est = estimate.read(out)
+    if profiles is not None:   # GPS time of week: from the first row (the first 0.1 s output)
+        est["t"] = est["t"] - est["t"][0] + 0.1
+    return est
 
 
 # 95 % band of the mean of N squared unit normals (chi-square(N) / N), N = seeds
@@ -115,8 +143,13 @@ def score(runs, truth_list, times=TIMES, timings=None):
     return out
 
 
+def _capture_job(job):
+    d, profiles = job
+    capture_for(Path(d), profiles)
+
+
 def evaluate(doc, seeds, models=("dcm", "paper"), scalars=("double", "float"), work=None, jobs=2,
-             extra=()):
+             extra=(), profiles=None):
     """Simulate and run everything; return {(model, scalar): metrics}. extra: runner options."""
     work = Path(work or tempfile.mkdtemp(prefix="twinalign-acc-"))
     dirs = simulate_all(doc, seeds, work, jobs)
@@ -125,10 +158,13 @@ def evaluate(doc, seeds, models=("dcm", "paper"), scalars=("double", "float"), w
     for d in dirs:
         tj = json.loads((d / "truth.json").read_text())
         timings.append((1e3 * float(tj.get("time_offset_s", 0.0)), list(tj.get("lever_arm_m", [0, 0, 0]))))
+    if profiles is not None and jobs > 1:
+        with ProcessPoolExecutor(max_workers=jobs) as ex:
+            list(ex.map(_capture_job, [(str(d), tuple(profiles)) for d in dirs]))
     results = {}
     for model in models:
         for scalar in scalars:
-            runs = [run_one(d, model, scalar, extra) for d in dirs]
+            runs = [run_one(d, model, scalar, extra, profiles) for d in dirs]
             results[(model, scalar)] = score(runs, truths, timings=timings)
     return results
 
@@ -188,7 +224,16 @@ def main(argv=None):
     p.add_argument("--jobs", type=int, default=2)
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="a filter configuration key for every run (repeatable), e.g. fuse_every=1")
+    p.add_argument("--profile", metavar="P1[,P2]",
+                   help="run through CAN captures in these profiles (twinalign-ins2can: "
+                        f"{', '.join(vendor.PROFILES)}; one name for both INSs) instead of the CSVs")
     args = p.parse_args(argv)
+    profiles = None
+    if args.profile:
+        profiles = tuple(args.profile.split(","))
+        profiles = profiles * 2 if len(profiles) == 1 else profiles
+        if len(profiles) != 2 or any(x not in vendor.PROFILES for x in profiles):
+            p.error(f"--profile: one or two of {', '.join(vendor.PROFILES)}")
     try:
         doc = (json.loads(scenario.preset_text(args.scenario)) if args.scenario in scenario.PRESETS
                else scenario.load_document(args.scenario))
@@ -199,13 +244,14 @@ def main(argv=None):
     seeds = list(range(1, args.seeds + 1))
     everything = {}
     extra = [x for kv in args.set for x in ("--set", kv)]
-    res = evaluate(doc, seeds, work=args.work, jobs=args.jobs, extra=extra)
+    res = evaluate(doc, seeds, work=args.work, jobs=args.jobs, extra=extra, profiles=profiles)
+    via = f", through CAN profiles {profiles[0]}/{profiles[1]}" if profiles else ""
     print(fmt_table(res, f"{doc.get('name')}: {len(seeds)} seeds, misalignment "
-                         f"{doc['misalignment_deg']} deg (arcsec)"))
+                         f"{doc['misalignment_deg']} deg (arcsec){via}"))
     everything[doc.get("name", "scenario")] = res
     if args.large:
         big = large_misalignment_doc(args.scenario if args.scenario in scenario.PRESETS else "paper")
-        res = evaluate(big, seeds, work=args.work, jobs=args.jobs, extra=extra)
+        res = evaluate(big, seeds, work=args.work, jobs=args.jobs, extra=extra, profiles=profiles)
         print()
         print(fmt_table(res, f"{big['name']}: misalignment {big['misalignment_deg']} deg"))
         everything[big["name"]] = res

@@ -1,10 +1,14 @@
-"""twinalign-ins2can: two INS CSVs -> a CAN capture of the bus contract (dbc/twinalign.dbc).
+"""twinalign-ins2can: two INS CSVs -> a CAN capture, each INS in its profile's messages.
 
-Each INS epoch becomes its frames (time, attitude, roll and east velocity, north and up velocity;
-latitude/height and longitude every --pos-every epochs), encoded with cantools from the DBC and
-written with python-can's logger, whose format follows the file name: .log (candump, the
-default), .asc, .blf, .csv, ... The capture's timestamps are the INS time tags, the frames of an
-epoch 20 us apart, INS1's before INS2's.
+Profile twinalign (dbc/twinalign.dbc, the default): each epoch becomes its frames (time,
+attitude, roll and east velocity, north and up velocity; latitude/height and longitude every
+--pos-every epochs); the capture's timestamps are the INS time tags, the frames of an epoch
+20 us apart, INS1's before INS2's (beside a vendor unit the tags are GPS time, the time
+line vendor units are placed on). Profile sbg (dbc/vendor/sbg.dbc): what an SBG unit sends,
+each unit with its own power-up clock tied to GPS time by UTC_0 frames, its frames leaving
+--delay-ms after the epoch plus up to --jitter-ms (twinalign/vendor.py says which and when).
+Frames are encoded with cantools from the DBCs and written with python-can's logger, whose
+format follows the file name: .log (candump, the default), .asc, .blf, .csv, ...
 """
 
 import argparse
@@ -13,18 +17,21 @@ from pathlib import Path
 
 import can
 
-from . import bus, ins_csv
+import numpy as np
+
+from . import bus, ins_csv, vendor
 
 SUFFIXES = ("Time", "Attitude", "RollVelE", "VelNU", "LatAlt", "Longitude")
 
 
-def frames_for_epoch(db, ins, base, k, row, with_position):
-    """(relative frame id, data) of one epoch: INS n's messages for CSV row `row` (a dict)."""
+def frames_for_epoch(db, ins, base, k, row, with_position, t0=0.0):
+    """(frame id, data) of one epoch: INS n's messages for CSV row `row` (a dict); the time tag
+    is t0 + t (t0: the INS clock at t = 0, e.g. GPS time when mixed with a vendor unit)."""
     counter = k % 256
     values = {
         "Time": {"Epoch_Counter": counter, "Att_Valid": 1, "Vel_Valid": 1,
                  "Pos_Valid": int(with_position),
-                 "Nav_Ready": 1, "Time_Tag": int(round(row["t"] * 1e6)) % (1 << 48)},
+                 "Nav_Ready": 1, "Time_Tag": int(round((t0 + row["t"]) * 1e6)) % (1 << 48)},
         "Attitude": {"Epoch_Counter": counter, "Heading": row["heading_deg"] % 360.0,
                      "Pitch": row["pitch_deg"]},
         "RollVelE": {"Epoch_Counter": counter, "Roll": row["roll_deg"], "Vel_E": row["vel_e"]},
@@ -42,33 +49,53 @@ def frames_for_epoch(db, ins, base, k, row, with_position):
     return out
 
 
-def convert(ins1, ins2, out, pos_every=4, bases=(0x100, 0x110), extended=False, channel="can0"):
+def convert(ins1, ins2, out, pos_every=4, bases=(0x100, 0x110), extended=False, channel="can0",
+            profiles=("twinalign", "twinalign"), id_offsets=(0, 0), delay_ms=1.0, jitter_ms=0.2,
+            seed=0):
     """Write the capture; returns the number of frames. Raises ValueError on bad input."""
     db = bus.load()
     logs = [ins_csv.read(ins1), ins_csv.read(ins2)]
     cols = ins_csv.COLUMNS
-    n = 0
-    with can.Logger(str(out)) as logger:
-        merged = []
-        for ins, data in ((1, logs[0]), (2, logs[1])):
-            for k in range(len(data["t"])):
-                merged.append((data["t"][k], ins, k))
-        merged.sort()
-        for t, ins, k in merged:
-            data = logs[ins - 1]
+    rng = np.random.default_rng(seed)
+    units = []
+    gps0 = 345600.0 + rng.uniform(0.0, 1.0)          # GPS time of week at t = 0 [s]
+    for i, prof in enumerate(profiles):
+        if prof == "sbg":
+            # each unit powered up at its own time; INS2's clock wraps (2^32 us) mid-drive
+            power_up = int(rng.uniform(1e6, 1e9)) if i == 0 else (1 << 32) - int(rng.uniform(2e8, 4e8))
+            units.append(vendor.SbgUnit(vendor.load("sbg"), id_offsets[i], power_up, gps0,
+                                        delay_ms * 1e-3, jitter_ms * 1e-3, rng, pos_every))
+        elif prof == "twinalign":
+            units.append(None)
+        else:
+            raise ValueError(f"unknown profile {prof!r} (one of {', '.join(vendor.PROFILES)})")
+    # our contract's tags: the CSV time, or GPS time beside a vendor unit (which is placed on it)
+    t0_tag = gps0 if any(u is not None for u in units) else 0.0
+    frames = []
+    for ins in (1, 2):
+        data = logs[ins - 1]
+        unit = units[ins - 1]
+        for k in range(len(data["t"])):
             row = {c: float(data[c][k]) for c in cols}
             try:
-                frames = frames_for_epoch(db, ins, bases[ins - 1], k, row, k % pos_every == 0)
+                if unit is None:
+                    epoch = frames_for_epoch(db, ins, bases[ins - 1] + id_offsets[ins - 1], k, row,
+                                             k % pos_every == 0, t0_tag)
+                    base_j = 0 if ins == 1 else len(SUFFIXES)
+                    frames += [(row["t"] + (j + base_j) * 20e-6, ins, fid, payload)
+                               for j, (fid, payload) in enumerate(epoch)]
+                else:
+                    frames += [(ts, ins, fid, payload) for ts, fid, payload in unit.frames(k, row)]
             except Exception as e:   # cantools reports out-of-range values
                 path = ins1 if ins == 1 else ins2
                 raise ValueError(f"{path}:{k + 2}: {e}") from None
-            for j, (fid, payload) in enumerate(frames):
-                stamp = t + (j + (0 if ins == 1 else len(SUFFIXES))) * 20e-6
-                logger.on_message_received(can.Message(
-                    timestamp=stamp, arbitration_id=fid, data=payload, is_extended_id=extended,
-                    channel=channel, dlc=8))
-                n += 1
-    return n
+    frames.sort(key=lambda f: (f[0], f[1]))
+    with can.Logger(str(out)) as logger:
+        for stamp, _, fid, payload in frames:
+            logger.on_message_received(can.Message(
+                timestamp=stamp, arbitration_id=fid, data=payload, is_extended_id=extended,
+                channel=channel, dlc=len(payload)))
+    return len(frames)
 
 
 def main(argv=None):
@@ -82,6 +109,16 @@ def main(argv=None):
                    help="position frames every N epochs (default 4: 50 Hz at 200 Hz)")
     p.add_argument("--ins1-base", type=lambda x: int(x, 0), default=0x100)
     p.add_argument("--ins2-base", type=lambda x: int(x, 0), default=0x110)
+    for i in (1, 2):
+        p.add_argument(f"--profile{i}", choices=vendor.PROFILES, default="twinalign",
+                       help=f"what INS{i} speaks (default twinalign)")
+        p.add_argument(f"--id-offset{i}", type=lambda x: int(x, 0), default=0,
+                       help=f"added to every ID of INS{i}'s profile (bus.ins{i}_id_offset)")
+    p.add_argument("--delay-ms", type=float, default=1.0,
+                   help="vendor profiles: transmit delay after the epoch [ms] (default 1)")
+    p.add_argument("--jitter-ms", type=float, default=0.2,
+                   help="vendor profiles: uniform jitter on top [ms] (default 0.2)")
+    p.add_argument("--seed", type=int, default=0, help="vendor clocks and jitter (default 0)")
     p.add_argument("--extended", action="store_true", help="29-bit identifiers")
     p.add_argument("--channel", default="can0", help="channel name written into the capture")
     args = p.parse_args(argv)
@@ -92,7 +129,8 @@ def main(argv=None):
         p.error(f"base IDs must leave room for {len(SUFFIXES)} frames below 0x{limit:X}")
     try:
         n = convert(args.ins1, args.ins2, args.out, args.pos_every, (args.ins1_base, args.ins2_base),
-                    args.extended, args.channel)
+                    args.extended, args.channel, (args.profile1, args.profile2),
+                    (args.id_offset1, args.id_offset2), args.delay_ms, args.jitter_ms, args.seed)
     except (OSError, ValueError) as e:
         print(f"twinalign-ins2can: error: {e}", file=sys.stderr)
         return 1

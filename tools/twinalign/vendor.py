@@ -1,0 +1,87 @@
+"""Vendor INS CAN profiles seen from Python: their DBCs (dbc/vendor/) and how each unit sends
+an INS CSV's epochs, for twinalign-ins2can.
+
+SBG (dbc/vendor/sbg.dbc, from SBG's public CAN protocol documentation): per EKF epoch
+EKF_INFO (the unit's power-up microsecond TIME_STAMP, 32 bits, wrapping every 4295 s), EKF_QUAT,
+EKF_EULER, EKF_POS and EKF_ALTITUDE (every pos_every epochs) and EKF_VEL_NED, in that order;
+STATUS_03 (solution status: navigation with position, attitude, heading, velocity and position
+valid) every 40 epochs; UTC_0 (TIME_STAMP and GPS time of week, whole milliseconds, truncated)
+every 200 epochs. The frames of an epoch leave `delay` after the epoch plus a uniform jitter,
+one frame time (130 us at 1 Mbit/s) apart.
+"""
+
+from pathlib import Path
+
+import cantools
+import numpy as np
+
+from .bus import ROOT
+
+VENDOR_DIR = ROOT / "dbc" / "vendor"
+PROFILES = ("twinalign", "sbg")
+SBG_STATUS_NAV = 0x4 | 0x10 | 0x20 | 0x40 | 0x80   # NAV_POSITION, att/heading/vel/pos valid
+FRAME_S = 130e-6
+
+
+def load(name):
+    return cantools.database.load_file(str(VENDOR_DIR / f"{name}.dbc"), strict=True)
+
+
+def quaternion(roll, pitch, yaw):
+    """FRD-in-NED quaternion (scalar first) of ZYX angles [rad]; q0 >= 0."""
+    cr, sr = np.cos(roll / 2), np.sin(roll / 2)
+    cp, sp = np.cos(pitch / 2), np.sin(pitch / 2)
+    cy, sy = np.cos(yaw / 2), np.sin(yaw / 2)
+    q = np.array([cr * cp * cy + sr * sp * sy, sr * cp * cy - cr * sp * sy,
+                  cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy])
+    return q if q[0] >= 0 else -q
+
+
+def _wrap_pi(a):
+    return (a + np.pi) % (2 * np.pi) - np.pi
+
+
+class SbgUnit:
+    """One SBG unit: its clock (power-up offset, GPS time) and its frames per epoch."""
+
+    def __init__(self, db, id_offset, power_up_us, gps0_s, delay_s, jitter_s, rng, pos_every,
+                 status_every=40, utc_every=200):
+        self.db, self.off, self.rng = db, id_offset, rng
+        self.power_up_us, self.gps0_s = power_up_us, gps0_s
+        self.delay_s, self.jitter_s, self.pos_every = delay_s, jitter_s, pos_every
+        self.status_every, self.utc_every = status_every, utc_every
+
+    def _frame(self, name, raw):
+        m = self.db.get_message_by_name(name)
+        return self.off + m.frame_id, m.encode(raw, scaling=False, strict=True)
+
+    def frames(self, k, row):
+        """[(receive time [s], id, data)] of epoch k (CSV row `row`, a dict)."""
+        t = row["t"]
+        stamp = (self.power_up_us + int(round(t * 1e6))) % (1 << 32)
+        roll, pitch = np.radians(row["roll_deg"]), np.radians(row["pitch_deg"])
+        yaw = _wrap_pi(np.radians(row["heading_deg"]))
+        q = np.round(quaternion(roll, pitch, yaw) * 32767).astype(int)
+        out = []
+        if k % self.status_every == 0:
+            out.append(self._frame("STATUS_03", {"SOLUTION_STATUS": SBG_STATUS_NAV,
+                                                  "HEAVE_STATUS": 0}))
+        if k % self.utc_every == 0:
+            tow_ms = int(np.floor((self.gps0_s + t) * 1000.0)) % 604800000
+            out.append(self._frame("UTC_0", {"TIME_STAMP": stamp, "GPS_TOW": tow_ms}))
+        out.append(self._frame("EKF_INFO", {"TIME_STAMP": stamp}))
+        out.append(self._frame("EKF_QUAT", {f"Q{i}": int(q[i]) for i in range(4)}))
+        out.append(self._frame("EKF_EULER", {
+            "ROLL": int(round(_wrap_pi(roll) * 1e4)), "PITCH": int(round(pitch * 1e4)),
+            "YAW": int(round(yaw * 1e4))}))
+        if k % self.pos_every == 0:
+            lon = (row["lon_deg"] + 180.0) % 360.0 - 180.0
+            out.append(self._frame("EKF_POS", {"LATITUDE": int(round(row["lat_deg"] * 1e7)),
+                                                "LONGITUDE": int(round(lon * 1e7))}))
+            out.append(self._frame("EKF_ALTITUDE", {"ALTITUDE": int(round(row["alt_m"] * 1e3)),
+                                                     "UNDULATION": 0}))
+        out.append(self._frame("EKF_VEL_NED", {
+            "VELOCITY_N": int(round(row["vel_n"] * 100)), "VELOCITY_E": int(round(row["vel_e"] * 100)),
+            "VELOCITY_D": int(round(-row["vel_u"] * 100))}))
+        t0 = t + self.delay_s + self.rng.uniform(0.0, self.jitter_s)
+        return [(t0 + j * FRAME_S, fid, data) for j, (fid, data) in enumerate(out)]
