@@ -40,7 +40,11 @@ target_include_directories(cmocka_target PUBLIC ${TA_CMOCKA_SRC}/include)
 target_compile_definitions(cmocka_target PRIVATE HAVE_INTTYPES_H HAVE_STRINGS_H HAVE_SIGNAL_H)
 target_compile_options(cmocka_target PRIVATE -std=gnu99 -w)
 
-foreach(t test_rotation test_model test_ud test_filter test_bus test_keys test_pair)
+set(TA_ECU_TESTS test_rotation test_model test_ud test_filter test_bus test_keys test_pair)
+if(TA_PROFILES STREQUAL "sbg;xsens;oxts")
+  list(APPEND TA_ECU_TESTS test_vendor)     # it tests every profile
+endif()
+foreach(t ${TA_ECU_TESTS})
   add_executable(${t} ${PROJECT_SOURCE_DIR}/tests/core/${t}.c $<TARGET_OBJECTS:ta_board>)
   target_link_libraries(${t} PRIVATE ${TA_LIB} cmocka_target m)
   target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/src/core)

@@ -56,11 +56,13 @@
  * Vendor profiles (profile[i] != TA_PROFILE_TWINALIGN). That INS's frames are the vendor's
  * (dbc/vendor/, decoded by code cantools generates from it), at the vendor's IDs plus
  * id_offset[i]; the assembly is in bus.c's "vendor groups" comment: a group opened by its time
- * stamp frame, complete with attitude and velocity (position joining when it comes), its
- * validity from the vendor's last solution status (at most status_max_age_us old: otherwise
- * counted no_clock), its time the unit's stamp carried to GPS time (clock[i] = TA_CLOCK_OWN) or
- * the receive time of its opener (TA_CLOCK_RECEIVE; for the twinalign profile the receive time
- * of the epoch's first frame). Wrong lengths and FD/RTR frames count as wrong_layout, values
+ * frame (SBG EKF_INFO, Xsens SampleTime, OxTS DateTime), complete with attitude (SBG and Xsens:
+ * their quaternions; OxTS: HeadingPitchRoll) and velocity (position joining when it comes), its
+ * validity from the vendor's last solution status (SBG STATUS_03, Xsens StatusWord, at most
+ * status_max_age_us old: otherwise counted no_clock; OxTS's status is not read), its time the
+ * unit's stamp carried to GPS time of week (clock[i] = TA_CLOCK_OWN; OxTS's DateTime is GPS time)
+ * or the receive time of its opener (TA_CLOCK_RECEIVE; for the twinalign profile the receive
+ * time of the epoch's first frame). Wrong lengths and FD/RTR frames count as wrong_layout, values
  * outside their range as out_of_range, the vendor's frames twinalign does not use as nothing.
  * ta_bus_init sets the filter's att_lsb_arcsec / vel_lsb_mps of a vendor INS to the profile's
  * resolution where they are 0 (ta_filter_config(&b->filter) is the configuration in effect).
@@ -105,13 +107,17 @@ typedef struct {
 /** What an INS speaks on the bus (bus.insN_profile). */
 typedef enum {
     TA_PROFILE_TWINALIGN = 0, /**< dbc/twinalign.dbc: this header's contract (default) */
-    TA_PROFILE_SBG = 1        /**< SBG Systems, dbc/vendor/sbg.dbc (see "Vendor profiles") */
+    TA_PROFILE_SBG = 1,       /**< SBG Systems, dbc/vendor/sbg.dbc (see "Vendor profiles") */
+    TA_PROFILE_XSENS = 2,     /**< Xsens MTi, dbc/vendor/xsens.dbc */
+    TA_PROFILE_OXTS = 3       /**< OxTS RT / xNAV, dbc/vendor/oxts.dbc */
 } ta_profile;
 
 /** Which clock an INS's epochs are placed on (bus.insN_clock). */
 typedef enum {
     TA_CLOCK_OWN = 0,    /**< the profile's time: twinalign's Time_Tag; SBG's TIME_STAMP carried
-                              to GPS time by its UTC_0 frames (default) */
+                              to GPS time by its UTC_0 frames, Xsens's SampleTime by its
+                              UtcTime frames (UTC + 18 leap seconds); OxTS's DateTime, GPS time
+                              to 0.01 s (exact at 100 Hz) (default) */
     TA_CLOCK_RECEIVE = 1 /**< the receive time of the frame that opens the epoch (an INS without
                               a usable time tag; the time-offset state takes up its delay) */
 } ta_clock;
@@ -189,7 +195,8 @@ typedef struct {
     int64_t last_rx_us;        /* receive time of the last complete epoch */
     /* a vendor profile's group being assembled (bus.c, "vendor groups") */
     int grp_open;
-    uint8_t grp_have;          /* bit per TA_VP_* part */
+    uint16_t grp_have;         /* bit per TA_VP_* part */
+    int grp_gps;               /* its time is GPS time already (not the unit's stamp) */
     int64_t grp_t_us;          /* the group's time stamp, unwrapped on the unit's clock */
     int64_t grp_rx_us;         /* receive time of the frame that opened it */
     ta_real grp_att[3], grp_vel[3], grp_pos[2], grp_alt;
@@ -201,9 +208,9 @@ typedef struct {
     int64_t stamp_us;
     int have_map;              /* GPS time - unwrapped stamp [us] */
     int64_t map_us;
-    int have_tow;              /* GPS time of week, unwrapped across weeks [ms] */
-    uint32_t last_tow;
-    int64_t tow_ms;
+    int have_tow;              /* GPS time of week, unwrapped across weeks [us] */
+    int64_t last_tow_us;
+    int64_t tow_us;
 } ta_bus_ins;
 
 /** The hook's view of a filter step. */
@@ -298,6 +305,16 @@ int ta_bus_poll(ta_bus *b, int64_t rx_us, ta_can_frame *out);
  * then. O(1). NULL b is ignored.
  */
 void ta_bus_report(ta_bus *b, uint32_t flags, uint32_t latency_us);
+
+#define TA_BUS_MAX_RX_IDS 20 /**< IDs ta_bus_rx_ids writes at most */
+
+/**
+ * The IDs the bus layer reads with configuration c (each INS's profile at its base or offset),
+ * for acceptance filters (SocketCAN's CAN_RAW_FILTER, a controller's hardware filters): into
+ * ids, which must hold TA_BUS_MAX_RX_IDS. Returns how many, or -1 for NULL arguments. Frames of
+ * other IDs are foreign to it. O(1).
+ */
+int ta_bus_rx_ids(const ta_bus_config *c, uint32_t ids[TA_BUS_MAX_RX_IDS]);
 
 /** Nonzero if INS ins (0 = INS1, 1 = INS2) completed an epoch within stream_timeout_us of the
  * last receive time. */

@@ -96,6 +96,8 @@ typedef struct {
 /** Coarse search state (internal). */
 typedef struct {
     int enabled;                /* searching */
+    ta_real acc_weight;         /* s: the acceleration channels' weight against the rates */
+    ta_real noise_floor;        /* (rad/s)^2: one rounding step's squared rate in a bin */
     int state;                  /* ta_coarse_state */
     ta_coarse_stream s[2];
     int have_center;
@@ -119,6 +121,8 @@ typedef struct {
     uint32_t max_span_us;
     int64_t shift_us;                     /* INS2's epoch tagged t counts as of t - shift */
     int64_t apply_us;                     /* a coarse offset further than this moves it */
+    ta_real vel_lsb;                      /* the coarser INS's velocity resolution [m/s] */
+    ta_real att_lsb;                      /* and attitude resolution [rad] */
     ta_timed_sample queue[TA_PAIR_QUEUE]; /* INS1 epochs waiting, oldest at head */
     int head, n;
     ta_timed_sample hist[TA_PAIR_HISTORY]; /* INS2's newest epochs (raw tags), oldest at h_head */

@@ -272,6 +272,8 @@ typedef struct {
     ta_real d[TA_NX];
 } ta_ud;
 
+#define TA_QZ_PERIODS 8 /**< rounding patterns are looked for up to this period (quantisation.c) */
+
 /**
  * The filter. Treat as opaque: its layout may change between versions; persist it only
  * through ta_save / ta_restore. 10,960 bytes in double, 5,584 in float (x86-64).
@@ -302,8 +304,10 @@ typedef struct {
     uint32_t n_vel, n_att, n_f; /* epochs in those sums (n_vel: all of them) */
     ta_real acc_w[5];         /* the residuals' weights summed (1 per epoch unless quantised) */
     ta_real qz_prev[2][5];    /* each INS's pitch, roll, heading, v_E, v_N at the last epoch, */
-    ta_real qz_nu[2][5];      /* their mean change per epoch [LSB] and */
-    uint32_t qz_run[2][5];    /* the epochs since each last moved (quantisation.c) */
+    ta_real qz_nu[2][5];      /* their mean signed change per epoch [LSB], its variance, */
+    ta_real qz_var[2][5];
+    int16_t qz_hist[2][5][TA_QZ_PERIODS]; /* their last changes [LSB / 256] and how long */
+    uint16_t qz_runs[2][5][TA_QZ_PERIODS]; /* each equalled the one m epochs before */
     ta_real jac[3][3];        /* attitude residual Jacobian of the last epoch */
     ta_real e_phi[3][3];      /* derived at each fusion: exp(-[phi x]) */
     ta_real c_est[3][3];      /* derived at each fusion: exp([mu x]) C_hat */

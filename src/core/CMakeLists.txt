@@ -18,10 +18,21 @@ set(TA_CORE_SOURCES
   bus.c
   can_codec.c
   vendor.c
-  vendor_sbg.c
   generated/ta_can.c
-  generated/ta_sbg.c
 )
+
+# The vendor INS profiles compiled in (dbc/vendor/): each adds its mapping and its generated
+# codec (some 1.5-5 KB of flash on a Cortex-M); an ECU that reads only one vendor keeps that one.
+set(TA_PROFILES "sbg;xsens;oxts" CACHE STRING "vendor INS profiles compiled in (sbg, xsens, oxts)")
+set(TA_PROFILE_DEFS)
+foreach(p ${TA_PROFILES})
+  if(NOT p MATCHES "^(sbg|xsens|oxts)$")
+    message(FATAL_ERROR "TA_PROFILES: unknown profile '${p}' (sbg, xsens, oxts)")
+  endif()
+  list(APPEND TA_CORE_SOURCES vendor_${p}.c generated/ta_${p}.c)
+  string(TOUPPER ${p} P)
+  list(APPEND TA_PROFILE_DEFS TA_WITH_${P}=1)
+endforeach()
 
 if(TA_ENABLE_ASSERT)
   add_library(twinalign_assert STATIC ${PROJECT_SOURCE_DIR}/src/host/assert_fail.c)
@@ -36,6 +47,7 @@ foreach(scalar ${TA_CORE_SCALARS})
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # the core also keeps every implicit conversion that may change a value or sign explicit
   target_compile_options(twinalign_core_${scalar} PRIVATE ${TA_WARNINGS} -Wconversion -Wsign-conversion)
+  target_compile_definitions(twinalign_core_${scalar} PRIVATE ${TA_PROFILE_DEFS})
   if(scalar STREQUAL "float")
     target_compile_definitions(twinalign_core_${scalar} PUBLIC TA_USE_FLOAT=1)
   endif()

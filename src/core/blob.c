@@ -277,9 +277,20 @@ static void walk(io_t *io, ta_filter *f, ta_config *cfg)
     io_reals(io, f->acc_w, 5, NONNEG);
     for (j = 0; j < 2; ++j) {
         io_reals(io, f->qz_prev[j], 5, FINITE);
-        io_reals(io, f->qz_nu[j], 5, NONNEG);
+        io_reals(io, f->qz_nu[j], 5, FINITE);
+        io_reals(io, f->qz_var[j], 5, NONNEG);
         for (k = 0; k < 5; ++k) {
-            io_u32(io, &f->qz_run[j][k], 0xFFFFFFFFu);
+            size_t m;
+            for (m = 0; m < TA_QZ_PERIODS; ++m) {   /* a change and its run in one word */
+                uint32_t w = (uint32_t)(uint16_t)f->qz_hist[j][k][m] |
+                             (uint32_t)f->qz_runs[j][k][m] << 16;
+                w = io_u32(io, &w, 0xFFFFFFFFu);
+                if (io->mode == IO_LOAD) {
+                    const uint16_t h = (uint16_t)(w & 0xFFFFu);
+                    f->qz_hist[j][k][m] = (int16_t)(h >= 0x8000u ? (int32_t)h - 0x10000 : (int32_t)h);
+                    f->qz_runs[j][k][m] = (uint16_t)(w >> 16);
+                }
+            }
         }
     }
 }
@@ -287,8 +298,8 @@ static void walk(io_t *io, ta_filter *f, ta_config *cfg)
 /* The walk's state fields, counted (tests hold the total equal to what ta_save writes); the
  * configuration's come from the key table. */
 #define N_STATE_REALS (TA_NX + TA_NX * (TA_NX - 1) / 2 + TA_NX + 4 + 3 + 3 + (TA_NX - TA_NY) + \
-                       5 + 3 + 3 + 9 + 9 + 2 + 8 + 3 + 5 + 20 + 9 + 3 + 6)
-#define N_STATE_WORDS (5 * 2 + 9 + 9 + 1 + 10)
+                       5 + 3 + 3 + 9 + 9 + 2 + 8 + 3 + 5 + 30 + 9 + 3 + 6)
+#define N_STATE_WORDS (5 * 2 + 9 + 9 + 1 + 10 * TA_QZ_PERIODS)
 
 size_t ta_blob_size(void)
 {

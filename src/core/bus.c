@@ -79,6 +79,28 @@ void ta_bus_report(ta_bus *b, uint32_t flags, uint32_t latency_us)
     }
 }
 
+int ta_bus_rx_ids(const ta_bus_config *c, uint32_t ids[TA_BUS_MAX_RX_IDS])
+{
+    int n = 0, i, k;
+    if (c == NULL || ids == NULL) {
+        return -1;
+    }
+    for (i = 0; i < 2; ++i) {
+        uint32_t own[TA_VENDOR_MAX_IDS];
+        int m = ta_vendor_id_list(c->profile[i], own);
+        if (c->profile[i] == TA_PROFILE_TWINALIGN) {
+            for (k = 0; k < TA_BUS_MSGS; ++k) {
+                own[k] = c->ins_base[i] + (uint32_t)k;
+            }
+            m = TA_BUS_MSGS;
+        }
+        for (k = 0; k < m; ++k) {
+            ids[n++] = own[k] + c->id_offset[i];
+        }
+    }
+    return n;
+}
+
 int ta_bus_alive(const ta_bus *b, int ins)
 {
     const ta_bus_ins *s;
@@ -360,9 +382,11 @@ static ta_bus_slot *slot_for(ta_bus *b, int ins, uint8_t counter, int64_t now)
  * opened; without attitude or velocity it is incomplete. Frames before any opener open a group
  * without a time stamp, which is incomplete. The unit's raw 32-bit stamps are unwrapped; a
  * stamp more than 1 s back or 10 s ahead of the last is a restart of the unit, and its clock
- * is then tied to GPS time anew. The tie (SBG: UTC_0, a stamp and the GPS time of week in ms)
- * is taken from the first such frame and then moved by 1/16 of each later one's residual (the
- * millisecond rounding averages out), and taken anew when one is 100 ms off. */
+ * is then tied to GPS time anew. The tie (SBG: UTC_0, a stamp and the GPS time of week in ms;
+ * Xsens: UtcTime, the open group's UTC) is taken from the first such frame and then moved by
+ * 1/16 of each later one's residual (the rounding averages out), and taken anew when one is
+ * 100 ms off. A unit whose opener carries GPS time itself (OxTS's DateTime) needs no tie. GPS
+ * time of week is made continuous across week ends. */
 
 static int64_t unit_time(ta_bus_ins *s, uint32_t raw)
 {
@@ -391,25 +415,30 @@ static int64_t unit_time(ta_bus_ins *s, uint32_t raw)
     return s->stamp_us + d;
 }
 
-static void tie_clock(ta_bus_ins *s, uint32_t stamp, uint32_t tow_ms)
+/* GPS time of week [us] made continuous across week ends. */
+static int64_t unwrap_tow(ta_bus_ins *s, int64_t tow_us)
 {
-    const int64_t week_ms = INT64_C(604800000);
-    const int64_t t = unit_time(s, stamp);
-    int64_t m;
+    const int64_t week_us = INT64_C(604800000000);
     if (!s->have_tow) {
         s->have_tow = 1;
-        s->tow_ms = (int64_t)tow_ms;
+        s->tow_us = tow_us;
     } else {
-        int64_t d = (int64_t)tow_ms - (int64_t)s->last_tow;
-        if (d < -week_ms / 2) {
-            d += week_ms;  /* a new week */
-        } else if (d > week_ms / 2) {
-            d -= week_ms;
+        int64_t d = tow_us - s->last_tow_us;
+        if (d < -week_us / 2) {
+            d += week_us;  /* a new week */
+        } else if (d > week_us / 2) {
+            d -= week_us;
         }
-        s->tow_ms += d;
+        s->tow_us += d;
     }
-    s->last_tow = tow_ms;
-    m = s->tow_ms * 1000 - t;
+    s->last_tow_us = tow_us;
+    return s->tow_us;
+}
+
+/* The unit's unwrapped time t is GPS time of week tow_us. */
+static void tie_clock(ta_bus_ins *s, int64_t t, int64_t tow_us)
+{
+    const int64_t m = unwrap_tow(s, tow_us) - t;
     if (!s->have_map || m - s->map_us > MAP_RESET_US || s->map_us - m > MAP_RESET_US) {
         s->have_map = 1;
         s->map_us = m;
@@ -436,12 +465,15 @@ static void close_group(ta_bus *b, int ins, int64_t now)
         ++b->count.incomplete;
         return;
     }
-    if (!s->have_status || now - s->status_rx_us > (int64_t)b->cfg.status_max_age_us) {
+    if (ta_vendor_has_status(b->cfg.profile[ins]) &&
+        (!s->have_status || now - s->status_rx_us > (int64_t)b->cfg.status_max_age_us)) {
         ++b->count.no_clock;
         return;
     }
     if (b->cfg.clock[ins] == TA_CLOCK_RECEIVE) {
         t = s->grp_rx_us;
+    } else if (s->grp_gps) {
+        t = s->grp_t_us;
     } else if (s->have_map) {
         t = s->grp_t_us + s->map_us;
     } else {
@@ -470,13 +502,20 @@ static void open_group(ta_bus_ins *s, int64_t now)
 static void take_vendor(ta_bus *b, int ins, const ta_vendor_part *p, int64_t now)
 {
     ta_bus_ins *s = &b->ins[ins];
-    const uint8_t bit = (uint8_t)(1u << p->kind);
+    const uint16_t bit = (uint16_t)(1u << p->kind);
     switch (p->kind) {
     case TA_VP_GROUP:
+    case TA_VP_GROUP_GPS:
         close_group(b, ins, now);
         open_group(s, now);
-        s->grp_have = bit;
-        s->grp_t_us = unit_time(s, p->stamp);
+        s->grp_have = (uint8_t)(1u << TA_VP_GROUP);
+        s->grp_gps = p->kind == TA_VP_GROUP_GPS;
+        s->grp_t_us = s->grp_gps ? unwrap_tow(s, p->ref_us) : unit_time(s, p->stamp);
+        return;
+    case TA_VP_GROUP_TIE:
+        if (s->grp_open && (s->grp_have & GRP_STAMP) && !s->grp_gps) {
+            tie_clock(s, s->grp_t_us, p->ref_us);
+        }
         return;
     case TA_VP_STATUS:
         s->have_status = 1;
@@ -484,7 +523,7 @@ static void take_vendor(ta_bus *b, int ins, const ta_vendor_part *p, int64_t now
         s->status_rx_us = now;
         return;
     case TA_VP_CLOCK:
-        tie_clock(s, p->stamp, p->word);
+        tie_clock(s, unit_time(s, p->stamp), p->ref_us);
         return;
     case TA_VP_UNUSED:
         return;
@@ -498,7 +537,7 @@ static void take_vendor(ta_bus *b, int ins, const ta_vendor_part *p, int64_t now
         ++b->count.duplicates;
         return;
     }
-    s->grp_have = (uint8_t)(s->grp_have | bit);
+    s->grp_have = (uint16_t)(s->grp_have | bit);
     switch (p->kind) {
     case TA_VP_ATT: memcpy(s->grp_att, p->v, sizeof s->grp_att); break;
     case TA_VP_VEL: memcpy(s->grp_vel, p->v, sizeof s->grp_vel); break;

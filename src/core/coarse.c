@@ -12,14 +12,28 @@
 #define LAGS TA_COARSE_LAGS
 #define RING TA_COARSE_RING
 #define ACC_WEIGHT TA_R(0.05)       /* s: 1 m/s^2 counts as 0.05 rad/s */
+#define VEL_REF TA_R(1e-3)          /* m/s: velocities rounded coarser are left out */
+#define NOISE_MARGIN TA_R(0.5)      /* rounded data: the mean difference against noise_floor */
 #define MAX_STEP_US 100000          /* no rate across a longer silence */
 #define MIN_CENTERS 250u            /* 5 s of bins before any decision */
 #define DECIDE_EVERY 25u            /* bins between decisions (0.5 s) */
 
-void ta_coarse_start(ta_coarse *c)
+void ta_coarse_start(ta_coarse *c, ta_real vel_lsb, ta_real att_lsb)
 {
     int i, k;
     memset(c, 0, sizeof *c);
+    /* A rounded velocity's rate is a train of spikes (one LSB in one step: 3 m/s^2 at 1/64
+     * m/s), periodic on a steady acceleration, and two INSs whose velocities differ by a few
+     * mm/s round at times apart by that over the acceleration. Weighed as motion, the trains
+     * made the search find -115 ms for 0 at the start of an Xsens drive: rounded velocities
+     * are left out, the rotation decides. */
+    c->acc_weight = vel_lsb > VEL_REF ? 0 : ACC_WEIGHT;
+    /* One rounding step of the attitude in a bin: its squared rate. Sparse steps can line up
+     * at any lag, so rounded data decide only once the mean squared difference over the lags
+     * is NOISE_MARGIN of it: on the paper drive through SBG and Xsens frames rounding alone
+     * stayed at 0.001-0.13 of it (and would have decided -130 ms for 0), its first turn
+     * reached 0.7-1.7. */
+    c->noise_floor = att_lsb * att_lsb / (TA_R(1e-12) * (ta_real)BIN * (ta_real)BIN);
     c->enabled = 1;
     c->state = TA_COARSE_SEARCHING;
     for (k = 0; k < 2; ++k) {
@@ -100,8 +114,9 @@ static int best_lag(const ta_coarse *c, ta_real m[RING])
         }
     }
     mean /= (ta_real)n;
-    if (best <= 0 || best >= RING - 1 || !(m[best] < mean / 20)) {
-        return -1;                  /* at the edge, or no clear dip (too little motion) */
+    if (best <= 0 || best >= RING - 1 || !(m[best] < mean / 20) ||
+        !(mean >= NOISE_MARGIN * c->noise_floor)) {
+        return -1;                  /* at the edge, no clear dip, or too little motion */
     }
     for (i = 0; i < RING; ++i) {
         if ((i < best - 2 || i > best + 2) && (!have_second || m[i] < second)) {
@@ -129,7 +144,7 @@ int ta_coarse_push(ta_coarse *c, int ins, const ta_timed_sample *e)
             for (k = 0; k < 3; ++k) {
                 d[i][k] = cm.m[i][0] * s->c[k][0] + cm.m[i][1] * s->c[k][1] + cm.m[i][2] * s->c[k][2];
             }
-            ch[3 + i] = ACC_WEIGHT * (e->s.vel[i] - s->v[i]) * inv;
+            ch[3 + i] = c->acc_weight * (e->s.vel[i] - s->v[i]) * inv;
         }
         ch[0] = (d[2][1] - d[1][2]) * TA_R(0.5) * inv;   /* w_nb^n from C C_prev^T */
         ch[1] = (d[0][2] - d[2][0]) * TA_R(0.5) * inv;

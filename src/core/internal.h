@@ -59,7 +59,7 @@ int ta_scalar_update(ta_filter *f, const int *idx, const ta_real *val, int m, ta
 /* The pairing's coarse search (coarse.c): start afresh; take one epoch of INS ins (returns
  * the ta_coarse_state after it). */
 #include "twinalign/pair.h"
-void ta_coarse_start(ta_coarse *c);
+void ta_coarse_start(ta_coarse *c, ta_real vel_lsb, ta_real att_lsb);
 int ta_coarse_push(ta_coarse *c, int ins, const ta_timed_sample *e);
 
 /** INS1's motion at an epoch, from the step since the previous one (measurement.c): what the

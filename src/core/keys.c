@@ -76,10 +76,10 @@ static const ta_key KEYS[] = {
     BUSKEY("ins2_base", TA_KEY_ID, B(ins_base[1]), "", 0x110u, 0, 0x1FFFFFFFu,
            "first ID of INS2's six messages"),
     {"bus.ins1_profile", TA_KEYS_BUS, TA_KEY_ENUM, 0, 0, B(profile[0]), "", 0, 0, 0,
-     TA_PROFILE_TWINALIGN, TA_PROFILE_TWINALIGN, TA_PROFILE_SBG, "twinalign|sbg",
+     TA_PROFILE_TWINALIGN, TA_PROFILE_TWINALIGN, TA_PROFILE_OXTS, "twinalign|sbg|xsens|oxts",
      HELP("what INS1 speaks: twinalign (dbc/twinalign.dbc) or a vendor's (dbc/vendor/)")},
     {"bus.ins2_profile", TA_KEYS_BUS, TA_KEY_ENUM, 0, 0, B(profile[1]), "", 0, 0, 0,
-     TA_PROFILE_TWINALIGN, TA_PROFILE_TWINALIGN, TA_PROFILE_SBG, "twinalign|sbg",
+     TA_PROFILE_TWINALIGN, TA_PROFILE_TWINALIGN, TA_PROFILE_OXTS, "twinalign|sbg|xsens|oxts",
      HELP("what INS2 speaks")},
     BUSKEY("ins1_id_offset", TA_KEY_ID, B(id_offset[0]), "", 0, 0, 0x1FFFFFFFu,
            "added to every ID of INS1's profile"),
@@ -87,7 +87,7 @@ static const ta_key KEYS[] = {
            "added to every ID of INS2's profile"),
     {"bus.ins1_clock", TA_KEYS_BUS, TA_KEY_ENUM, 0, 0, B(clock[0]), "", 0, 0, 0, TA_CLOCK_OWN,
      TA_CLOCK_OWN, TA_CLOCK_RECEIVE, "own|receive",
-     HELP("INS1's epochs on its own time (tag; SBG: TIME_STAMP via UTC_0) or the receive time")},
+     HELP("INS1's epochs on its own time (the profile's, bus.h) or the receive time")},
     {"bus.ins2_clock", TA_KEYS_BUS, TA_KEY_ENUM, 0, 0, B(clock[1]), "", 0, 0, 0, TA_CLOCK_OWN,
      TA_CLOCK_OWN, TA_CLOCK_RECEIVE, "own|receive", HELP("INS2's epochs: own or receive time")},
     BUSKEY("status_max_age_ms", TA_KEY_MS, B(status_max_age_us), "ms", 2000000u, 1, 1000000000u,
@@ -312,10 +312,17 @@ const char *ta_bus_config_problem(const ta_bus_config *c)
         return bad;
     }
     limit = c->extended ? (1ul << 29) : (1ul << 11);
+    if (!ta_vendor_available(c->profile[0])) {
+        return "bus.ins1_profile: not in this build (CMake TA_PROFILES)";
+    }
+    if (!ta_vendor_available(c->profile[1])) {
+        return "bus.ins2_profile: not in this build (CMake TA_PROFILES)";
+    }
     {
+        static const char both[] = "bus.ins1_base, bus.ins2_base, bus.insN_id_offset, "
+                                   "bus.insN_profile: INS1's and INS2's IDs overlap";
         static const char *const clash[3] = {
-            "bus.ins1_base, bus.ins2_base, bus.insN_id_offset, bus.insN_profile: INS1's and "
-            "INS2's IDs overlap",
+            both,
             "bus.ins1_base, bus.ins1_id_offset, bus.out_base: INS1's and the output IDs overlap",
             "bus.ins2_base, bus.ins2_id_offset, bus.out_base: INS2's and the output IDs overlap"};
         uint32_t lo[3], hi[3];

@@ -157,7 +157,7 @@ int ta_euler_jacobian(const ta_mat3 *p, ta_real j[3][3])
     return 0;
 }
 
-int ta_attitude_residual(ta_model model, const ta_mat3 *c_b1n, const ta_mat3 *c_b2n,
+int ta_attitude_residual(int model, const ta_mat3 *c_b1n, const ta_mat3 *c_b2n,
                          const ta_mat3 *e_phi, const ta_mat3 *c_hat, ta_real r[3], ta_real j[3][3])
 {
     ta_mat3 a, p;

@@ -47,7 +47,7 @@ int ta_euler_jacobian(const ta_mat3 *p, ta_real j[3][3]);
  *   paper: r = Euler(C_b2^n) - Euler(P) (theta, gamma, psi; gamma and psi wrapped), J as above.
  * The measurement is r = J (C_b1^n mu - dphi). Returns 0, or -1 if singular (paper model).
  */
-int ta_attitude_residual(ta_model model, const ta_mat3 *c_b1n, const ta_mat3 *c_b2n,
+int ta_attitude_residual(int model, const ta_mat3 *c_b1n, const ta_mat3 *c_b2n,
                          const ta_mat3 *e_phi, const ta_mat3 *c_hat, ta_real r[3], ta_real j[3][3]);
 
 #endif

@@ -26,7 +26,7 @@ void ta_pair_reset(ta_pair *p)
     p->n = 0;
     p->h_n = 0;
     if (p->coarse.enabled) {
-        ta_coarse_start(&p->coarse);
+        ta_coarse_start(&p->coarse, p->vel_lsb, p->att_lsb);
     }
 }
 
@@ -56,8 +56,12 @@ ta_status ta_pair_time_config(ta_pair *p, const ta_config *cfg)
     ms = cfg->time_offset_ms;
     ms = ms > 1000 ? 1000 : (ms < -1000 ? -1000 : ms);
     p->shift_us = (int64_t)(ms * 1000 + (ms >= 0 ? TA_R(0.5) : TA_R(-0.5)));
-    ta_pair_coarse_enable(p, cfg->time_offset_sigma_ms > 0);
     p->apply_us = ta_quantised(cfg) ? TA_COARSE_APPLY_QUANTISED_US : TA_COARSE_APPLY_US;
+    p->vel_lsb = cfg->vel_lsb_mps[0] > cfg->vel_lsb_mps[1] ? cfg->vel_lsb_mps[0] : cfg->vel_lsb_mps[1];
+    p->att_lsb = (cfg->att_lsb_arcsec[0] > cfg->att_lsb_arcsec[1] ? cfg->att_lsb_arcsec[0]
+                                                                 : cfg->att_lsb_arcsec[1]) *
+                 TA_ARCSEC;
+    ta_pair_coarse_enable(p, cfg->time_offset_sigma_ms > 0);
     return TA_OK;
 }
 
@@ -72,7 +76,7 @@ void ta_pair_coarse_enable(ta_pair *p, int on)
         return;
     }
     if (on) {
-        ta_coarse_start(&p->coarse);
+        ta_coarse_start(&p->coarse, p->vel_lsb, p->att_lsb);
     } else {
         memset(&p->coarse, 0, sizeof p->coarse);
     }

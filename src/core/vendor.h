@@ -20,7 +20,9 @@ enum {
     TA_VP_POS,       /**< v = latitude, longitude [rad] */
     TA_VP_ALT,       /**< v[0] = height above the ellipsoid [m] */
     TA_VP_STATUS,    /**< word = the solution status (ta_vendor_validity reads it) */
-    TA_VP_CLOCK,     /**< stamp = the unit's raw time stamp [us] at GPS time of week word [ms] */
+    TA_VP_CLOCK,     /**< the unit's raw time stamp `stamp` [us] is GPS time of week `ref_us` */
+    TA_VP_GROUP_GPS, /**< opens a group at GPS time of week ref_us (a unit without a stamp) */
+    TA_VP_GROUP_TIE, /**< the open group's stamp is GPS time of week ref_us */
     TA_VP_UNUSED     /**< one of the profile's frames that twinalign does not use */
 };
 
@@ -28,6 +30,7 @@ typedef struct {
     int kind;        /* TA_VP_* */
     uint32_t stamp;
     uint32_t word;
+    int64_t ref_us;  /* GPS time of week [us], [0, 604800e6) */
     ta_real v[3];
 } ta_vendor_part;
 
@@ -40,6 +43,18 @@ int ta_vendor_decode(int p, uint32_t id, const uint8_t *data, uint8_t len, ta_ve
  * profile's solution status word. O(1). */
 unsigned ta_vendor_validity(int p, uint32_t word);
 
+#define TA_VENDOR_MAX_IDS 10 /* IDs of one profile at most */
+
+/** The IDs of profile p's frames that the bus layer decodes or knows (before id_offset), into
+ * ids; returns how many (0 for the twinalign profile). O(1). */
+int ta_vendor_id_list(int p, uint32_t ids[TA_VENDOR_MAX_IDS]);
+
+/** Nonzero if profile p is compiled into this build (CMake TA_PROFILES). O(1). */
+int ta_vendor_available(int p);
+
+/** Nonzero if the profile sends a solution status (epochs wait for one, status_max_age_us). */
+int ta_vendor_has_status(int p);
+
 /** The lowest and highest of the profile's IDs (before id_offset). O(1). */
 void ta_vendor_ids(int p, uint32_t *lo, uint32_t *hi);
 
@@ -50,5 +65,19 @@ void ta_vendor_lsb(int p, ta_real *att_arcsec, ta_real *vel_mps);
 /* Each profile's own (vendor_<name>.c), as ta_vendor_decode / ta_vendor_validity. */
 int ta_sbg_decode(uint32_t id, const uint8_t *d, uint8_t len, ta_vendor_part *p);
 unsigned ta_sbg_validity(uint32_t s);
+int ta_xsens_decode(uint32_t id, const uint8_t *d, uint8_t len, ta_vendor_part *p);
+unsigned ta_xsens_validity(uint32_t s);
+int ta_oxts_decode(uint32_t id, const uint8_t *d, uint8_t len, ta_vendor_part *p);
+
+/* Shared by the profiles (vendor.c). */
+
+/** ZYX angles yaw, pitch, roll [rad] of the quaternion (raw components, scalar first, times
+ * lsb), normalised. Returns 0, or -2 if its norm is not within 2 % of 1. */
+int ta_vendor_quat_zyx(int32_t q0, int32_t q1, int32_t q2, int32_t q3, ta_real lsb, ta_real zyx[3]);
+
+/** GPS time of week [us] of a calendar date and time on GPS's time scale (add the leap seconds
+ * to UTC first: leap_s). Returns it, or -1 for a date before 1980-01-06 or out of range. */
+int64_t ta_vendor_gps_tow_us(int year, int month, int day, int hour, int minute, int second,
+                             int64_t us, int leap_s);
 
 #endif

@@ -26,23 +26,14 @@ static int layout(uint8_t len, uint8_t want)
  * renamed: right-forward-up and east-north-up). */
 static int from_quaternion(const struct ta_sbg_ekf_quat_t *m, ta_vendor_part *p)
 {
-    ta_real w = (ta_real)m->q0 * Q_LSB, x = (ta_real)m->q1 * Q_LSB, y = (ta_real)m->q2 * Q_LSB,
-            z = (ta_real)m->q3 * Q_LSB;
-    ta_real n = w * w + x * x + y * y + z * z, s;
-    if (!(n > TA_R(0.98) && n < TA_R(1.02))) { /* 1 LSB per component is 1e-4 of the norm */
+    ta_real zyx[3];
+    if (ta_vendor_quat_zyx(m->q0, m->q1, m->q2, m->q3, Q_LSB, zyx) != 0) {
         return -2;
     }
-    n = 1 / ta_sqrt(n);
-    w *= n;
-    x *= n;
-    y *= n;
-    z *= n;
-    s = 2 * (w * y - z * x);
-    s = s > 1 ? 1 : (s < -1 ? -1 : s);
     p->kind = TA_VP_ATT;
-    p->v[0] = ta_atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z));
-    p->v[1] = ta_asin(s);
-    p->v[2] = ta_atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y));
+    p->v[0] = zyx[0];
+    p->v[1] = zyx[1];
+    p->v[2] = zyx[2];
     return 1;
 }
 
@@ -122,7 +113,7 @@ int ta_sbg_decode(uint32_t id, const uint8_t *d, uint8_t len, ta_vendor_part *p)
         }
         p->kind = TA_VP_CLOCK;
         p->stamp = m.time_stamp;
-        p->word = m.gps_tow;
+        p->ref_us = (int64_t)m.gps_tow * 1000;
         return 1;
     }
     case TA_SBG_STATUS_01_FRAME_ID:

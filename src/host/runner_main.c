@@ -447,10 +447,14 @@ static int run_log(const ta_settings *s, const options *o)
     r.rd.fp = r.fi;
     rc = feed_capture(&r, o);
     /* the final estimate goes out too: the receive clock moves on by two output periods (the
-     * estimate is held on the bus 1.5 periods after the last group) */
-    if (rc == 0 && s->bus.out_period_us > 0 && ta_initialised(&r.bus.filter)) {
+     * estimate is held on the bus 1.5 periods after the last group), and at least by an epoch
+     * timeout, so that a vendor unit's last group (closed by the next one's opener, which
+     * never comes) is stepped as a live receiver's timer would */
+    if (rc == 0 && ta_initialised(&r.bus.filter)) {
         ta_can_frame out_frames[TA_BUS_MAX_OUT];
-        const int64_t t_end = r.t_last + 2 * (int64_t)s->bus.out_period_us;
+        const int64_t hold = 2 * (int64_t)s->bus.out_period_us,
+                      expire = (int64_t)s->bus.epoch_timeout_us + 1;
+        const int64_t t_end = r.t_last + (hold > expire ? hold : expire);
         const int n = ta_bus_poll(&r.bus, t_end, out_frames);
         if (handle_out(&r.bus, out_frames, n, t_end, r.iface, r.flog, &r.rows) != 0) {
             fprintf(stderr, "%s: %s: write failed: %s\n", prog, o->out_log, strerror(errno));

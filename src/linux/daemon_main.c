@@ -276,7 +276,7 @@ static void try_connect(int64_t now)
         return;
     }
     if (ta_iface_up(D.o.iface)) {
-        D.fd = ta_sock_open(D.o.iface, D.s.bus.ins_base, D.s.bus.extended, err, sizeof err);
+        D.fd = ta_sock_open(D.o.iface, &D.s.bus, err, sizeof err);
         if (D.fd >= 0) {
             ta_log(TA_LOG_NOTICE, "%s: %s", D.o.iface, D.reconnects++ ? "reconnected" : "listening");
             D.backoff_us = 100000;
@@ -320,7 +320,7 @@ static void log_status(const char *head)
            "%s: dtheta %.2f dgamma %.2f dpsi %.2f arcsec, sigma %.2f %.2f %.2f, converged %u, %s; "
            "INS1 %s, INS2 %s; frames %lu (foreign %lu, wrong layout %lu, out of range %lu, "
            "duplicates %lu); epochs %lu/%lu, incomplete %lu, invalid %lu, late %lu, paired %lu, "
-           "unpaired %lu, clock restarts %lu; steps %lu, gated %lu, rejected %lu; missed %lu, "
+           "unpaired %lu, clock restarts %lu, no clock %lu; steps %lu, gated %lu, rejected %lu; missed %lu, "
            "overruns %lu, worst latency %u us; error frames %lu, reconnects %lu, saves %lu; "
            "output frames lost %lu, send errors %lu; time offset %.3f ms (sigma %.3f), lever arm "
            "%.3f %.3f %.3f m (sigma %.3f %.3f %.3f)",
@@ -334,7 +334,7 @@ static void log_status(const char *head)
            (unsigned long)c->epochs[0], (unsigned long)c->epochs[1], (unsigned long)c->incomplete,
            (unsigned long)c->invalid, (unsigned long)c->late, (unsigned long)c->paired,
            (unsigned long)c->unpaired, (unsigned long)c->clock_restarts,
-           (unsigned long)e.count.used, (unsigned long)e.count.gated,
+           (unsigned long)c->no_clock, (unsigned long)e.count.used, (unsigned long)e.count.gated,
            (unsigned long)e.count.rejected_input, D.missed, D.overruns,
            (unsigned)D.worst_latency_us, D.error_frames, D.reconnects > 0 ? D.reconnects - 1 : 0,
            D.saves, D.tx_lost, D.tx_errors, (double)e.time_offset * 1e3,
@@ -797,8 +797,17 @@ int main(int argc, char **argv)
         ta_log(TA_LOG_WARNING, "%s: not up yet; retrying every %g s at most", D.o.iface,
                D.o.reconnect_max_s);
     }
-    ta_log(TA_LOG_INFO, "running on %s: INS1 0x%X, INS2 0x%X, outputs 0x%X (%s IDs), %g Hz deadline",
-           D.o.iface, (unsigned)D.s.bus.ins_base[0], (unsigned)D.s.bus.ins_base[1],
-           (unsigned)D.s.bus.out_base, D.s.bus.extended ? "29-bit" : "11-bit", D.o.tick_hz);
+    {
+        static const char *const prof[] = {"twinalign", "sbg", "xsens", "oxts"};
+        const int p1 = D.s.bus.profile[0], p2 = D.s.bus.profile[1];
+        const uint32_t at1 = p1 == TA_PROFILE_TWINALIGN ? D.s.bus.ins_base[0] : 0u;
+        const uint32_t at2 = p2 == TA_PROFILE_TWINALIGN ? D.s.bus.ins_base[1] : 0u;
+        ta_log(TA_LOG_INFO,
+               "running on %s: INS1 %s at 0x%X, INS2 %s at 0x%X, outputs 0x%X (%s IDs), %g Hz "
+               "deadline",
+               D.o.iface, prof[p1 & 3], (unsigned)(at1 + D.s.bus.id_offset[0]), prof[p2 & 3],
+               (unsigned)(at2 + D.s.bus.id_offset[1]), (unsigned)D.s.bus.out_base,
+               D.s.bus.extended ? "29-bit" : "11-bit", D.o.tick_hz);
+    }
     return run_loop(sfd, tfd, period_us);
 }

@@ -26,14 +26,16 @@ static int64_t real_us(void)
     return (int64_t)ts.tv_sec * 1000000 + ts.tv_nsec / 1000;
 }
 
-int ta_sock_open(const char *iface, const uint32_t bases[2], int extended, char *err, size_t errlen)
+int ta_sock_open(const char *iface, const ta_bus_config *bus, char *err, size_t errlen)
 {
-    struct can_filter flt[2 * TA_BUS_MSGS];
+    struct can_filter flt[TA_BUS_MAX_RX_IDS];
+    uint32_t ids[TA_BUS_MAX_RX_IDS];
+    const int extended = bus->extended, n = ta_bus_rx_ids(bus, ids);
     struct sockaddr_can addr;
     const int on = 1;
     can_err_mask_t emask = CAN_ERR_MASK;
     unsigned idx;
-    int fd, i, k, saved;
+    int fd, i, saved;
     if (strlen(iface) >= IFNAMSIZ) {
         snprintf(err, errlen, "%s: interface name too long", iface);
         errno = EINVAL;
@@ -50,19 +52,17 @@ int ta_sock_open(const char *iface, const uint32_t bases[2], int extended, char 
                  errno == EAFNOSUPPORT ? " (no CAN support in this kernel: modprobe can-raw?)" : "");
         return -1;
     }
-    for (k = 0; k < 2; ++k) {
-        for (i = 0; i < TA_BUS_MSGS; ++i) {
-            struct can_filter *p = &flt[k * TA_BUS_MSGS + i];
-            p->can_id = bases[k] + (uint32_t)i;
-            if (extended) {
-                p->can_id |= CAN_EFF_FLAG;
-                p->can_mask = CAN_EFF_MASK | CAN_EFF_FLAG | CAN_RTR_FLAG;
-            } else {
-                p->can_mask = CAN_SFF_MASK | CAN_EFF_FLAG | CAN_RTR_FLAG;
-            }
+    for (i = 0; i < n; ++i) {
+        struct can_filter *p = &flt[i];
+        p->can_id = ids[i];
+        if (extended) {
+            p->can_id |= CAN_EFF_FLAG;
+            p->can_mask = CAN_EFF_MASK | CAN_EFF_FLAG | CAN_RTR_FLAG;
+        } else {
+            p->can_mask = CAN_SFF_MASK | CAN_EFF_FLAG | CAN_RTR_FLAG;
         }
     }
-    if (setsockopt(fd, SOL_CAN_RAW, CAN_RAW_FILTER, flt, sizeof flt) != 0 ||
+    if (setsockopt(fd, SOL_CAN_RAW, CAN_RAW_FILTER, flt, (socklen_t)(n * (int)sizeof flt[0])) != 0 ||
         setsockopt(fd, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &emask, sizeof emask) != 0 ||
         setsockopt(fd, SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof on) != 0) {
         snprintf(err, errlen, "%s: setsockopt: %s", iface, strerror(errno));

@@ -10,11 +10,11 @@
 #include "twinalign/bus.h"
 
 /**
- * Open and bind a CAN_RAW socket on iface, receiving only the six IDs from each of the two
- * bases (11- or 29-bit as extended says) and every error frame. Returns the descriptor, or -1
- * with err set (errno kept).
+ * Open and bind a CAN_RAW socket on iface, receiving only the IDs the bus layer reads with
+ * configuration bus (ta_bus_rx_ids: each INS's profile; 11- or 29-bit as bus->extended says)
+ * and every error frame. Returns the descriptor, or -1 with err set (errno kept).
  */
-int ta_sock_open(const char *iface, const uint32_t bases[2], int extended, char *err, size_t errlen);
+int ta_sock_open(const char *iface, const ta_bus_config *bus, char *err, size_t errlen);
 
 /**
  * Receive one frame. Returns 1 with *f and *rx_us (the kernel's receive time, on

@@ -7,8 +7,10 @@ set(TA_CORE_TESTS
   test_bus
   test_keys
   test_pair
-  test_vendor
 )
+if(TA_PROFILES STREQUAL "sbg;xsens;oxts")
+  list(APPEND TA_CORE_TESTS test_vendor)     # it tests every profile
+endif()
 
 foreach(scalar float double)
   foreach(t ${TA_CORE_TESTS})

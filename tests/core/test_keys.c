@@ -157,7 +157,7 @@ static void test_ranges_and_rules(void **state)
         assert_non_null(strstr(ta_bus_config_problem(&v), "bus.ins2_id_offset, bus.extended"));
         v.extended = 1;
         assert_null(ta_bus_config_problem(&v));
-        v.profile[1] = 2;                       /* no such profile */
+        v.profile[1] = 4;                       /* no such profile */
         assert_non_null(strstr(ta_bus_config_problem(&v), "bus.ins2_profile"));
     }
     b.out_base = 0x7FC;                         /* 0x7FC..0x801 does not fit in 11 bits */
@@ -197,9 +197,9 @@ static void test_blob_layout_is_stable(void **state)
     ta_config c;
     ta_real r;
     const size_t reals = 21 + 9 + 4 + TA_NX + TA_NX * (TA_NX - 1) / 2 + TA_NX + 4 + 3 + (TA_NX - TA_NY) +
-                         3 + 5 + 3 + 3 + 9 + 9 + 2 + 8 + 3 + 9 + 3 + 6 + 5 + 20;
+                         3 + 5 + 3 + 3 + 9 + 9 + 2 + 8 + 3 + 9 + 3 + 6 + 5 + 30;
     (void)state;
-    assert_int_equal(ta_blob_size(), 8 + reals * sizeof(ta_real) + 4 * (2 + 10 + 9 + 9 + 1 + 10) + 4);
+    assert_int_equal(ta_blob_size(), 8 + reals * sizeof(ta_real) + 4 * (2 + 10 + 9 + 9 + 1 + 10 * TA_QZ_PERIODS) + 4);
     ta_config_default(&c);
     c.model = TA_MODEL_PAPER;
     c.fuse_every = 3;

@@ -11,8 +11,11 @@
 #include <string.h>
 
 #include "can_codec.h"
+#include "generated/ta_oxts.h"
 #include "generated/ta_sbg.h"
+#include "generated/ta_xsens.h"
 #include "twinalign/bus.h"
+#include "vendor.h"
 
 #define PERIOD_US 5000
 #define PI 3.14159265358979323846
@@ -366,6 +369,151 @@ static void test_twinalign_beside_sbg_and_the_receive_clock(void **state)
     }
 }
 
+static void test_gps_time_of_week(void **state)
+{
+    (void)state;
+    assert_true(ta_vendor_gps_tow_us(2026, 1, 4, 0, 0, 0, 0, 0) == 0);          /* week 2400 */
+    assert_true(ta_vendor_gps_tow_us(2026, 1, 8, 0, 0, 0, 0, 0) == INT64_C(345600000000));
+    assert_true(ta_vendor_gps_tow_us(2026, 1, 8, 0, 0, 0, 500, 18) == INT64_C(345618000500));
+    assert_true(ta_vendor_gps_tow_us(2026, 1, 10, 23, 59, 59, 999999, 18) == INT64_C(17999999));
+    assert_true(ta_vendor_gps_tow_us(2024, 2, 29, 12, 0, 0, 0, 0) ==            /* a leap day */
+                ((INT64_C(4) * 24 + 12) * 3600) * 1000000);
+    assert_true(ta_vendor_gps_tow_us(1980, 1, 5, 0, 0, 0, 0, 0) == -1);
+    assert_true(ta_vendor_gps_tow_us(2026, 13, 1, 0, 0, 0, 0, 0) == -1);
+    assert_true(ta_vendor_gps_tow_us(2026, 1, 1, 24, 0, 0, 0, 0) == -1);
+}
+
+/* ZYX quaternion (scalar first) of yaw, pitch, roll [rad], as int16 at 1/32767 */
+static void quat16(double yaw, double pitch, double roll, int16_t q[4])
+{
+    const double r = roll / 2, p = pitch / 2, y = yaw / 2;
+    q[0] = q16(cos(r) * cos(p) * cos(y) + sin(r) * sin(p) * sin(y));
+    q[1] = q16(sin(r) * cos(p) * cos(y) - cos(r) * sin(p) * sin(y));
+    q[2] = q16(cos(r) * sin(p) * cos(y) + sin(r) * cos(p) * sin(y));
+    q[3] = q16(cos(r) * cos(p) * sin(y) - sin(r) * sin(p) * cos(y));
+}
+
+static void test_xsens_frames(void **state)
+{
+    uint8_t d[8];
+    ta_vendor_part p;
+    (void)state;
+    {   /* sensor x forward, y left, z up in ENU: heading 30 deg is yaw 60 deg, pitch 3 deg
+         * nose up is -3 deg; big-endian on the wire */
+        struct ta_xsens_quaternion_t m;
+        int16_t q[4];
+        quat16(60 * DEG, -3 * DEG, -2 * DEG, q);
+        m.q0 = q[0];
+        m.q1 = q[1];
+        m.q2 = q[2];
+        m.q3 = q[3];
+        ta_xsens_quaternion_pack(d, &m, sizeof d);
+        assert_int_equal(d[0], (uint8_t)((uint16_t)q[0] >> 8));
+        assert_int_equal(ta_vendor_decode(TA_PROFILE_XSENS, 0x21, d, 8, &p), 1);
+        assert_int_equal(p.kind, TA_VP_ATT);
+        assert_true(fabs((double)p.v[0] - 30 * DEG) < 1e-4);
+        assert_true(fabs((double)p.v[1] - 3 * DEG) < 1e-4);
+        assert_true(fabs((double)p.v[2] + 2 * DEG) < 1e-4);
+        assert_int_equal(ta_vendor_decode(TA_PROFILE_XSENS, 0x21, d, 7, &p), -1);
+        memset(d, 0, sizeof d);
+        assert_int_equal(ta_vendor_decode(TA_PROFILE_XSENS, 0x21, d, 8, &p), -2);
+    }
+    {
+        struct ta_xsens_velocity_xyz_t m = {64, -32, 1};     /* ENU, 2^-6 m/s */
+        ta_xsens_velocity_xyz_pack(d, &m, sizeof d);
+        assert_int_equal(ta_vendor_decode(TA_PROFILE_XSENS, 0x76, d, 6, &p), 1);
+        assert_true(p.v[0] == 1 && p.v[1] == TA_R(-0.5) && p.v[2] == TA_R(0.015625));
+    }
+    {   /* UTC 2026-01-07 23:59:42.0001 is GPS 2026-01-08 00:00:00.0001 */
+        struct ta_xsens_utc_time_t m = {26, 1, 7, 23, 59, 42, 1};
+        ta_xsens_utc_time_pack(d, &m, sizeof d);
+        assert_int_equal(ta_vendor_decode(TA_PROFILE_XSENS, 0x07, d, 8, &p), 1);
+        assert_int_equal(p.kind, TA_VP_GROUP_TIE);
+        assert_true(p.ref_us == INT64_C(345600000100));
+        m.tenth_ms = 10000;
+        ta_xsens_utc_time_pack(d, &m, sizeof d);
+        assert_int_equal(ta_vendor_decode(TA_PROFILE_XSENS, 0x07, d, 8, &p), -2);
+    }
+    {
+        struct ta_xsens_sample_time_t m = {0xDEADBEEFu};
+        ta_xsens_sample_time_pack(d, &m, sizeof d);
+        assert_int_equal(d[0], 0xDE);
+        assert_int_equal(ta_vendor_decode(TA_PROFILE_XSENS, 0x05, d, 4, &p), 1);
+        assert_true(p.kind == TA_VP_GROUP && p.stamp == 0xDEADBEEFu);
+    }
+    assert_int_equal(ta_vendor_validity(TA_PROFILE_XSENS, 0x1u), 0);      /* no filter */
+    assert_int_equal(ta_vendor_validity(TA_PROFILE_XSENS, 0x2u),
+                     TA_NAV_READY | TA_VALID_ATT | TA_VALID_VEL);
+    assert_int_equal(ta_vendor_validity(TA_PROFILE_XSENS, 0x6u) & TA_VALID_POS, TA_VALID_POS);
+    assert_int_equal(ta_vendor_decode(TA_PROFILE_XSENS, 0x300, d, 8, &p), 0);  /* not its */
+}
+
+static void test_oxts_frames(void **state)
+{
+    uint8_t d[8];
+    ta_vendor_part p;
+    (void)state;
+    {
+        struct ta_oxts_date_time_t m = {26, 20, 1, 8, 37, 5, 0, 0};   /* GPS time, .37 s */
+        ta_oxts_date_time_pack(d, &m, sizeof d);
+        assert_int_equal(ta_vendor_decode(TA_PROFILE_OXTS, 0x600, d, 8, &p), 1);
+        assert_int_equal(p.kind, TA_VP_GROUP_GPS);
+        assert_true(p.ref_us == INT64_C(345605370000));
+        m.time_hsecond = 100;
+        ta_oxts_date_time_pack(d, &m, sizeof d);
+        assert_int_equal(ta_vendor_decode(TA_PROFILE_OXTS, 0x600, d, 8, &p), -2);
+    }
+    {
+        struct ta_oxts_heading_pitch_roll_t m = {27000, 150, -225};   /* 270, 1.5, -2.25 deg */
+        ta_oxts_heading_pitch_roll_pack(d, &m, sizeof d);
+        assert_int_equal(ta_vendor_decode(TA_PROFILE_OXTS, 0x607, d, 6, &p), 1);
+        assert_true(fabs((double)p.v[0] - 270 * DEG) < 1e-6);
+        assert_true(fabs((double)p.v[1] - 1.5 * DEG) < 1e-6);
+        assert_true(fabs((double)p.v[2] + 2.25 * DEG) < 1e-6);
+        assert_int_equal(ta_vendor_decode(TA_PROFILE_OXTS, 0x607, d, 5, &p), -1);  /* short */
+        m.angle_heading = 36000;
+        ta_oxts_heading_pitch_roll_pack(d, &m, sizeof d);
+        assert_int_equal(ta_vendor_decode(TA_PROFILE_OXTS, 0x607, d, 8, &p), -2);
+    }
+    {
+        struct ta_oxts_velocity_t m = {100, -250, 5, 269};           /* N 1, E -2.5, D 0.05 */
+        ta_oxts_velocity_pack(d, &m, sizeof d);
+        assert_int_equal(ta_vendor_decode(TA_PROFILE_OXTS, 0x603, d, 8, &p), 1);
+        assert_true(fabs((double)p.v[0] + 2.5) < 1e-6 && fabs((double)p.v[1] - 1) < 1e-6 &&
+                    fabs((double)p.v[2] + 0.05) < 1e-6);
+    }
+    assert_int_equal(ta_vendor_decode(TA_PROFILE_OXTS, 0x604, d, 8, &p), 1);  /* unused */
+    assert_int_equal(p.kind, TA_VP_UNUSED);
+    assert_int_equal(ta_vendor_decode(TA_PROFILE_OXTS, 0x608, d, 8, &p), 0);
+    assert_false(ta_vendor_has_status(TA_PROFILE_OXTS));
+}
+
+static void test_rx_ids_for_acceptance_filters(void **state)
+{
+    ta_bus_config c;
+    uint32_t ids[TA_BUS_MAX_RX_IDS];
+    int n, i, hits = 0;
+    (void)state;
+    ta_bus_config_default(&c);
+    n = ta_bus_rx_ids(&c, ids);
+    assert_int_equal(n, 12);
+    assert_true(ids[0] == 0x100 && ids[5] == 0x105 && ids[6] == 0x110 && ids[11] == 0x115);
+    c.profile[0] = c.profile[1] = TA_PROFILE_SBG;
+    c.id_offset[1] = OFF2;
+    n = ta_bus_rx_ids(&c, ids);
+    assert_int_equal(n, 20);
+    for (i = 0; i < n; ++i) {
+        hits += ids[i] == 0x130 || ids[i] == 0x331 || ids[i] == 0x310;  /* INFO, QUAT, UTC_0 */
+    }
+    assert_int_equal(hits, 3);
+    c.profile[1] = TA_PROFILE_OXTS;
+    c.id_offset[1] = 0x100;
+    n = ta_bus_rx_ids(&c, ids);
+    assert_int_equal(n, 18);
+    assert_true(ids[10] == 0x700 && ids[17] == 0x707);
+    assert_int_equal(ta_bus_rx_ids(NULL, ids), -1);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -373,6 +521,10 @@ int main(void)
         cmocka_unit_test(test_sbg_malformed_counted_never_fused),
         cmocka_unit_test(test_sbg_restart_ties_the_clock_anew),
         cmocka_unit_test(test_twinalign_beside_sbg_and_the_receive_clock),
+        cmocka_unit_test(test_gps_time_of_week),
+        cmocka_unit_test(test_xsens_frames),
+        cmocka_unit_test(test_oxts_frames),
+        cmocka_unit_test(test_rx_ids_for_acceptance_filters),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

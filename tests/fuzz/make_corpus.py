@@ -34,6 +34,29 @@ def bus_records(capture_lines):
     return bytes(out)
 
 
+SBG_IDS = [0x100, 0x102, 0x110, 0x111, 0x130, 0x131, 0x132, 0x134, 0x135, 0x137]  # fuzz_bus's
+
+
+def vendor_records(capture_lines, ids, off2, profiles):
+    """fuzz_bus input for vendor profiles: the header byte (profiles), then records whose id
+    selector indexes fuzz_bus's table of the vendor's IDs (bits 0-2 and 4-6)."""
+    out, last = bytearray([profiles]), None
+    for line in capture_lines:
+        ts, _, frame = line.split()[:3]
+        t = int(round(float(ts.strip("()")) * 1e6))
+        cid, data = frame.split("#")
+        cid = int(cid, 16)
+        ins = 1 if cid >= off2 else 0
+        idx = ids.index(cid - (off2 if ins else 0))
+        payload = bytes.fromhex(data)
+        dt = 0 if last is None else min(t - last, 0xFFFF)
+        last = t
+        sel = ins << 3 | (idx & 7) | (idx >> 3) << 4
+        flags = 0 if len(payload) == 8 else 8 | len(payload)
+        out += bytes([sel, flags]) + struct.pack("<H", dt) + b"\0" + payload.ljust(8, b"\0")
+    return bytes(out)
+
+
 def main():
     build, out = Path(sys.argv[1]), Path(sys.argv[2])
     with tempfile.TemporaryDirectory() as tmp:
@@ -53,6 +76,10 @@ def main():
         write(out / "fuzz_candump", "seed-err", "(1.000000) can0 20000080#0000000000000000\n")
         write(out / "fuzz_bus", "seed-drive", bus_records(cap[:3000]))
         write(out / "fuzz_bus", "seed-short", bus_records(cap[:60]))
+        ins2can.convert(tmp / "ins1_s.csv", tmp / "ins2_s.csv", tmp / "sbg.log",
+                        profiles=("sbg", "sbg"), id_offsets=(0, 0x200))
+        sbg = (tmp / "sbg.log").read_text().splitlines()
+        write(out / "fuzz_bus", "seed-sbg", vendor_records(sbg[:3000], SBG_IDS, 0x200, 0x05))
         state = tmp / "s.state"
         subprocess.run([str(build / "twinalign"), "--ins1", str(tmp / "ins1_s.csv"), "--ins2",
                         str(tmp / "ins2_s.csv"), "--out", str(tmp / "e.csv"), "-q",

@@ -27,7 +27,7 @@ def runs():
     data, out = ROOT / "build" / "vcan-data", ROOT / "build" / "vcan-out"
     subprocess.run([str(ROOT / ".venv" / "bin" / "python"), str(ROOT / "tests" / "vcan" / "prepare.py"),
                     str(data)], check=True)
-    if os.environ.get("TA_VCAN_REUSE") != "1" or not (out / "r5.notes").exists():
+    if os.environ.get("TA_VCAN_REUSE") != "1" or not (out / "r6.notes").exists():
         subprocess.run(["rm", "-rf", str(out)], check=True)
         # sh reads a script as it runs it: run a copy, so that editing the tree cannot change it
         script = data / "scenarios.sh"
@@ -249,3 +249,26 @@ def test_r5_faults_live_equal_offline(runs):
     # the jump: both alive, nothing pairs, said at once; the estimate held from 590 s on
     assert any(v["Unpaired"] and v["INS1_Alive"] and v["INS2_Alive"] for v in sts)
     assert res.rows[-1]["t"] < 590.1
+
+
+def test_r6_sbg_profile_live_equals_offline(runs):
+    """Two SBG units in their own messages (issue 13): the daemon with bus.insN_profile = sbg
+    pairs every epoch on GPS time through the units' UTC_0 ties, its outputs equal the offline
+    run's epoch by epoch, nothing lost, nothing malformed."""
+    data, out = runs
+    n = notes(out, "r6")
+    assert n["player_exit"] == 0 and n["daemon_exit"] == 0
+    res = can2est.read(out / "r6.rec.log")
+    assert sum(res.lost.values()) == 0, res.lost
+    _, summary = daemon_summary(out, "r6")
+    dropped = sum(count(summary, k) for k in ("incomplete", "late", "unpaired"))
+    print(f"\nr6: {count(summary, 'paired')} SBG epochs paired, {dropped} dropped by the bus "
+          f"layer, {len(res.rows)} estimate groups recorded (120 s at 10 Hz: 1200 due)")
+    assert count(summary, "paired") >= 23800 and dropped <= 120
+    assert count(summary, "wrong layout") == 0 and count(summary, "no clock") == 0
+    worst, rows = matches_offline(res, data / "offline_sbg120_all.csv")
+    live, off = last_estimate(res), final_row(data / "offline_sbg120.csv")
+    print(f"r6: daemon {live}, offline {off}, truth error {live - truth(data)} arcsec; {rows} "
+          f"outputs equal to the offline epochs within {worst:.4f} arcsec")
+    assert worst <= 0.01 + 5e-5 and rows >= 1000
+    assert np.all(np.abs(live - off) <= 0.01 + 5e-5)

@@ -1,8 +1,9 @@
-"""Vendor INS profiles end to end (issue 13): INS CSVs -> an SBG capture (twinalign-ins2can
---profile1 sbg --profile2 sbg, each unit on its own power-up clock, one of them wrapping
-mid-drive, UTC_0 ties, 1 ms transmit delay and jitter) -> `twinalign --log` with
-bus.insN_profile, and the rounding of the vendor's frames weighed honestly (quantisation.c).
-The full figures over ten seeds: `.venv/bin/twinalign-accuracy --seeds 10 --profile sbg`."""
+"""Vendor INS profiles end to end (issue 13): INS CSVs -> a vendor capture (twinalign-ins2can
+--profile1 P --profile2 P: SBG and Xsens units each on its own power-up clock, one of them
+wrapping mid-drive, tied to GPS time by UTC frames; OxTS at 100 Hz on GPS time; 1 ms transmit
+delay and jitter) -> `twinalign --log` with bus.insN_profile, and the rounding of the vendor's
+frames weighed honestly (quantisation.c). The full figures over ten seeds:
+`.venv/bin/twinalign-accuracy --seeds 10 --profile P`."""
 
 import subprocess
 
@@ -121,3 +122,27 @@ def test_malformed_vendor_frames_counted_never_fused(drive, tmp_path):
     truth = estimate.truth_angles(drive / "truth.json")
     _, e, s = estimate.errors(est, truth)
     assert np.all(np.abs(e[-1]) <= 3.0) and np.all(np.abs(e[-1]) <= 3 * s[-1])
+
+
+@pytest.mark.parametrize("profile", ["xsens", "oxts"])
+def test_xsens_and_oxts_end_to_end(drive, tmp_path, profile):
+    """Xsens (big-endian, quaternion at 1/32767, velocity at 1/64 m/s, UtcTime ties): the same
+    bar as SBG. OxTS (Euler angles at 0.01 deg, 100 Hz, GPS DateTime): never overconfident,
+    and dgamma, which a level drive cannot show through rounded Euler angles, not converged."""
+    off2 = accuracy.VENDOR_ID_OFFSET2[profile]
+    cap = tmp_path / f"{profile}.log"
+    ins2can.convert(drive / "ins1.csv", drive / "ins2.csv", cap, profiles=(profile, profile),
+                    id_offsets=(0, off2), seed=3)
+    extra = ["--set", "rate_hz=100"] if profile == "oxts" else []
+    out, est = _run(["--log", str(cap), "--set", f"bus.ins1_profile={profile}",
+                     "--set", f"bus.ins2_profile={profile}", "--set", f"bus.ins2_id_offset={off2:#x}",
+                     *extra], tmp_path / "est.csv")
+    assert "0 without clock or status" in out and "0 incomplete" in out, out
+    truth = estimate.truth_angles(drive / "truth.json")
+    _, e, s = estimate.errors(est, truth)
+    print(f"{profile} at 600 s: error {e[-1]}, sigma {s[-1]}, flags {int(est['converged'][-1])}")
+    assert np.all(np.abs(e[-1]) <= 3 * s[-1]), (e[-1], s[-1])
+    if profile == "xsens":
+        assert np.all(np.abs(e[-1]) <= 3.0)
+    else:
+        assert not int(est["converged"][-1]) & 2       # dgamma: sigma above the threshold

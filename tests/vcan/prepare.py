@@ -6,8 +6,9 @@ INS2 silent from 30 to 35 s, cut at 45 s and 46 s around an interface down/up; 4
 python-can tools; the whole 600 s with faults injected (twinalign-faults: 10 % loss, duplicates,
 reordering within 5 ms, bit flips and NaN-coded values over 100..400 s, INS2 silent 5 s at 300 s,
 INS1's time tags 10 s ahead from 590 s on),
-time-scaled for a 3x replay; and `twinalign --log` on each, the offline results the daemon must
-match.
+time-scaled for a 3x replay; the first 120 s as two SBG units send them (twinalign-ins2can
+--profile1 sbg --profile2 sbg, INS2 at ID offset 0x200) for a 1x replay; and `twinalign --log` on
+each, the offline results the daemon must match.
 Usage: prepare.py OUT_DIR
 """
 
@@ -18,6 +19,9 @@ from pathlib import Path
 import can
 
 from twinalign import faults, ins2can, scenario, sim
+
+SBG = ("--set", "bus.ins1_profile=sbg", "--set", "bus.ins2_profile=sbg",
+       "--set", "bus.ins2_id_offset=0x200")
 
 ROOT = Path(__file__).resolve().parents[2]
 INS2 = range(0x110, 0x116)
@@ -80,6 +84,11 @@ def main(out):
     # 3x capture (its receive times) with the daemon's setting (scenarios.sh, EXTRA)
     offline(out / "cap600_faults_x3.log", out / "offline600f.csv", "--set",
             "bus.epoch_timeout_ms=200")
+    if not (out / "cap_sbg.log").exists():
+        ins2can.convert(out / "ins1.csv", out / "ins2.csv", out / "cap_sbg.log",
+                        profiles=("sbg", "sbg"), id_offsets=(0, 0x200), seed=3)
+    write(out / "cap_sbg120.log", [r for r in lines_of(out / "cap_sbg.log") if r[0] < 120.0])
+    offline(out / "cap_sbg120.log", out / "offline_sbg120.csv", *SBG)
 
 
 if __name__ == "__main__":

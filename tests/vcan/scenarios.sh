@@ -1,7 +1,7 @@
 #!/bin/sh
 # The live part of the vcan end-to-end tests: run with vcan0 up (tools/vcan-run), as root.
 # Usage: scenarios.sh DATA_DIR OUT_DIR [RUNS]   (DATA_DIR made by tests/vcan/prepare.py;
-#        RUNS: which of "r1 r2 r3 r4 r5", all by default)
+#        RUNS: which of "r1 r2 r3 r4 r5 r6", all by default)
 # Each run leaves in OUT_DIR the bus recording (<run>.rec.log), the daemon's log
 # (<run>.daemon.log) and timing notes (<run>.notes); tests/python/test_vcan.py judges them.
 # Full-rate traffic is replayed with can-utils (canplayer) and recorded with candump: under
@@ -14,7 +14,7 @@ flock -n 9 || { echo "scenarios.sh: already running for $2" >&2; exit 1; }
 OUT=$2
 ROOT=${TA_ROOT:-$(cd "$(dirname "$0")/../.." && pwd)}
 D=$ROOT/build/twinalignd
-RUNS=" ${3:-r1 r2 r3 r4 r5} "
+RUNS=" ${3:-r1 r2 r3 r4 r5 r6} "
 want() { case "$RUNS" in *" $1 "*) return 0 ;; *) return 1 ;; esac; }
 mkdir -p "$OUT"
 # recordings and state files on a local tmpfs where there is one: the VM's shared folders are
@@ -149,6 +149,20 @@ canplayer -I "$DATA/cap600_faults_x3.log" vcan0=can0
 note r5 "player_exit $?"
 sleep 1
 stop_daemon r5
+stop_record
+fi
+
+# r6: 120 s of two SBG units at 1x (their own messages, dbc/vendor/sbg.dbc): the daemon with
+# the SBG profile on both INSs, what it makes of it live equal to the offline run
+if want r6; then
+rm -f "$OUT"/r6.*
+record r6 r6.rec.log
+start_daemon r6 --bus.ins1_profile sbg --bus.ins2_profile sbg --bus.ins2_id_offset 0x200
+sleep 1
+canplayer -I "$DATA/cap_sbg120.log" vcan0=can0
+note r6 "player_exit $?"
+sleep 1
+stop_daemon r6
 stop_record
 fi
 echo "scenarios done"

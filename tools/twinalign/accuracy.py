@@ -48,13 +48,16 @@ def simulate_all(doc, seeds, work, jobs=2):
     return [Path(_simulate(j)) for j in todo]
 
 
-VENDOR_ID_OFFSET2 = 0x200   # a second unit of the same vendor sits here (bus.ins2_id_offset)
+# a second unit of a vendor sits here (bus.ins2_id_offset): clear of the first and in 11 bits
+VENDOR_ID_OFFSET2 = {"twinalign": 0, "sbg": 0x200, "xsens": 0x200, "oxts": 0x100}
 
 
-def capture_for(data_dir, profiles, seed=0):
-    """The seed's INS CSVs as the profiles' CAN capture (cached): (path, runner options)."""
+def capture_for(data_dir, profiles):
+    """The seed's INS CSVs as the profiles' CAN capture (cached; the units' clocks and jitter
+    drawn from the simulation's seed): (path, runner options)."""
     from . import ins2can
-    off2 = VENDOR_ID_OFFSET2 if profiles[1] != "twinalign" else 0
+    off2 = VENDOR_ID_OFFSET2[profiles[1]]
+    seed = int(json.loads((data_dir / "truth.json").read_text()).get("seed", 0))
     path = data_dir / f"capture-{profiles[0]}-{profiles[1]}.log"
     if not path.is_file():
         tmp = path.with_suffix(".tmp.log")
@@ -63,6 +66,8 @@ def capture_for(data_dir, profiles, seed=0):
         tmp.rename(path)
     opts = ["--set", f"bus.ins1_profile={profiles[0]}", "--set", f"bus.ins2_profile={profiles[1]}",
             "--set", f"bus.ins2_id_offset=0x{off2:X}"]
+    if "oxts" in profiles:     # OxTS's 100 Hz
+        opts += ["--set", "rate_hz=100"]
     return path, opts
 
 

@@ -4,9 +4,10 @@ Profile twinalign (dbc/twinalign.dbc, the default): each epoch becomes its frame
 attitude, roll and east velocity, north and up velocity; latitude/height and longitude every
 --pos-every epochs); the capture's timestamps are the INS time tags, the frames of an epoch
 20 us apart, INS1's before INS2's (beside a vendor unit the tags are GPS time, the time
-line vendor units are placed on). Profile sbg (dbc/vendor/sbg.dbc): what an SBG unit sends,
-each unit with its own power-up clock tied to GPS time by UTC_0 frames, its frames leaving
---delay-ms after the epoch plus up to --jitter-ms (twinalign/vendor.py says which and when).
+line vendor units are placed on). Profiles sbg, xsens, oxts (dbc/vendor/): what such a unit
+sends, SBG's and Xsens's each on its own power-up clock tied to GPS time by UTC frames, OxTS's
+at 100 Hz with GPS time; the frames leave --delay-ms after the epoch plus up to --jitter-ms
+(twinalign/vendor.py says which and when).
 Frames are encoded with cantools from the DBCs and written with python-can's logger, whose
 format follows the file name: .log (candump, the default), .asc, .blf, .csv, ...
 """
@@ -58,9 +59,20 @@ def convert(ins1, ins2, out, pos_every=4, bases=(0x100, 0x110), extended=False, 
     cols = ins_csv.COLUMNS
     rng = np.random.default_rng(seed)
     units = []
-    gps0 = 345600.0 + rng.uniform(0.0, 1.0)          # GPS time of week at t = 0 [s]
+    # GPS time of week at t = 0 [s]: on GPS's 10 ms grid when an OxTS unit (which outputs on
+    # it) is in, anywhere otherwise
+    gps0 = 345600.0 + int(rng.uniform(0.0, 100.0)) / 100.0
+    if "oxts" not in profiles:
+        gps0 += rng.uniform(0.0, 0.01)
     for i, prof in enumerate(profiles):
-        if prof == "sbg":
+        if prof == "xsens":
+            power_up = int(rng.uniform(1e6, 1e9)) if i == 0 else (1 << 32) - int(rng.uniform(2e8, 4e8))
+            units.append(vendor.XsensUnit(vendor.load("xsens"), id_offsets[i], power_up, gps0,
+                                          delay_ms * 1e-3, jitter_ms * 1e-3, rng, pos_every))
+        elif prof == "oxts":
+            units.append(vendor.OxtsUnit(vendor.load("oxts"), id_offsets[i], gps0, delay_ms * 1e-3,
+                                         jitter_ms * 1e-3, rng))
+        elif prof == "sbg":
             # each unit powered up at its own time; INS2's clock wraps (2^32 us) mid-drive
             power_up = int(rng.uniform(1e6, 1e9)) if i == 0 else (1 << 32) - int(rng.uniform(2e8, 4e8))
             units.append(vendor.SbgUnit(vendor.load("sbg"), id_offsets[i], power_up, gps0,
