@@ -219,7 +219,7 @@ typedef void (*ta_bus_step_hook)(void *user, const ta_filter *f, const ta_epoch 
 
 /**
  * The whole service: treat as opaque except for `filter` (read its estimate with
- * ta_get_estimate) and `count`. About 3.4 KiB in float, 6.4 KiB in double plus the filter.
+ * ta_get_estimate) and `count`. 18,032 bytes in float, 29,808 in double plus the filter (x86-64).
  */
 typedef struct {
     ta_bus_config cfg;

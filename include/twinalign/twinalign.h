@@ -276,7 +276,7 @@ typedef struct {
 
 /**
  * The filter. Treat as opaque: its layout may change between versions; persist it only
- * through ta_save / ta_restore. 10,960 bytes in double, 5,584 in float (x86-64).
+ * through ta_save / ta_restore. 11,520 bytes in double, 6,024 in float (x86-64).
  */
 typedef struct {
     ta_config cfg;

@@ -508,7 +508,7 @@ static void take_vendor(ta_bus *b, int ins, const ta_vendor_part *p, int64_t now
     case TA_VP_GROUP_GPS:
         close_group(b, ins, now);
         open_group(s, now);
-        s->grp_have = (uint8_t)(1u << TA_VP_GROUP);
+        s->grp_have = GRP_STAMP;
         s->grp_gps = p->kind == TA_VP_GROUP_GPS;
         s->grp_t_us = s->grp_gps ? unwrap_tow(s, p->ref_us) : unit_time(s, p->stamp);
         return;

@@ -180,26 +180,11 @@ void ta_attitude_residual_sum(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1
         rho[2] += r_n[0] * inv_r * ta_tan(e->ins1.lat);
     }
     ta_rotate_small(rho, c2, &c2c);
-    if (ta_attitude_residual(f->cfg.model, c1, &c2c, &ephi, &chat, r, f->jac) != 0) {
+    /* rounded inputs: rows of Euler increments, whose rounding errors are independent */
+    if (ta_attitude_residual(f->cfg.model, ta_quantised(&f->cfg), c1, &c2c, &ephi, &chat, r,
+                             f->jac) != 0) {
         f->count.att_skipped++;
         return;
-    }
-    if (f->cfg.model == TA_MODEL_DCM && ta_quantised(&f->cfg)) {
-        /* rounded Euler angles: their errors are independent per angle, not per axis of n, so
-         * the rows become Euler increments (J r, J: the paper model's Jacobian) */
-        ta_real j[3][3], rr[3];
-        ta_mat3 pr;
-        ta_mat3_mul(c1, &chat, &pr);
-        ta_mat3_mul(&ephi, &pr, &chat);
-        if (ta_euler_jacobian(&chat, j) != 0) {
-            f->count.att_skipped++;
-            return;
-        }
-        for (i = 0; i < 3; ++i) {
-            rr[i] = j[i][0] * r[0] + j[i][1] * r[1] + j[i][2] * r[2];
-        }
-        memcpy(r, rr, sizeof rr);
-        memcpy(f->jac, j, sizeof j);
     }
     for (i = 0; i < 3; ++i) {
         f->acc_r[TA_N_VEL + i] += wq[TA_N_VEL + i] * r[i];

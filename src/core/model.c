@@ -157,7 +157,7 @@ int ta_euler_jacobian(const ta_mat3 *p, ta_real j[3][3])
     return 0;
 }
 
-int ta_attitude_residual(int model, const ta_mat3 *c_b1n, const ta_mat3 *c_b2n,
+int ta_attitude_residual(int model, int euler_rows, const ta_mat3 *c_b1n, const ta_mat3 *c_b2n,
                          const ta_mat3 *e_phi, const ta_mat3 *c_hat, ta_real r[3], ta_real j[3][3])
 {
     ta_mat3 a, p;
@@ -178,6 +178,19 @@ int ta_attitude_residual(int model, const ta_mat3 *c_b1n, const ta_mat3 *c_b2n,
         int i, k;
         ta_mat3_mult(c_b2n, &p, &m);   /* C_b2^n P^T */
         ta_dcm_to_rotvec(&m, r);
+        if (euler_rows) {
+            ta_real rr[3];
+            if (ta_euler_jacobian(&p, j) != 0) {
+                return -1;
+            }
+            for (i = 0; i < 3; ++i) {
+                rr[i] = j[i][0] * r[0] + j[i][1] * r[1] + j[i][2] * r[2];
+            }
+            for (i = 0; i < 3; ++i) {
+                r[i] = rr[i];
+            }
+            return 0;
+        }
         for (i = 0; i < 3; ++i) {
             for (k = 0; k < 3; ++k) {
                 j[i][k] = (i == k) ? 1 : 0;

@@ -43,11 +43,14 @@ int ta_euler_jacobian(const ta_mat3 *p, ta_real j[3][3]);
  * Attitude residual and its Jacobian for the model, about the prediction
  * P = E C_b1^n C_hat, with e_phi = E = exp(-[phi x]) and c_hat the whole misalignment estimate
  * (mu included), both computed once per fusion by the caller:
- *   dcm:   r = log(C_b2^n P^T) (rotation vector in n), J = I;
+ *   dcm:   r = log(C_b2^n P^T) (rotation vector in n), J = I; with euler_rows nonzero
+ *          r = J log(C_b2^n P^T) and J the Euler Jacobian above (rows of Euler increments:
+ *          rounded Euler angles have independent errors per angle, not per axis of n);
  *   paper: r = Euler(C_b2^n) - Euler(P) (theta, gamma, psi; gamma and psi wrapped), J as above.
- * The measurement is r = J (C_b1^n mu - dphi). Returns 0, or -1 if singular (paper model).
+ * The measurement is r = J (C_b1^n mu - dphi). Returns 0, or -1 if J is singular (the paper
+ * model, or euler_rows).
  */
-int ta_attitude_residual(int model, const ta_mat3 *c_b1n, const ta_mat3 *c_b2n,
+int ta_attitude_residual(int model, int euler_rows, const ta_mat3 *c_b1n, const ta_mat3 *c_b2n,
                          const ta_mat3 *e_phi, const ta_mat3 *c_hat, ta_real r[3], ta_real j[3][3]);
 
 #endif

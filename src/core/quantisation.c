@@ -79,11 +79,10 @@ static ta_real one(ta_filter *f, int ins, int k, ta_real v, ta_real lsb, int wra
     f->qz_nu[ins][k] = nu;
     f->qz_var[ins][k] = var;
     f->qz_prev[ins][k] = v;
-    {
+    {   /* walk <= 1/2: l >= 2 */
         const ta_real walk = var < TA_R(0.25) ? (1 - ta_sqrt(1 - 4 * var)) / 2 : TA_R(0.5);
         l = walk * (ta_real)RUN_MAX > 1 ? 1 / walk : (ta_real)RUN_MAX;
     }
-    l = l < 1 ? 1 : l;
     g = l;
     for (m = 1; m <= PERIODS; ++m) {
         const ta_real r = (ta_real)runs[m - 1], lm = l * (ta_real)m;

@@ -64,11 +64,14 @@ int ta_vendor_has_status(int p)
 
 void ta_vendor_ids(int p, uint32_t *lo, uint32_t *hi)
 {
-    switch (p) {
-    case TA_PROFILE_SBG: *lo = 0x100u; *hi = 0x137u; break;
-    case TA_PROFILE_XSENS: *lo = 0x005u; *hi = 0x076u; break;
-    case TA_PROFILE_OXTS: *lo = 0x600u; *hi = 0x607u; break;
-    default: *lo = 0; *hi = TA_BUS_MSGS - 1; break;  /* twinalign: from bus.insN_base */
+    uint32_t ids[TA_VENDOR_MAX_IDS];
+    const int n = ta_vendor_id_list(p, ids);
+    int i;
+    *lo = 0;
+    *hi = TA_BUS_MSGS - 1;          /* twinalign: from bus.insN_base */
+    for (i = 0; i < n; ++i) {
+        *lo = i == 0 || ids[i] < *lo ? ids[i] : *lo;
+        *hi = i == 0 || ids[i] > *hi ? ids[i] : *hi;
     }
 }
 

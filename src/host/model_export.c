@@ -78,7 +78,7 @@ int ta_export_H(int model, const double c_b1n[9], const double c_b2n[9], const d
             H[i * TA_NX + TA_X_LEV + k] = w[a1] * (double)c1.m[a2][k] - w[a2] * (double)c1.m[a1][k];
         }
     }
-    if (ta_attitude_residual(model == 1 ? TA_MODEL_PAPER : TA_MODEL_DCM, &c1, &c2, &eye, &ch, r, j) != 0) {
+    if (ta_attitude_residual(model == 1 ? TA_MODEL_PAPER : TA_MODEL_DCM, 0, &c1, &c2, &eye, &ch, r, j) != 0) {
         return -1;
     }
     for (i = 0; i < 3; ++i) {

@@ -294,7 +294,7 @@ static void residual_at(ta_model model, m3 c1, m3 chat, const double dphi[3],
         }
     }
     ta_rotvec_to_dcm(zero, &eye);      /* exp(-[phi_hat x]) with phi_hat = 0 */
-    assert_int_equal(ta_attitude_residual(model, &tc1, &tc2, &eye, &tch, r, jac), 0);
+    assert_int_equal(ta_attitude_residual(model, 0, &tc1, &tc2, &eye, &tch, r, jac), 0);
     for (i = 0; i < 3; ++i) {
         r_out[i] = (double)r[i];
     }

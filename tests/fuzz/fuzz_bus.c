@@ -2,8 +2,8 @@
  * ta_bus_on_frame / ta_bus_poll with hostile traffic: frames whose IDs mostly hit the INSs'
  * (so the assembly, pairing and filter are reached), any length, flags and payload, receive
  * times that may stall or jump. An input whose length is not a multiple of 13 starts with a
- * header whose first byte picks each INS's profile (twinalign, SBG, Xsens, OxTS): the IDs are
- * then mostly that vendor's. Invariants: a call returns 0..TA_BUS_MAX_OUT frames, each of an
+ * header whose first byte picks each INS's profile (twinalign, SBG, Xsens, OxTS) and clock: the
+ * IDs are then mostly the ones the bus reads (ta_bus_rx_ids), picked by index. Invariants: a call returns 0..TA_BUS_MAX_OUT frames, each of an
  * output ID and 8 bytes; the estimate is never NaN nor converged while unhealthy.
  */
 #include <stdint.h>
@@ -14,22 +14,6 @@
 
 static ta_bus bus;
 
-/* Each vendor profile's IDs (dbc/vendor/), before the INS's id_offset. */
-static const uint32_t SBG_IDS[] = {0x100, 0x102, 0x110, 0x111, 0x130, 0x131, 0x132, 0x134,
-                                   0x135, 0x137};
-static const uint32_t XSENS_IDS[] = {0x05, 0x06, 0x07, 0x11, 0x21, 0x22, 0x71, 0x72, 0x76};
-static const uint32_t OXTS_IDS[] = {0x600, 0x601, 0x602, 0x603, 0x604, 0x607};
-
-static uint32_t ins_id(const ta_bus_config *bc, int ins, unsigned pick)
-{
-    switch (bc->profile[ins]) {
-    case TA_PROFILE_SBG: return bc->id_offset[ins] + SBG_IDS[pick % 10u];
-    case TA_PROFILE_XSENS: return bc->id_offset[ins] + XSENS_IDS[pick % 9u];
-    case TA_PROFILE_OXTS: return bc->id_offset[ins] + OXTS_IDS[pick % 6u];
-    default: return bc->ins_base[ins] + (uint32_t)(pick & 7u);
-    }
-}
-
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -37,6 +21,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     ta_bus_config bc;
     ta_config c;
     ta_can_frame out[TA_BUS_MAX_OUT];
+    uint32_t ids[TA_BUS_MAX_RX_IDS];
+    int n_ids = 0;
     size_t pos = 0;
     int64_t rx = 0;
     ta_bus_config_default(&bc);
@@ -49,6 +35,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         bc.clock[1] = (data[0] >> 5) & 1;
         bc.extended = 1;                 /* room for every offset */
         bc.id_offset[1] = 0x1000;
+        n_ids = ta_bus_rx_ids(&bc, ids);
     }
     FUZZ_REQUIRE(ta_bus_init(&bus, &bc, &c) == TA_OK);
     while (pos + 13 <= size) {
@@ -58,8 +45,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         pos += 13;
         memset(&fr, 0, sizeof fr);
         /* r[0]: which ID (INS1, INS2, output, anything); r[1]: length and flags; r[2..3] time */
-        fr.id = (r[0] & 0x80) ? (uint32_t)(r[0] & 0x7F) << 4 | (r[1] >> 4)
-                              : ins_id(&bc, (r[0] >> 3) & 1, (unsigned)(r[0] & 7) | (r[0] & 0x70u) >> 1);
+        fr.id = (r[0] & 0x80)  ? (uint32_t)(r[0] & 0x7F) << 4 | (r[1] >> 4)
+                : n_ids > 0    ? ids[(r[0] & 0x7F) % n_ids]
+                               : bc.ins_base[(r[0] >> 3) & 1] + (uint32_t)(r[0] & 7);
         fr.len = (r[1] & 8) ? (uint8_t)(r[1] & 7) : 8;
         fr.flags = (r[1] & 4) ? (uint8_t)(r[1] >> 4) : 0;
         if (bc.extended) {

@@ -34,12 +34,14 @@ def bus_records(capture_lines):
     return bytes(out)
 
 
-SBG_IDS = [0x100, 0x102, 0x110, 0x111, 0x130, 0x131, 0x132, 0x134, 0x135, 0x137]  # fuzz_bus's
+# what ta_bus_rx_ids gives fuzz_bus for SBG on both INSs (INS2 at offset 0x1000): INS1's IDs,
+# then INS2's, in dbc/vendor/sbg.dbc's order
+SBG_IDS = [0x100, 0x102, 0x110, 0x111, 0x130, 0x131, 0x132, 0x134, 0x135, 0x137]
 
 
 def vendor_records(capture_lines, ids, off2, profiles):
     """fuzz_bus input for vendor profiles: the header byte (profiles), then records whose id
-    selector indexes fuzz_bus's table of the vendor's IDs (bits 0-2 and 4-6)."""
+    selector is the index into ta_bus_rx_ids's list (INS1's IDs, then INS2's)."""
     out, last = bytearray([profiles]), None
     for line in capture_lines:
         ts, _, frame = line.split()[:3]
@@ -51,7 +53,7 @@ def vendor_records(capture_lines, ids, off2, profiles):
         payload = bytes.fromhex(data)
         dt = 0 if last is None else min(t - last, 0xFFFF)
         last = t
-        sel = ins << 3 | (idx & 7) | (idx >> 3) << 4
+        sel = ins * len(ids) + idx
         flags = 0 if len(payload) == 8 else 8 | len(payload)
         out += bytes([sel, flags]) + struct.pack("<H", dt) + b"\0" + payload.ljust(8, b"\0")
     return bytes(out)

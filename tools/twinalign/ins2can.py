@@ -64,18 +64,19 @@ def convert(ins1, ins2, out, pos_every=4, bases=(0x100, 0x110), extended=False, 
     gps0 = 345600.0 + int(rng.uniform(0.0, 100.0)) / 100.0
     if "oxts" not in profiles:
         gps0 += rng.uniform(0.0, 0.01)
+
+    def power_up(i):   # each unit powered up at its own time; INS2's clock wraps (2^32 us) mid-drive
+        return int(rng.uniform(1e6, 1e9)) if i == 0 else (1 << 32) - int(rng.uniform(2e8, 4e8))
+
     for i, prof in enumerate(profiles):
         if prof == "xsens":
-            power_up = int(rng.uniform(1e6, 1e9)) if i == 0 else (1 << 32) - int(rng.uniform(2e8, 4e8))
-            units.append(vendor.XsensUnit(vendor.load("xsens"), id_offsets[i], power_up, gps0,
+            units.append(vendor.XsensUnit(vendor.load("xsens"), id_offsets[i], power_up(i), gps0,
                                           delay_ms * 1e-3, jitter_ms * 1e-3, rng, pos_every))
         elif prof == "oxts":
             units.append(vendor.OxtsUnit(vendor.load("oxts"), id_offsets[i], gps0, delay_ms * 1e-3,
                                          jitter_ms * 1e-3, rng))
         elif prof == "sbg":
-            # each unit powered up at its own time; INS2's clock wraps (2^32 us) mid-drive
-            power_up = int(rng.uniform(1e6, 1e9)) if i == 0 else (1 << 32) - int(rng.uniform(2e8, 4e8))
-            units.append(vendor.SbgUnit(vendor.load("sbg"), id_offsets[i], power_up, gps0,
+            units.append(vendor.SbgUnit(vendor.load("sbg"), id_offsets[i], power_up(i), gps0,
                                         delay_ms * 1e-3, jitter_ms * 1e-3, rng, pos_every))
         elif prof == "twinalign":
             units.append(None)

@@ -52,24 +52,44 @@ def _wrap_pi(a):
     return (a + np.pi) % (2 * np.pi) - np.pi
 
 
-class SbgUnit:
-    """One SBG unit: its clock (power-up offset, GPS time) and its frames per epoch."""
+def gps_datetime(tow_s, leap_s=0):
+    """The calendar time of GPS time of week tow_s in GPS_WEEK, leap_s seconds earlier (18 for
+    UTC)."""
+    epoch = datetime.datetime(1980, 1, 6)
+    return epoch + datetime.timedelta(weeks=GPS_WEEK, seconds=tow_s - leap_s)
 
-    def __init__(self, db, id_offset, power_up_us, gps0_s, delay_s, jitter_s, rng, pos_every,
-                 status_every=40, utc_every=200):
+
+class _Unit:
+    def __init__(self, db, id_offset, rng, delay_s, jitter_s, pos_every):
         self.db, self.off, self.rng = db, id_offset, rng
-        self.power_up_us, self.gps0_s = power_up_us, gps0_s
         self.delay_s, self.jitter_s, self.pos_every = delay_s, jitter_s, pos_every
-        self.status_every, self.utc_every = status_every, utc_every
 
     def _frame(self, name, raw):
         m = self.db.get_message_by_name(name)
         return self.off + m.frame_id, m.encode(raw, scaling=False, strict=True)
 
+    def _stamp(self, t):
+        """The unit's 32-bit power-up microsecond clock at t (power_up_us: its value at t = 0)."""
+        return (self.power_up_us + int(round(t * 1e6))) % (1 << 32)
+
+    def _send(self, t, out):
+        t0 = t + self.delay_s + self.rng.uniform(0.0, self.jitter_s)
+        return [(t0 + j * FRAME_S, fid, data) for j, (fid, data) in enumerate(out)]
+
+
+class SbgUnit(_Unit):
+    """One SBG unit: its clock (power-up offset, GPS time) and its frames per epoch."""
+
+    def __init__(self, db, id_offset, power_up_us, gps0_s, delay_s, jitter_s, rng, pos_every,
+                 status_every=40, utc_every=200):
+        super().__init__(db, id_offset, rng, delay_s, jitter_s, pos_every)
+        self.power_up_us, self.gps0_s = power_up_us, gps0_s
+        self.status_every, self.utc_every = status_every, utc_every
+
     def frames(self, k, row):
         """[(receive time [s], id, data)] of epoch k (CSV row `row`, a dict)."""
         t = row["t"]
-        stamp = (self.power_up_us + int(round(t * 1e6))) % (1 << 32)
+        stamp = self._stamp(t)
         roll, pitch = np.radians(row["roll_deg"]), np.radians(row["pitch_deg"])
         yaw = _wrap_pi(np.radians(row["heading_deg"]))
         q = np.round(quaternion(roll, pitch, yaw) * 32767).astype(int)
@@ -94,29 +114,7 @@ class SbgUnit:
         out.append(self._frame("EKF_VEL_NED", {
             "VELOCITY_N": int(round(row["vel_n"] * 100)), "VELOCITY_E": int(round(row["vel_e"] * 100)),
             "VELOCITY_D": int(round(-row["vel_u"] * 100))}))
-        t0 = t + self.delay_s + self.rng.uniform(0.0, self.jitter_s)
-        return [(t0 + j * FRAME_S, fid, data) for j, (fid, data) in enumerate(out)]
-
-
-def gps_datetime(tow_s, leap_s=0):
-    """The calendar time of GPS time of week tow_s in GPS_WEEK, leap_s seconds earlier (18 for
-    UTC)."""
-    epoch = datetime.datetime(1980, 1, 6)
-    return epoch + datetime.timedelta(weeks=GPS_WEEK, seconds=tow_s - leap_s)
-
-
-class _Unit:
-    def __init__(self, db, id_offset, rng, delay_s, jitter_s, pos_every):
-        self.db, self.off, self.rng = db, id_offset, rng
-        self.delay_s, self.jitter_s, self.pos_every = delay_s, jitter_s, pos_every
-
-    def _frame(self, name, raw):
-        m = self.db.get_message_by_name(name)
-        return self.off + m.frame_id, m.encode(raw, scaling=False, strict=True)
-
-    def _send(self, t, out):
-        t0 = t + self.delay_s + self.rng.uniform(0.0, self.jitter_s)
-        return [(t0 + j * FRAME_S, fid, data) for j, (fid, data) in enumerate(out)]
+        return self._send(t, out)
 
 
 class XsensUnit(_Unit):
@@ -129,7 +127,7 @@ class XsensUnit(_Unit):
 
     def frames(self, k, row):
         t = row["t"]
-        stamp = (self.power_up_us + int(round(t * 1e6))) % (1 << 32)
+        stamp = self._stamp(t)
         utc = gps_datetime(self.gps0_s + t, LEAP_S)
         heading = np.radians(row["heading_deg"])
         q = quaternion(np.radians(row["roll_deg"]), -np.radians(row["pitch_deg"]),
