@@ -153,13 +153,15 @@ typedef struct {
     uint32_t incomplete;       /**< epochs timed out or evicted before completion */
     uint32_t invalid;          /**< epochs with validity bits clear */
     uint32_t no_position;      /**< epochs without a usable position */
-    uint32_t late;             /**< epochs not after their INS's previous one */
+    uint32_t late;             /**< epochs (transfer mode: IMU samples) not after their INS's
+                                    previous one */
     uint32_t clock_restarts;   /**< time tags that went back more than 1 s */
     uint32_t epochs[2];        /**< complete epochs per INS */
     uint32_t paired;           /**< INS1 epochs paired (exact + interpolated) */
     uint32_t interpolated;     /**< of which interpolated */
     uint32_t unpaired;         /**< INS1 epochs without INS2 around them */
-    uint32_t step_errors;      /**< paired epochs ta_step refused */
+    uint32_t step_errors;      /**< paired epochs ta_step refused (transfer mode: IMU samples
+                                    ta_tx_imu refused other than as late) */
     uint32_t encode_clamped;   /**< output values saturated to their signal's range */
     uint32_t outputs;          /**< frames returned for transmission */
     uint32_t no_clock;         /**< vendor epochs before their unit's clock was tied to GPS time

@@ -277,8 +277,12 @@ static void take_imu(ta_bus *b, int msg, const ta_can_frame *fr, int64_t now)
         u->dvel[2] = p.v[3];
         fused = b->tx->count.fused;
         st = ta_tx_imu(b->tx, u);
-        if (st < 0) {
+        if (st == TA_ERR_TIME_ORDER) {
             ++b->count.late;
+            return;
+        }
+        if (st < 0) {            /* too soon after the last one, or an increment beyond bounds */
+            ++b->count.step_errors;
             return;
         }
         b->imu.have_t = 1;

@@ -777,6 +777,17 @@ static void test_imu_pair_transfer_alignment(void **state)
     assert_int_equal(bus.count.wrong_layout, 1);
     assert_int_equal(bus.count.epochs[1], 61);
     assert_true(ta_bus_alive(&bus, 1));
+    /* the slave refuses a sample at the last one's time (late) and one 2 ms after it (a step
+     * below half the 10 ms period): counted apart, neither taken */
+    assert_int_equal(bus.count.late + bus.count.step_errors, 0);
+    imu_frames(5, t0 + 620000u, f);
+    feed(f, 2, (int64_t)t0 + 640000);
+    assert_int_equal(bus.count.late, 1);
+    imu_frames(6, t0 + 622000u, f);
+    feed(f, 2, (int64_t)t0 + 642000);
+    assert_int_equal(bus.count.step_errors, 1);
+    assert_int_equal(bus.count.epochs[1], 61);
+    assert_int_equal(tx.count.imu, 61);
 }
 
 int main(void)
