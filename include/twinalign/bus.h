@@ -36,7 +36,8 @@
  * the two INS2 epochs around it when they are at most pair_max_span_us apart; INS1 epochs wait
  * (up to TA_BUS_PAIR_QUEUE of them) for INS2 to pass their time tag; those INS2 cannot bracket
  * are dropped (unpaired). A stream without a complete
- * epoch for stream_timeout_us is not alive (status bit); the filter then simply gets no epochs,
+ * epoch for stream_timeout_us (or three of its own epoch periods, for a stream slower than
+ * that) is not alive (status bit); the filter then simply gets no epochs,
  * and resumes through its gap handling (TA_GAP) when both are back: never an interpolation
  * across the silence.
  *
@@ -136,7 +137,8 @@ typedef struct {
     uint32_t out_base;          /**< first ID of the nine outputs; 0x180 */
     int extended;               /**< nonzero: all IDs are 29-bit; default 0 (11-bit) */
     uint32_t epoch_timeout_us;  /**< incomplete epoch dropped after; default 20000 */
-    uint32_t stream_timeout_us; /**< stream not alive after this silence; default 50000 */
+    uint32_t stream_timeout_us; /**< stream not alive after this silence (or three of its epoch
+                                     periods, if longer); default 50000 */
     uint32_t pos_max_age_us;    /**< position advanced by velocity at most this long; 1000000 */
     uint32_t pair_max_span_us;  /**< INS2 interpolated over at most this; default 20000 */
     uint32_t out_period_us;     /**< estimate outputs; default 100000 (10 Hz); 0 = never */
@@ -199,6 +201,7 @@ typedef struct {
     ta_real pos_vel[3];        /* velocity at pos_t_us */
     int alive;
     int64_t last_rx_us;        /* receive time of the last complete epoch */
+    int64_t period_us;         /* the intervals between complete epochs, followed (0: none) */
     /* a vendor profile's group being assembled (bus.c, "vendor groups") */
     int grp_open;
     uint16_t grp_have;         /* bit per TA_VP_* part */
@@ -346,8 +349,8 @@ void ta_bus_report(ta_bus *b, uint32_t flags, uint32_t latency_us);
  */
 int ta_bus_rx_ids(const ta_bus_config *c, uint32_t ids[TA_BUS_MAX_RX_IDS]);
 
-/** Nonzero if INS ins (0 = INS1, 1 = INS2) completed an epoch within stream_timeout_us of the
- * last receive time. */
+/** Nonzero if INS ins (0 = INS1, 1 = INS2) completed an epoch within stream_timeout_us (or three
+ * of its epoch periods, if longer) of the last receive time. */
 int ta_bus_alive(const ta_bus *b, int ins);
 
 #ifdef __cplusplus

@@ -45,6 +45,7 @@
 #ifndef TWINALIGN_TRANSFER_H
 #define TWINALIGN_TRANSFER_H
 
+#include <stddef.h>
 #include <stdint.h>
 
 #include "twinalign/twinalign.h"
@@ -138,7 +139,7 @@ typedef struct {
 } ta_tx_point;
 
 /** The transfer filter. Treat as opaque. */
-typedef struct {
+typedef struct ta_tx_s {
     ta_tx_config cfg;
     ta_real x[TA_TX_NX];
     ta_ud cov;                    /* covariance of x, factorised */
@@ -231,6 +232,37 @@ int ta_tx_biases(const ta_tx *f, ta_real bg[3], ta_real sigma_bg[3], ta_real ba[
 /** The slave's attitude compensated into INS1's frame, C_hat_b2^n C_hat_b2^b1^T, as roll,
  * pitch, heading [rad] (conventions.md). TA_ERR_ARG before the slave started. */
 int ta_tx_attitude(const ta_tx *f, ta_real *roll, ta_real *pitch, ta_real *heading);
+
+/** Size in bytes of the calibration blob of ta_tx_save (fixed for a build). */
+size_t ta_tx_blob_size(void);
+
+/**
+ * Serialise what outlives a restart into buf: the configuration, the misalignment, time offset,
+ * lever arm and bias estimates, the covariance of the states from the biases on (the trailing
+ * block of the factors), the counters and the last fusion's tag; little-endian, versioned
+ * ("TATX"), ending in a CRC-32 (zlib's). The slave's attitude and velocity are not in it. O(n^2).
+ * Returns the number of bytes written, or 0 if an argument is NULL, cap < ta_tx_blob_size(),
+ * or the state is not finite (it is never saved).
+ */
+size_t ta_tx_save(const ta_tx *f, uint8_t *buf, size_t cap);
+
+/**
+ * Start f from a blob of ta_tx_save (same scalar type and version), checked whole before f is
+ * touched: as ta_tx_init with the blob's configuration, then the calibration restored. The slave
+ * starts from the next INS1 record (as after an IMU gap), on a new time line (any first IMU
+ * sample and INS1 record are taken); the biases keep their means but reopen to their prior
+ * variances (a MEMS IMU's turn-on bias changes between power-ups); the misalignment, time
+ * offset and lever arm keep theirs, and the estimate reads as initialised. O(n^2).
+ * Returns TA_OK, TA_ERR_ARG (NULL), TA_ERR_BLOB_SIZE (len too short), TA_ERR_BLOB_FORMAT
+ * (magic, version, scalar type, an invalid configuration, a value out of its range: a
+ * misalignment quaternion off unit norm, a time offset beyond 1 s, a lever arm beyond 100 m, a
+ * variance not in (0, 1e6]) or TA_ERR_BLOB_CRC.
+ */
+int ta_tx_restore(ta_tx *f, const uint8_t *buf, size_t len);
+
+/** Whether two configurations are the same, value for value (a restored calibration is only
+ * taken under the settings it was saved with). NULL gives 0. O(1). */
+int ta_tx_config_equal(const ta_tx_config *a, const ta_tx_config *b);
 
 #ifdef __cplusplus
 }

@@ -13,8 +13,10 @@ set(TA_CORE_SOURCES
   quantisation.c
   strapdown.c
   transfer.c
+  transfer_blob.c
   estimate.c
   blob.c
+  blob_io.c
   interp.c
   ud.c
   bus.c

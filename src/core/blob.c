@@ -11,72 +11,13 @@
 #include <stdint.h>
 #include <string.h>
 
+#include "blob_io.h"
 #include "internal.h"
 #include "twinalign/keys.h"
 
 #define TA_BLOB_VERSION 5u
-#define HEADER 8
+#define HEADER TA_BLOB_HEADER
 
-enum io_mode { IO_SAVE, IO_CHECK, IO_LOAD };
-enum check { ANY, FINITE, POSITIVE, NONNEG };
-
-typedef struct {
-    enum io_mode mode;
-    uint8_t *out;
-    const uint8_t *in;
-    size_t n;
-    int bad;            /* a value failed its check */
-    /* checking the covariance takes two passes: the first keeps D, the second sums
-     * P_ii = D_i + sum_k>i U_ik^2 D_k as U goes by */
-    int have_d;
-    ta_real d[TA_NX], p[TA_NX];
-} io_t;
-
-static void io_bytes(io_t *io, uint8_t *b, size_t k)
-{
-    size_t i;
-    for (i = 0; i < k; ++i, ++io->n) {
-        if (io->mode == IO_SAVE) {
-            io->out[io->n] = b[i];
-        } else if (io->mode == IO_CHECK || io->mode == IO_LOAD) {
-            b[i] = io->in[io->n];
-        }
-    }
-}
-
-static uint32_t io_u32(io_t *io, uint32_t *v, uint32_t max)
-{
-    uint8_t b[4];
-    uint32_t x = *v;
-    int i;
-    for (i = 0; i < 4; ++i) {
-        b[i] = (uint8_t)(x >> (8 * i));
-    }
-    io_bytes(io, b, 4);
-    x = (uint32_t)b[0] | (uint32_t)b[1] << 8 | (uint32_t)b[2] << 16 | (uint32_t)b[3] << 24;
-    if (io->mode == IO_CHECK && x > max) {
-        io->bad = 1;
-    }
-    if (io->mode == IO_LOAD) {
-        *v = x;
-    }
-    return x;
-}
-
-static int64_t io_i64(io_t *io, int64_t *v)
-{
-    uint32_t lo = (uint32_t)((uint64_t)*v & 0xFFFFFFFFu), hi = (uint32_t)((uint64_t)*v >> 32);
-    uint64_t u;
-    int64_t x;
-    lo = io_u32(io, &lo, 0xFFFFFFFFu);
-    hi = io_u32(io, &hi, 0xFFFFFFFFu);
-    u = ((uint64_t)hi << 32) | lo;
-    memcpy(&x, &u, sizeof x); /* two's complement, without an implementation-defined cast */
-    if (io->mode == IO_LOAD) {
-        *v = x;
-    }
-    return x;
-}
 
 /* The time line of a restored state: tags within range, the last fusion's mean time not after
  * the last epoch nor further back than a batch can reach (16 epochs of 60 s at most: 1000 s;
@@ -89,44 +30,6 @@ static int time_line_valid(int64_t t_last, int64_t t_fused, int64_t acc_dt, uint
         return 0;
     }
     return acc_dt >= 0 && (n_vel == 0 ? acc_dt == 0 : acc_dt / (int64_t)n_vel <= t_last - t_fused);
-}
-
-static ta_real io_real(io_t *io, ta_real *v, enum check c)
-{
-#if defined(TA_USE_FLOAT) && TA_USE_FLOAT
-    uint32_t b;
-    ta_real x;
-    memcpy(&b, v, sizeof b);
-    b = io_u32(io, &b, 0xFFFFFFFFu);
-    memcpy(&x, &b, sizeof x);
-#else
-    uint64_t b;
-    uint32_t lo, hi;
-    ta_real x;
-    memcpy(&b, v, sizeof b);
-    lo = (uint32_t)b;
-    hi = (uint32_t)(b >> 32);
-    lo = io_u32(io, &lo, 0xFFFFFFFFu);
-    hi = io_u32(io, &hi, 0xFFFFFFFFu);
-    b = ((uint64_t)hi << 32) | lo;
-    memcpy(&x, &b, sizeof x);
-#endif
-    if (io->mode == IO_CHECK && ((c != ANY && !ta_finite(x)) || (c == POSITIVE && !(x > 0)) ||
-                                 (c == NONNEG && !(x >= 0)))) {
-        io->bad = 1;
-    }
-    if (io->mode == IO_LOAD) {
-        *v = x;
-    }
-    return x;
-}
-
-static void io_reals(io_t *io, ta_real *v, int n, enum check c)
-{
-    int i;
-    for (i = 0; i < n; ++i) {
-        io_real(io, &v[i], c);
-    }
 }
 
 /* The configuration's persisted keys, in their blob order (keys.c, column blob): a real for
@@ -148,19 +51,19 @@ static void walk_config(io_t *io, ta_config *cfg)
             void *p = ta_key_field(&keys[i], cfg, ins);
             if (keys[i].kind == TA_KEY_REAL) {
                 ta_real v = *(ta_real *)p;
-                v = io_real(io, &v, ANY);
+                v = ta_io_real(io, &v, ANY);
                 if (io->mode != IO_SAVE) {
                     *(ta_real *)p = v;
                 }
             } else if (keys[i].kind == TA_KEY_ENUM) {
                 uint32_t v = (uint32_t)*(int *)p;
-                v = io_u32(io, &v, keys[i].ihi);
+                v = ta_io_u32(io, &v, keys[i].ihi);
                 if (io->mode != IO_SAVE) {
                     *(int *)p = v <= keys[i].ihi ? (int)v : TA_MODEL_DCM;
                 }
             } else {
                 uint32_t v = *(uint32_t *)p;
-                v = io_u32(io, &v, keys[i].ihi);
+                v = ta_io_u32(io, &v, keys[i].ihi);
                 if (io->mode != IO_SAVE) {
                     *(uint32_t *)p = v;
                 }
@@ -182,21 +85,21 @@ static void walk(io_t *io, ta_filter *f, ta_config *cfg)
     int j, k;
     walk_config(io, cfg);
     for (j = 0; j < TA_NX; ++j) {
-        const ta_real x = io_real(io, &f->x[j], FINITE);
+        const ta_real x = ta_io_real(io, &f->x[j], FINITE);
         if (io->mode == IO_CHECK && !(x * x <= 100 * ta_var_ceiling(j))) {
             io->bad = 1;     /* an error state ten ceiling sigmas out is no state */
         }
     }
     for (j = 0; j < TA_NX; ++j) {
         for (k = 0; k < j; ++k) {  /* column j of U: U_kj */
-            const ta_real u = io_real(io, &f->cov.ut[j][k], FINITE);
+            const ta_real u = ta_io_real(io, &f->cov.ut[j][k], FINITE);
             if (io->mode == IO_CHECK && io->have_d) {
                 io->p[k] += u * u * io->d[j];
             }
         }
     }
     for (j = 0; j < TA_NX; ++j) {
-        const ta_real d = io_real(io, &f->cov.d[j], POSITIVE);
+        const ta_real d = ta_io_real(io, &f->cov.d[j], POSITIVE);
         if (io->mode == IO_CHECK && !io->have_d) {
             io->d[j] = d;
         } else if (io->mode == IO_CHECK) {
@@ -209,62 +112,62 @@ static void walk(io_t *io, ta_filter *f, ta_config *cfg)
     {
         ta_real qn = 0;                       /* a unit quaternion, or nothing to trust */
         for (j = 0; j < 4; ++j) {
-            const ta_real q = io_real(io, &f->q_hat[j], FINITE);
+            const ta_real q = ta_io_real(io, &f->q_hat[j], FINITE);
             qn += q * q;
         }
         if (io->mode == IO_CHECK && !(ta_fabs(qn - 1) <= TA_R(1e-4))) {
             io->bad = 1;
         }
     }
-    io_reals(io, f->vel1_last, 3, FINITE);
-    io_reals(io, f->f_last, 3, FINITE);
-    io_reals(io, &f->q_pending[TA_NY], TA_NX - TA_NY, NONNEG);
-    io_reals(io, f->acc_r, 5, FINITE);
-    io_reals(io, f->acc_f, 3, FINITE);
-    io_reals(io, f->acc_v, 3, FINITE);
+    ta_io_reals(io, f->vel1_last, 3, FINITE);
+    ta_io_reals(io, f->f_last, 3, FINITE);
+    ta_io_reals(io, &f->q_pending[TA_NY], TA_NX - TA_NY, NONNEG);
+    ta_io_reals(io, f->acc_r, 5, FINITE);
+    ta_io_reals(io, f->acc_f, 3, FINITE);
+    ta_io_reals(io, f->acc_v, 3, FINITE);
     for (j = 0; j < 3; ++j) {
-        io_reals(io, f->acc_c1[j], 3, FINITE);
-        io_reals(io, f->jac[j], 3, FINITE);
+        ta_io_reals(io, f->acc_c1[j], 3, FINITE);
+        ta_io_reals(io, f->jac[j], 3, FINITE);
     }
-    io_real(io, &f->acc_lat, FINITE);
-    io_real(io, &f->acc_alt, FINITE);
-    io_reals(io, f->acc_hv[0], 4, FINITE);
-    io_reals(io, f->acc_hv[1], 4, FINITE);
-    io_reals(io, f->acc_ha, 3, FINITE);
+    ta_io_real(io, &f->acc_lat, FINITE);
+    ta_io_real(io, &f->acc_alt, FINITE);
+    ta_io_reals(io, f->acc_hv[0], 4, FINITE);
+    ta_io_reals(io, f->acc_hv[1], 4, FINITE);
+    ta_io_reals(io, f->acc_ha, 3, FINITE);
     for (j = 0; j < 3; ++j) {
-        io_reals(io, f->c1_prev[j], 3, FINITE);
+        ta_io_reals(io, f->c1_prev[j], 3, FINITE);
     }
-    io_reals(io, f->v1_prev, 3, FINITE);
-    io_reals(io, f->w_mid, 3, FINITE);
-    io_reals(io, f->a_mid, 3, FINITE);
-    t_last = io_i64(io, &f->t_last_us);
-    t_fused = io_i64(io, &f->t_fused_us);
-    acc_dt = io_i64(io, &f->acc_dt_us);
-    init = io_u32(io, &init, 1);
+    ta_io_reals(io, f->v1_prev, 3, FINITE);
+    ta_io_reals(io, f->w_mid, 3, FINITE);
+    ta_io_reals(io, f->a_mid, 3, FINITE);
+    t_last = ta_io_i64(io, &f->t_last_us);
+    t_fused = ta_io_i64(io, &f->t_fused_us);
+    acc_dt = ta_io_i64(io, &f->acc_dt_us);
+    init = ta_io_u32(io, &init, 1);
     if (io->mode == IO_LOAD) {
         f->initialised = (int)init;
     }
-    io_u32(io, &f->since_noise, 0xFFFFFFFFu);
-    io_u32(io, &f->gated_run[0], 0xFFFFFFFFu);
-    io_u32(io, &f->gated_run[1], 0xFFFFFFFFu);
+    ta_io_u32(io, &f->since_noise, 0xFFFFFFFFu);
+    ta_io_u32(io, &f->gated_run[0], 0xFFFFFFFFu);
+    ta_io_u32(io, &f->gated_run[1], 0xFFFFFFFFu);
     {
         uint32_t fok = (uint32_t)(f->f_last_ok != 0);
         ok = (uint32_t)(f->prev_ok != 0);
         mok = (uint32_t)(f->mid_ok != 0);
-        ok = io_u32(io, &ok, 1);
-        mok = io_u32(io, &mok, 1);
-        fok = io_u32(io, &fok, 1);
+        ok = ta_io_u32(io, &ok, 1);
+        mok = ta_io_u32(io, &mok, 1);
+        fok = ta_io_u32(io, &fok, 1);
         if (io->mode == IO_LOAD) {
             f->prev_ok = (int)ok;
             f->mid_ok = (int)mok;
             f->f_last_ok = (int)fok;
         }
     }
-    t_start = io_i64(io, &f->t_start_us);
-    shift = io_i64(io, &f->shift_us);
-    n_vel = io_u32(io, &f->n_vel, 16);
-    n_att = io_u32(io, &f->n_att, 16);
-    n_f = io_u32(io, &f->n_f, 16);
+    t_start = ta_io_i64(io, &f->t_start_us);
+    shift = ta_io_i64(io, &f->shift_us);
+    n_vel = ta_io_u32(io, &f->n_vel, 16);
+    n_att = ta_io_u32(io, &f->n_att, 16);
+    n_f = ta_io_u32(io, &f->n_f, 16);
     /* a time line without a rate yet (no previous epoch, or only its first) has fused what it
      * summed: epochs summed without a rate would reach the fusion as the rate-less one, which
      * is fused alone (filter.c), or not at all */
@@ -276,20 +179,20 @@ static void walk(io_t *io, ta_filter *f, ta_config *cfg)
         io->bad = 1;
     }
     for (i = 0; i < sizeof counters / sizeof counters[0]; ++i) {
-        io_u32(io, counters[i], 0xFFFFFFFFu);
+        ta_io_u32(io, counters[i], 0xFFFFFFFFu);
     }
     /* version 5: the quantisation weights (quantisation.c) */
-    io_reals(io, f->acc_w, 5, NONNEG);
+    ta_io_reals(io, f->acc_w, 5, NONNEG);
     for (j = 0; j < 2; ++j) {
-        io_reals(io, f->qz_prev[j], 5, FINITE);
-        io_reals(io, f->qz_nu[j], 5, FINITE);
-        io_reals(io, f->qz_var[j], 5, NONNEG);
+        ta_io_reals(io, f->qz_prev[j], 5, FINITE);
+        ta_io_reals(io, f->qz_nu[j], 5, FINITE);
+        ta_io_reals(io, f->qz_var[j], 5, NONNEG);
         for (k = 0; k < 5; ++k) {
             size_t m;
             for (m = 0; m < TA_QZ_PERIODS; ++m) {   /* a change and its run in one word */
                 uint32_t w = (uint32_t)(uint16_t)f->qz_hist[j][k][m] |
                              (uint32_t)f->qz_runs[j][k][m] << 16;
-                w = io_u32(io, &w, 0xFFFFFFFFu);
+                w = ta_io_u32(io, &w, 0xFFFFFFFFu);
                 if (io->mode == IO_LOAD) {
                     const uint16_t h = (uint16_t)(w & 0xFFFFu);
                     f->qz_hist[j][k][m] = (int16_t)(h >= 0x8000u ? (int32_t)h - 0x10000 : (int32_t)h);
@@ -342,57 +245,25 @@ size_t ta_save(const ta_filter *f, uint8_t *buf, size_t cap)
     /* the walk takes a non-const filter for loading; in IO_SAVE it only reads it */
     ta_filter *src = (ta_filter *)(uintptr_t)f; /* NOLINT(performance-no-int-to-ptr) */
     io_t io;
-    uint32_t crc;
-    int i;
     if (f == NULL || buf == NULL || cap < ta_blob_size() || !ta_filter_finite(f)) {
         return 0; /* a broken state is never saved */
     }
-    buf[0] = 'T';
-    buf[1] = 'A';
-    buf[2] = 'F';
-    buf[3] = 'S';
-    buf[4] = (uint8_t)(TA_BLOB_VERSION & 0xFF);
-    buf[5] = (uint8_t)(TA_BLOB_VERSION >> 8);
-    buf[6] = (uint8_t)sizeof(ta_real);
-    buf[7] = (uint8_t)TA_NX;
-    memset(&io, 0, sizeof io);
-    io.mode = IO_SAVE;
-    io.out = buf;
-    io.n = HEADER;
-    io.bad = 0;
+    ta_blob_begin(&io, buf, "TAFS", TA_BLOB_VERSION, TA_NX);
     walk(&io, src, &src->cfg);
-    crc = ta_crc32(buf, io.n);
-    for (i = 0; i < 4; ++i) {
-        buf[io.n++] = (uint8_t)(crc >> (8 * i));
-    }
-    return io.n;
+    return ta_blob_seal(&io);
 }
 
 ta_status ta_restore(ta_filter *f, const uint8_t *buf, size_t len)
 {
-    const size_t size = ta_blob_size();
     ta_config cfg;
     io_t io;
-    uint32_t crc;
+    ta_status st;
     int i;
     if (f == NULL || buf == NULL) {
         return TA_ERR_ARG;
     }
-    if (len < HEADER) {
-        return TA_ERR_BLOB_SIZE;
-    }
-    if (buf[0] != 'T' || buf[1] != 'A' || buf[2] != 'F' || buf[3] != 'S' ||
-        (buf[4] | (buf[5] << 8)) != (int)TA_BLOB_VERSION || buf[6] != sizeof(ta_real) ||
-        buf[7] != TA_NX) {
-        return TA_ERR_BLOB_FORMAT;
-    }
-    if (len < size) {
-        return TA_ERR_BLOB_SIZE;
-    }
-    crc = (uint32_t)buf[size - 4] | (uint32_t)buf[size - 3] << 8 | (uint32_t)buf[size - 2] << 16 |
-          (uint32_t)buf[size - 1] << 24;
-    if (crc != ta_crc32(buf, size - 4)) {
-        return TA_ERR_BLOB_CRC;
+    if ((st = ta_blob_open(buf, len, "TAFS", TA_BLOB_VERSION, TA_NX, ta_blob_size())) != TA_OK) {
+        return st;
     }
     /* passes 1 and 2: check every value (the second with D known, for the variances); f is
      * only read for addresses */

@@ -115,6 +115,29 @@ int ta_bus_rx_ids(const ta_bus_config *c, uint32_t ids[TA_BUS_MAX_RX_IDS])
     return n;
 }
 
+/* How long INS s may be silent and still be alive: stream_timeout_us, or three of its own
+ * epoch periods for a stream slower than that (a 10 Hz master would read silent between its
+ * epochs otherwise). */
+static int64_t silence_allowed(const ta_bus *b, const ta_bus_ins *s)
+{
+    const int64_t own = 3 * s->period_us, cfg = (int64_t)b->cfg.stream_timeout_us;
+    return own > cfg ? own : cfg;
+}
+
+/* A complete epoch of INS s received at now: alive, and its period followed (1/8 of each
+ * interval's change; an interval beyond four allowed silences is an outage, not the rate). */
+static void heard(const ta_bus *b, ta_bus_ins *s, int64_t now)
+{
+    if (s->alive) {
+        const int64_t d = now - s->last_rx_us;
+        if (d > 0 && d <= 4 * silence_allowed(b, s)) {
+            s->period_us = s->period_us == 0 ? d : s->period_us + (d - s->period_us) / 8;
+        }
+    }
+    s->alive = 1;
+    s->last_rx_us = now;
+}
+
 int ta_bus_alive(const ta_bus *b, int ins)
 {
     const ta_bus_ins *s;
@@ -122,7 +145,7 @@ int ta_bus_alive(const ta_bus *b, int ins)
         return 0;
     }
     s = &b->ins[ins];
-    return s->alive && b->last_rx_us - s->last_rx_us <= (int64_t)b->cfg.stream_timeout_us;
+    return s->alive && b->last_rx_us - s->last_rx_us <= silence_allowed(b, s);
 }
 
 /* ---- pairing ---------------------------------------------------------------------------- */
@@ -288,8 +311,7 @@ static void take_imu(ta_bus *b, int msg, const ta_can_frame *fr, int64_t now)
         b->imu.have_t = 1;
         b->imu.t_us = u->t_us;
         ++b->count.epochs[1];
-        s->alive = 1;
-        s->last_rx_us = now;
+        heard(b, s, now);
         after_tx(b, fused);
     }
 }
@@ -340,8 +362,7 @@ static void deliver(ta_bus *b, int ins, const ta_bus_slot *sl, int64_t now)
         return;
     }
     ++b->count.epochs[ins];
-    s->alive = 1;
-    s->last_rx_us = now;
+    heard(b, s, now);
     if (b->tx != NULL) {        /* transfer alignment: INS1's record to the slave's filter */
         const uint32_t fused = b->tx->count.fused;
         if (ta_tx_master(b->tx, t, &e->s) < 0) {
@@ -782,8 +803,9 @@ static int emit(ta_bus *b, int64_t now, ta_can_frame *out)
     const int due_out = b->cfg.out_period_us > 0 && initialised &&
                         (b->out_pending || now >= b->next_out_us);
     const unsigned both = (ta_bus_alive(b, 0) ? 1u : 0u) | (ta_bus_alive(b, 1) ? 2u : 0u);
-    /* both streams alive, yet nothing paired for a stream timeout: their time tags do not meet
-     * (different time bases, a jump of one clock); the estimate is held and the status says so */
+    /* both streams alive, yet nothing paired for the slower one's allowed silence: their time
+     * tags do not meet (different time bases, a jump of one clock); the estimate is held and
+     * the status says so */
     unsigned unpaired = 0;
     unsigned alive;
     if (both != 3u) {
@@ -792,7 +814,8 @@ static int emit(ta_bus *b, int64_t now, ta_can_frame *out)
         const int64_t since = b->have_paired && b->last_pair_rx_us > b->both_alive_since_us
                                   ? b->last_pair_rx_us
                                   : b->both_alive_since_us;
-        unpaired = now - since > (int64_t)b->cfg.stream_timeout_us ? 4u : 0u;
+        const int64_t a0 = silence_allowed(b, &b->ins[0]), a1 = silence_allowed(b, &b->ins[1]);
+        unpaired = now - since > (a0 > a1 ? a0 : a1) ? 4u : 0u;
     }
     alive = both | unpaired;
     /* a stream lost or back is news: the status goes out at once, not at the next second */

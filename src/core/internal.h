@@ -47,6 +47,13 @@ void ta_refresh_derived(ta_filter *f);
 /** CRC-32 (zlib's polynomial, reflected, init and final xor 0xFFFFFFFF) of n bytes. */
 uint32_t ta_crc32(const uint8_t *p, size_t n);
 
+struct ta_tx_s;
+/** Transfer filter (transfer.c): the biases decoupled from every other state at their prior
+ * variances, their means kept (a restored calibration: transfer_blob.c). O(TA_TX_NX). */
+void ta_tx_reopen_biases(struct ta_tx_s *f);
+/** Whether every state, factor and estimate of the transfer filter is finite. O(n^2). */
+int ta_tx_finite(const struct ta_tx_s *f);
+
 /**
  * One scalar measurement z = h x + v, var(v) = r, h given by its m nonzeros (idx, val):
  * Bierman's update of the factors, innovation gate (cfg.gate_sigma), the state correction

@@ -104,7 +104,7 @@ static const ta_key KEYS[] = {
     BUSKEY("epoch_timeout_ms", TA_KEY_MS, B(epoch_timeout_us), "ms", 20000u, 1, 1000000000u,
            "incomplete epochs dropped after [ms]"),
     BUSKEY("stream_timeout_ms", TA_KEY_MS, B(stream_timeout_us), "ms", 50000u, 1, 1000000000u,
-           "a stream silent this long is not alive [ms]"),
+           "a stream silent this long (or 3 of its epoch periods) is not alive [ms]"),
     BUSKEY("pos_max_age_ms", TA_KEY_MS, B(pos_max_age_us), "ms", 1000000u, 1, 1000000000u,
            "position advanced by velocity at most this long [ms]"),
     BUSKEY("pair_max_span_ms", TA_KEY_MS, B(pair_max_span_us), "ms", 20000u, 1, 1000000000u,

@@ -98,6 +98,15 @@ static void open_slave(ta_tx *f, const ta_mat3 *c1)
     }
 }
 
+void ta_tx_reopen_biases(ta_tx *f)
+{
+    int i;
+    for (i = 0; i < 3; ++i) {
+        decouple(f, TA_TX_BG + i, sq(f->cfg.gyro_bias_dph * DPH));
+        decouple(f, TA_TX_BA + i, sq(f->cfg.accel_bias_mg * 1000 * UG));
+    }
+}
+
 static void add_pending_noise(ta_tx *f)
 {
     ta_ud_add_pending(&f->cov, f->q_pending);
@@ -645,6 +654,11 @@ static int finite_state(const ta_tx *f)
         }
     }
     return ta_finite(f->dt);
+}
+
+int ta_tx_finite(const ta_tx *f)
+{
+    return finite_state(f);
 }
 
 int ta_tx_estimate(const ta_tx *f, ta_estimate *out)

@@ -11,11 +11,10 @@
 
 #define BLOB_MAX 8192
 
-int ta_state_save(const char *path, const ta_filter *f, char *err, size_t errlen)
+/* n bytes of blob (0: it could not be serialised) to path, atomically. */
+static int write_blob(const char *path, const uint8_t *blob, size_t n, char *err, size_t errlen)
 {
-    static uint8_t blob[BLOB_MAX];
     char tmp[4096], dir[4096];
-    const size_t n = ta_save(f, blob, sizeof blob);
     const char *slash;
     size_t off = 0;
     int fd;
@@ -68,12 +67,24 @@ int ta_state_save(const char *path, const ta_filter *f, char *err, size_t errlen
     return 0;
 }
 
-int ta_state_load(const char *path, const ta_config *cfg, ta_filter *f, char *why, size_t len)
+int ta_state_save(const char *path, const ta_filter *f, char *err, size_t errlen)
 {
-    static uint8_t blob[BLOB_MAX + 1];
-    static ta_filter trial;
+    static uint8_t blob[BLOB_MAX];
+    return write_blob(path, blob, ta_save(f, blob, sizeof blob), err, errlen);
+}
+
+int ta_tx_state_save(const char *path, const ta_tx *f, char *err, size_t errlen)
+{
+    static uint8_t blob[BLOB_MAX];
+    return write_blob(path, blob, ta_tx_save(f, blob, sizeof blob), err, errlen);
+}
+
+/* path into blob (cap bytes at most: one more than a state, to see a longer file). Returns 1
+ * with *n set, 0 (no such file) or -1 with why set. */
+static int read_blob(const char *path, uint8_t *blob, size_t cap, size_t *n_out, char *why,
+                     size_t len)
+{
     size_t n = 0;
-    ta_status st;
     int fd = open(path, O_RDONLY | O_CLOEXEC);
     if (fd < 0) {
         if (errno == ENOENT) {
@@ -83,7 +94,7 @@ int ta_state_load(const char *path, const ta_config *cfg, ta_filter *f, char *wh
         return -1;
     }
     for (;;) {
-        const ssize_t r = read(fd, blob + n, sizeof blob - n);
+        const ssize_t r = read(fd, blob + n, cap - n);
         if (r < 0 && errno == EINTR) {
             continue;
         }
@@ -92,21 +103,23 @@ int ta_state_load(const char *path, const ta_config *cfg, ta_filter *f, char *wh
             close(fd);
             return -1;
         }
-        if (r == 0 || (n += (size_t)r) == sizeof blob) {
+        if (r == 0 || (n += (size_t)r) == cap) {
             break;
         }
     }
     close(fd);
-    if (n > ta_blob_size()) {
-        snprintf(why, len, "%zu bytes, a state is %zu: not a twinalign state file", n, ta_blob_size());
-        return -1;
-    }
-    st = ta_restore(&trial, blob, n);
+    *n_out = n;
+    return 1;
+}
+
+/* Why a blob of n bytes (a state is size) was refused with st; 0 when st is TA_OK. */
+static int refused(ta_status st, size_t n, size_t size, char *why, size_t len)
+{
     switch (st) {
     case TA_OK:
-        break;
+        return 0;
     case TA_ERR_BLOB_SIZE:
-        snprintf(why, len, "truncated (%zu of %zu bytes)", n, ta_blob_size());
+        snprintf(why, len, "truncated (%zu of %zu bytes)", n, size);
         return -1;
     case TA_ERR_BLOB_CRC:
         snprintf(why, len, "corrupt (CRC-32 mismatch)");
@@ -115,9 +128,55 @@ int ta_state_load(const char *path, const ta_config *cfg, ta_filter *f, char *wh
         snprintf(why, len, "not a state of this build (magic, version, scalar type or content)");
         return -1;
     }
+}
+
+static int too_long(size_t n, size_t size, char *why, size_t len)
+{
+    if (n > size) {
+        snprintf(why, len, "%zu bytes, a state is %zu: not a twinalign state file", n, size);
+        return 1;
+    }
+    return 0;
+}
+
+int ta_state_load(const char *path, const ta_config *cfg, ta_filter *f, char *why, size_t len)
+{
+    static uint8_t blob[BLOB_MAX + 1];
+    static ta_filter trial;
+    size_t n = 0;
+    const int got = read_blob(path, blob, sizeof blob, &n, why, len);
+    if (got <= 0) {
+        return got;
+    }
+    if (too_long(n, ta_blob_size(), why, len) ||
+        refused(ta_restore(&trial, blob, n), n, ta_blob_size(), why, len) != 0) {
+        return -1;
+    }
     if (!ta_config_equal(ta_filter_config(&trial), cfg)) {
         snprintf(why, len, "saved with other filter settings (start with --reset to use the new ones "
                            "and discard it, or restore the old settings)");
+        return -1;
+    }
+    *f = trial;
+    return 1;
+}
+
+int ta_tx_state_load(const char *path, const ta_tx_config *cfg, ta_tx *f, char *why, size_t len)
+{
+    static uint8_t blob[BLOB_MAX + 1];
+    static ta_tx trial;
+    size_t n = 0;
+    const int got = read_blob(path, blob, sizeof blob, &n, why, len);
+    if (got <= 0) {
+        return got;
+    }
+    if (too_long(n, ta_tx_blob_size(), why, len) ||
+        refused((ta_status)ta_tx_restore(&trial, blob, n), n, ta_tx_blob_size(), why, len) != 0) {
+        return -1;
+    }
+    if (!ta_tx_config_equal(&trial.cfg, cfg)) {
+        snprintf(why, len, "saved with other transfer settings (tx.*; start with --reset to use "
+                           "the new ones and discard it, or restore the old settings)");
         return -1;
     }
     *f = trial;

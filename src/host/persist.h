@@ -6,6 +6,7 @@
 
 #include <stddef.h>
 
+#include "twinalign/transfer.h"
 #include "twinalign/twinalign.h"
 
 /** Save f to path. Returns 0, or -1 with err set. */
@@ -17,5 +18,16 @@ int ta_state_save(const char *path, const ta_filter *f, char *err, size_t errlen
  * type or version, or other filter settings: why says which; f untouched).
  */
 int ta_state_load(const char *path, const ta_config *cfg, ta_filter *f, char *why, size_t len);
+
+/** Transfer alignment's calibration (ta_tx_save) to path, as ta_state_save. */
+int ta_tx_state_save(const char *path, const ta_tx *f, char *err, size_t errlen);
+
+/**
+ * Load path into f (ta_tx_restore: the slave restarts from the next INS1 record) if it holds a
+ * calibration saved with the transfer configuration cfg. Returns 1, 0 (no such file) or -1 with
+ * why set (as ta_state_load; a dual-INS state file is "not a state of this build"); f untouched
+ * unless 1.
+ */
+int ta_tx_state_load(const char *path, const ta_tx_config *cfg, ta_tx *f, char *why, size_t len);
 
 #endif

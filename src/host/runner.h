@@ -40,8 +40,12 @@ void print_transfer_counts(const ta_tx *f);
 void print_transfer_estimate(const ta_tx *f, const ta_settings *s);
 
 /* Transfer alignment from an INS1 CSV and an IMU CSV: rows every 1/rate s of INS1 time (0:
- * every fused record). Returns the exit status. */
+ * every fused record); the calibration saved to state_out (NULL: not) when the run succeeds.
+ * Returns the exit status. */
 int run_transfer(const ta_settings *s, const char *ins1, const char *imu2, const char *out,
-                 double rate, int quiet);
+                 const char *state_out, double rate, int quiet);
+
+/* The transfer calibration to path (NULL: nothing). Returns 0, or 1 with a message. */
+int save_final_transfer(const ta_tx *f, const char *path);
 
 #endif

@@ -45,7 +45,8 @@ static void usage(FILE *fp)
             "  --log FILE         CAN capture in candump format ('-' for stdin)\n"
             "  --out-log FILE     with --log: write the frames twinalign transmits, candump format\n"
             "  --lenient          with --log: skip and count malformed lines instead of failing\n"
-            "  --state-out FILE   save the final calibration state (twinalignd --state-file reads it)\n"
+            "  --state-out FILE   save the final calibration state (twinalignd --state-file reads it;\n"
+            "                     in transfer alignment the calibration of ta_tx_save)\n"
             "  --model dcm|paper  attitude measurement model (default dcm)\n"
             "  --config FILE      filter configuration, 'key = value' lines\n"
             "  --set KEY=VALUE    one configuration key (repeatable; after --config)\n"
@@ -193,6 +194,16 @@ static int save_final(const ta_filter *f, const char *path)
 {
     char err[512];
     if (path != NULL && ta_state_save(path, f, err, sizeof err) != 0) {
+        fprintf(stderr, "%s: --state-out: %s\n", prog, err);
+        return 1;
+    }
+    return 0;
+}
+
+int save_final_transfer(const ta_tx *f, const char *path)
+{
+    char err[512];
+    if (path != NULL && ta_tx_state_save(path, f, err, sizeof err) != 0) {
         fprintf(stderr, "%s: --state-out: %s\n", prog, err);
         return 1;
     }
@@ -440,7 +451,7 @@ static int finish_log(log_run *r, const ta_settings *s, const options *o)
                     : "the IMU's time tags do not reach past INS1's (different time bases?)");
             return 1;
         }
-        return final_unhealthy(&est);
+        return final_unhealthy(&est) ? 1 : save_final_transfer(&r->tx, o->state_out);
     }
     ta_get_estimate(&r->bus.filter, &est);
     if (!o->quiet) {
@@ -482,11 +493,6 @@ static int run_log(const ta_settings *s, const options *o)
         return 2;
     }
     if (s->bus.profile[1] == TA_PROFILE_IMU) {
-        if (o->state_out != NULL) {
-            fprintf(stderr, "%s: --state-out: not with bus.ins2_profile = imu (transfer "
-                    "alignment keeps no state file yet)\n", prog);
-            return 2;
-        }
         if (ta_bus_attach_transfer(&r.bus, &r.tx, &s->tx) != TA_OK) {
             fprintf(stderr, "%s: invalid transfer configuration\n", prog);
             return 2;
@@ -821,19 +827,20 @@ int main(int argc, char **argv)
         return 2;
     }
     if (o.imu2 != NULL) {
-        if (o.in2 != NULL || o.log != NULL || o.out_log != NULL || o.lenient || o.state_out != NULL) {
-            fprintf(stderr, "%s: --imu2 goes with --ins1 and --out only (no --ins2, --log, "
-                    "--out-log, --lenient, --state-out)\n", prog);
+        if (o.in2 != NULL || o.log != NULL || o.out_log != NULL || o.lenient) {
+            fprintf(stderr, "%s: --imu2 goes with --ins1, --out and --state-out only (no --ins2, "
+                    "--log, --out-log, --lenient)\n", prog);
             return 2;
         }
         if (o.in1 == NULL || o.out == NULL) {
             fprintf(stderr, "%s: --imu2 needs --ins1 and --out (see --help)\n", prog);
             return 2;
         }
-        if (same_file(o.out, "--out", o.imu2, "--imu2")) {
+        if (same_file(o.out, "--out", o.imu2, "--imu2") ||
+            same_file(o.state_out, "--state-out", o.imu2, "--imu2")) {
             return 2;
         }
-        return run_transfer(&settings, o.in1, o.imu2, o.out, o.rate, o.quiet);
+        return run_transfer(&settings, o.in1, o.imu2, o.out, o.state_out, o.rate, o.quiet);
     }
     if (o.log != NULL) {
         if (o.in1 != NULL || o.in2 != NULL) {

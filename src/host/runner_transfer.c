@@ -190,7 +190,7 @@ static int feed(tx_run *r)
 }
 
 int run_transfer(const ta_settings *s, const char *ins1, const char *imu2, const char *out,
-                 double rate, int quiet)
+                 const char *state_out, double rate, int quiet)
 {
     static tx_run r;
     out_file est_out;
@@ -241,6 +241,9 @@ int run_transfer(const ta_settings *s, const char *ins1, const char *imu2, const
                     "the estimate is not to be used\n", prog);
             rc = 1;
         }
+    }
+    if (rc == 0) {
+        rc = save_final_transfer(&r.f, state_out);
     }
     if (out_close(&est_out, rc == 0) != 0) {
         rc = 1;

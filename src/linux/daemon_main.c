@@ -294,14 +294,21 @@ static void try_connect(int64_t now)
     D.reconnect_at = now + D.backoff_us;
 }
 
+/* Something was learnt: a fusion of the dual-INS filter, or of the transfer filter. */
+static int learnt(void)
+{
+    return D.bus.tx != NULL ? D.tx.count.fused > 0 : ta_initialised(&D.bus.filter);
+}
+
 /* Returns 1 saved, 0 nothing to save (no state file, nothing learnt yet), -1 failed. */
 static int save_state(const char *when)
 {
     char err[512];
-    if (D.o.state_file[0] == '\0' || D.bus.tx != NULL || !ta_initialised(&D.bus.filter)) {
+    if (D.o.state_file[0] == '\0' || !learnt()) {
         return 0; /* nothing learnt yet: keep whatever the file holds */
     }
-    if (ta_state_save(D.o.state_file, &D.bus.filter, err, sizeof err) != 0) {
+    if ((D.bus.tx != NULL ? ta_tx_state_save(D.o.state_file, &D.tx, err, sizeof err)
+                          : ta_state_save(D.o.state_file, &D.bus.filter, err, sizeof err)) != 0) {
         if (D.save_errors++ % 100 == 0) {
             ta_log(TA_LOG_ERR, "state not saved (%s): %s", when, err);
         }
@@ -448,7 +455,7 @@ static void tick(uint64_t expirations, int64_t period_us, int64_t *next_save, in
     } else if (now - D.last_rx_us > 1000000 && !ta_iface_up(D.o.iface)) {
         iface_down("interface down");
     }
-    if (D.o.state_file[0] != '\0' && now >= *next_save && ta_initialised(&D.bus.filter)) {
+    if (D.o.state_file[0] != '\0' && now >= *next_save && learnt()) {
         (void)save_state("periodic");
         *next_save = now + (int64_t)(D.o.save_every_s * 1e6);
     }
@@ -637,21 +644,28 @@ static int configure(int argc, char **argv, int *reset)
 static void resume_state(int reset)
 {
     char why[512];
+    ta_estimate e;
     int got;
     if (reset) {
         ta_log(TA_LOG_NOTICE, "--reset: calibrating from scratch (%s will be overwritten)",
                D.o.state_file);
         return;
     }
-    {   /* compared with the configuration in effect: the bus adds a vendor's resolution */
+    if (D.bus.tx != NULL) {   /* transfer alignment: its calibration; the slave starts anew */
+        got = ta_tx_state_load(D.o.state_file, &D.s.tx, &D.tx, why, sizeof why);
+        if (got > 0) {
+            (void)ta_tx_estimate(&D.tx, &e);
+        }
+    } else {   /* compared with the configuration in effect: the bus adds a vendor's resolution */
         const ta_config in_effect = *ta_filter_config(&D.bus.filter);
         got = ta_state_load(D.o.state_file, &in_effect, &D.bus.filter, why, sizeof why);
+        if (got > 0) {
+            (void)ta_rebase(&D.bus.filter);
+            ta_get_estimate(&D.bus.filter, &e);
+        }
     }
     if (got > 0) {
-        ta_estimate e;
-        (void)ta_rebase(&D.bus.filter);
         ta_bus_report(&D.bus, TA_BUS_HOST_RESUMED, 0);
-        ta_get_estimate(&D.bus.filter, &e);
         ta_log(TA_LOG_NOTICE, "resumed from %s: dtheta %.2f dgamma %.2f dpsi %.2f arcsec, "
                "sigma %.2f %.2f %.2f", D.o.state_file, (double)e.angle[0] * ARCSEC_PER_RAD,
                (double)e.angle[1] * ARCSEC_PER_RAD, (double)e.angle[2] * ARCSEC_PER_RAD,
@@ -809,10 +823,9 @@ int main(int argc, char **argv)
         return rc;
     }
     if (D.bus.tx != NULL) {
-        ta_log(TA_LOG_NOTICE, "transfer alignment (bus.ins2_profile = imu): INS2 a raw IMU; "
-               "its calibration is not saved (no state file in this mode yet)");
-        D.o.state_file[0] = '\0';
-    } else if (D.o.state_file[0] != '\0') {
+        ta_log(TA_LOG_NOTICE, "transfer alignment (bus.ins2_profile = imu): INS2 a raw IMU");
+    }
+    if (D.o.state_file[0] != '\0') {
         resume_state(reset);
         check_state_dir();
     } else {

@@ -759,6 +759,9 @@ static void test_imu_pair_transfer_alignment(void **state)
         }
         imu_frames((uint8_t)(k & 15), t, f);
         feed(f, 2, (int64_t)t);
+        if (k > 21) {   /* INS1's 10 Hz, learnt from two intervals: alive between its epochs */
+            assert_true(ta_bus_alive(&bus, 0));
+        }
     }
     assert_int_equal(bus.count.epochs[1], 60);
     assert_true(tx.count.imu == 60 && tx.count.fused >= 4);
@@ -788,6 +791,11 @@ static void test_imu_pair_transfer_alignment(void **state)
     assert_int_equal(bus.count.step_errors, 1);
     assert_int_equal(bus.count.epochs[1], 61);
     assert_int_equal(tx.count.imu, 61);
+    /* silent for more than three of its periods: not alive (the IMU still is) */
+    imu_frames(7, t0 + 1000000u, f);
+    feed(f, 2, (int64_t)t0 + 1000000);
+    assert_false(ta_bus_alive(&bus, 0));
+    assert_true(ta_bus_alive(&bus, 1));
 }
 
 int main(void)

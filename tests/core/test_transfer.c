@@ -8,6 +8,7 @@
 #include "test_util.h"
 
 #include "earth.h"
+#include "internal.h"
 #include "rotation.h"
 #include "strapdown.h"
 #include "twinalign/keys.h"
@@ -414,6 +415,109 @@ static void test_pending_overflow(void **state)
     assert_int_equal(f.count.master, TA_TX_PENDING + 3);
 }
 
+/* At rest for 5 s, records at 10 Hz: the filter of test_waits_starts_fuses_and_restarts. */
+static int64_t run_at_rest(ta_tx *f, int64_t t0, int records)
+{
+    ta_ins_sample m = master();
+    ta_imu_sample s;
+    int64_t t = t0;
+    int k;
+    for (k = 1; k <= records; ++k) {
+        for (; t < t0 + (int64_t)k * 100000; t += 10000) {
+            s = imu(t + 10000);
+            assert_int_equal(ta_tx_imu(f, &s), TA_OK);
+        }
+        assert_int_equal(ta_tx_master(f, t0 + (int64_t)k * 100000, &m), TA_OK);
+    }
+    return t;
+}
+
+static void test_calibration_blob(void **state)
+{
+    static ta_tx f, g;
+    static uint8_t blob[4096], bad[4096];
+    ta_tx_config c, other;
+    ta_estimate e, r;
+    ta_real bg[3], sbg[3], ba[3], sba[3], bg2[3], sbg2[3], ba2[3], sba2[3];
+    const size_t n = ta_tx_blob_size();
+    int k;
+    (void)state;
+    assert_true(n <= sizeof blob);
+    ta_tx_config_default(&c);
+    c.lever_m[1] = TA_R(0.5);
+    assert_int_equal(ta_tx_init(&f, &c), TA_OK);
+    (void)run_at_rest(&f, 0, 50);
+    assert_int_equal(ta_tx_save(&f, blob, n - 1), 0);
+    assert_int_equal(ta_tx_save(NULL, blob, n), 0);
+    assert_int_equal(ta_tx_save(&f, blob, n), n);
+    ta_tx_estimate(&f, &e);
+    ta_tx_biases(&f, bg, sbg, ba, sba);
+    /* restored: the mounting and its covariance exact, the biases' means kept and their
+     * variances at the prior, the slave stopped, a new time line taken */
+    memset(&g, 0x5A, sizeof g);
+    assert_int_equal(ta_tx_restore(&g, blob, n), TA_OK);
+    assert_true(ta_tx_config_equal(&g.cfg, &c));
+    ta_tx_estimate(&g, &r);
+    assert_true(r.flags & TA_FLAG_INITIALISED && r.flags & TA_FLAG_HEALTHY);
+    for (k = 0; k < 3; ++k) {
+        assert_close(r.angle[k], e.angle[k], 1e-12);
+        assert_close(r.sigma[k], e.sigma[k], 1e-12);
+        assert_close(r.lever[k], e.lever[k], 1e-12);
+        assert_close(r.sigma_lever[k], e.sigma_lever[k], 1e-12);
+    }
+    assert_close(r.time_offset, e.time_offset, 1e-12);
+    assert_close(r.sigma_time_offset, e.sigma_time_offset, 1e-12);
+    ta_tx_biases(&g, bg2, sbg2, ba2, sba2);
+    for (k = 0; k < 3; ++k) {
+        assert_close(bg2[k], bg[k], 1e-12);
+        assert_close(ba2[k], ba[k], 1e-12);
+        assert_true(sbg2[k] > 100 * sbg[k] && sba2[k] > sba[k]);
+    }
+    assert_false(g.started || g.have_imu || g.have_master || g.pend_n || g.hist_n);
+    assert_int_equal(g.count.fused, f.count.fused);
+    /* it goes on from there, on a time line of its own */
+    (void)run_at_rest(&g, 900000000, 20);
+    assert_int_equal(g.count.fused, f.count.fused + 19);
+    ta_tx_estimate(&g, &r);
+    assert_true(r.flags & TA_FLAG_HEALTHY);
+    /* refused, g untouched: short, foreign, corrupt, or valid bytes out of range */
+    memcpy(bad, blob, n);
+    g = f;
+    assert_int_equal(ta_tx_restore(&g, blob, n - 1), TA_ERR_BLOB_SIZE);
+    assert_int_equal(ta_tx_restore(&g, blob, 4), TA_ERR_BLOB_SIZE);
+    assert_int_equal(ta_tx_restore(NULL, blob, n), TA_ERR_ARG);
+    bad[3] = 'S';
+    assert_int_equal(ta_tx_restore(&g, bad, n), TA_ERR_BLOB_FORMAT);
+    bad[3] = 'X';
+    bad[n / 2] ^= 0x40;
+    assert_int_equal(ta_tx_restore(&g, bad, n), TA_ERR_BLOB_CRC);
+    {   /* valid bytes out of range, the CRC made right: the misalignment quaternion's scalar
+         * part zeroed (off unit norm), then a time offset of 2 s */
+        const size_t q0 = 8 + 26 * sizeof(ta_real), dt = q0 + 4 * sizeof(ta_real);
+        const ta_real two = 2;
+        uint32_t crc;
+        memcpy(bad, blob, n);
+        memset(bad + q0, 0, sizeof(ta_real));
+        crc = ta_crc32(bad, n - 4);
+        for (k = 0; k < 4; ++k) {
+            bad[n - 4 + (size_t)k] = (uint8_t)(crc >> (8 * k));
+        }
+        assert_int_equal(ta_tx_restore(&g, bad, n), TA_ERR_BLOB_FORMAT);
+        memcpy(bad, blob, n);
+        memcpy(bad + dt, &two, sizeof two);     /* little-endian host */
+        crc = ta_crc32(bad, n - 4);
+        for (k = 0; k < 4; ++k) {
+            bad[n - 4 + (size_t)k] = (uint8_t)(crc >> (8 * k));
+        }
+        assert_int_equal(ta_tx_restore(&g, bad, n), TA_ERR_BLOB_FORMAT);
+    }
+    assert_memory_equal(&g, &f, sizeof g);
+    other = c;
+    other.gate_sigma = 5;
+    assert_false(ta_tx_config_equal(&other, &c));
+    assert_false(ta_tx_config_equal(NULL, &c));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -425,6 +529,7 @@ int main(void)
         cmocka_unit_test(test_inputs_refused_unchanged),
         cmocka_unit_test(test_waits_starts_fuses_and_restarts),
         cmocka_unit_test(test_pending_overflow),
+        cmocka_unit_test(test_calibration_blob),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

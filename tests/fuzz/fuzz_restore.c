@@ -1,7 +1,8 @@
 /*
- * ta_restore with hostile blobs, half of them given a valid CRC (so the content checks are
- * what is tested). Invariants: a refused blob leaves the filter as it was; an accepted one
- * steps on without NaN or overflow.
+ * ta_restore and ta_tx_restore (the first byte's bit 1 picks) with hostile blobs, half of them
+ * given a valid CRC (so the content checks are what is tested). Invariants: a refused blob
+ * leaves the filter as it was; an accepted one steps on (the transfer filter: 300 IMU samples
+ * and 30 INS1 records of a drive) without NaN or overflow.
  */
 #include <stdint.h>
 #include <string.h>
@@ -10,6 +11,7 @@
 #include "fuzz_util.h"
 
 static ta_filter f, before;
+static ta_tx tx, tx_before;
 static uint8_t blob[16384];
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
@@ -31,6 +33,29 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         blob[n - 3] = (uint8_t)(crc >> 8);
         blob[n - 2] = (uint8_t)(crc >> 16);
         blob[n - 1] = (uint8_t)(crc >> 24);
+    }
+    if (data[0] & 2) {
+        ta_tx_config xc;
+        ta_tx_config_default(&xc);
+        FUZZ_REQUIRE(ta_tx_init(&tx, &xc) == TA_OK);
+        memcpy(&tx_before, &tx, sizeof tx);
+        if (ta_tx_restore(&tx, blob, n) != TA_OK) {
+            FUZZ_REQUIRE(memcmp(&tx_before, &tx, sizeof tx) == 0);
+            return 0;
+        }
+        fuzz_tx_check(&tx);
+        for (k = 0; k < 300; ++k) {
+            ta_imu_sample s;
+            ta_ins_sample m;
+            fuzz_tx_drive(k, &s, &m);
+            if (k % 10 == 0) {
+                (void)ta_tx_master(&tx, s.t_us - 3000, &m);
+                fuzz_tx_check(&tx);
+            }
+            (void)ta_tx_imu(&tx, &s);
+            fuzz_tx_check(&tx);
+        }
+        return 0;
     }
     ta_config_default(&c);
     FUZZ_REQUIRE(ta_init(&f, &c) == TA_OK);

@@ -17,43 +17,6 @@ static ta_tx f, before;
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
-static void check(void)
-{
-    ta_estimate e;
-    ta_real bg[3], sbg[3], ba[3], sba[3];
-    int i;
-    FUZZ_REQUIRE(ta_tx_estimate(&f, &e) == TA_OK);
-    FUZZ_REQUIRE(ta_tx_biases(&f, bg, sbg, ba, sba) == TA_OK);
-    for (i = 0; i < 3; ++i) {
-        FUZZ_REQUIRE(isfinite((double)e.angle[i]) && isfinite((double)e.sigma[i]));
-        if (e.flags & (TA_FLAG_CONV_THETA << i)) {
-            FUZZ_REQUIRE(e.flags & TA_FLAG_HEALTHY);
-            FUZZ_REQUIRE(e.sigma[i] < f.cfg.converged_sigma_arcsec * TA_ARCSEC);
-        }
-    }
-    FUZZ_REQUIRE(isfinite((double)e.time_offset));
-}
-
-/* Sample k of a drive: 10 m/s, turning at 0.05 rad/s, rolling gently; INS1 every 10th. */
-static void drive(long k, ta_imu_sample *s, ta_ins_sample *m)
-{
-    const double t = 0.01 * (double)k, h = 0.3 + 0.05 * t, g = 9.80;
-    memset(s, 0, sizeof *s);
-    memset(m, 0, sizeof *m);
-    s->t_us = (int64_t)k * 10000;
-    s->dang[1] = (ta_real)(0.001 * cos(t));
-    s->dang[2] = (ta_real)(-0.0005);
-    s->dvel[0] = (ta_real)(0.005 * sin(t));
-    s->dvel[2] = (ta_real)(g * 0.01);
-    m->lat = (ta_real)0.7;
-    m->lon = (ta_real)2.0;
-    m->alt = 100;
-    m->vel[0] = (ta_real)(10 * sin(h));
-    m->vel[1] = (ta_real)(10 * cos(h));
-    m->roll = (ta_real)(0.1 * sin(t));
-    m->heading = (ta_real)h;
-}
-
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     ta_tx_config c;
@@ -79,7 +42,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             ta_ins_sample m;
             int64_t tm;
             int st;
-            drive(k++, &s, &m);
+            fuzz_tx_drive(k++, &s, &m);
             tm = s.t_us - 3000;
             if (mode & 1) {           /* a raw time tag of the sample or the record */
                 int64_t t;
@@ -115,7 +78,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                     before.count = f.count;
                     FUZZ_REQUIRE(memcmp(&before, &f, sizeof f) == 0);
                 }
-                check();
+                fuzz_tx_check(&f);
             }
             memcpy(&before, &f, sizeof f);
             st = ta_tx_imu(&f, &s);
@@ -123,7 +86,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                 before.count = f.count;
                 FUZZ_REQUIRE(memcmp(&before, &f, sizeof f) == 0);
             }
-            check();
+            fuzz_tx_check(&f);
         }
     }
     return 0;

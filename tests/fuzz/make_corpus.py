@@ -2,8 +2,8 @@
 
 usage: make_corpus.py BUILD_DIR OUT_DIR   (BUILD_DIR holds the release twinalign, for a state)
 Writes OUT_DIR/<harness>/seed-*: the paper drive's first seconds as CSV rows, as a candump
-capture, as bus records (fuzz_bus's format), a state blob of a short calibration, and the
-printed configuration."""
+capture, as bus records (fuzz_bus's format), state blobs of short calibrations (dual-INS and
+transfer), and the printed configuration."""
 
 import struct
 import subprocess
@@ -114,6 +114,12 @@ def main():
         transfer_sim.write_outputs(transfer_sim.simulate(scenario.load("car_swing"), seed=1), tmp / "tx")
         ins2can.convert_imu(tmp / "tx" / "ins1.csv", tmp / "tx" / "imu2.csv", tmp / "imu.log")
         write(out / "fuzz_bus", "seed-imu", imu_records((tmp / "imu.log").read_text().splitlines()[:1500]))
+        txs = tmp / "tx.state"
+        subprocess.run([str(build / "twinalign"), "--ins1", str(tmp / "tx" / "ins1.csv"), "--imu2",
+                        str(tmp / "tx" / "imu2.csv"), "--out", str(tmp / "tx.csv"), "-q",
+                        "--state-out", str(txs)], check=True)
+        write(out / "fuzz_restore", "seed-tx-state", b"\x02" + txs.read_bytes())
+        write(out / "fuzz_restore", "seed-tx-state-crc", b"\x03" + txs.read_bytes())
         write(out / "fuzz_transfer", "seed-drive", b"\x00" + b"\x00\x00\x1f" * 100)
         write(out / "fuzz_transfer", "seed-value", b"\x00" + b"\x00\x00\x1f" * 20 +
               b"\x04\x06\x00" + struct.pack("<d", 1.0))

@@ -155,12 +155,75 @@ def test_from_a_capture_through_the_bus_layer(tmp_path):
     assert r.returncode == 0, r.stderr
     assert "1 wrong layout" in r.stdout and "incomplete" in r.stdout
     assert int(r.stdout.split("(")[2].split(" incomplete")[0]) >= 1
+    # the calibration to a state file (ta_tx_save), from the capture and from the CSVs alike
     r = subprocess.run([exe, "--log", cap, "--set", "bus.ins2_profile=imu", "--state-out",
-                        tmp_path / "s.state"], capture_output=True, text=True)
-    assert r.returncode == 2 and "--state-out" in r.stderr
+                        tmp_path / "s.state", "-q"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    blob = (tmp_path / "s.state").read_bytes()
+    # header, 145 reals (26 settings, q, dt, r, two biases, 14 variances, 91 factor entries),
+    # 11 counters and a tag, CRC
+    assert blob[:4] == b"TATX" and len(blob) == 8 + 145 * blob[6] + 4 * 13 + 4
+    r = subprocess.run([exe, "--ins1", tmp_path / "ins1.csv", "--imu2", tmp_path / "imu2.csv",
+                        "--out", tmp_path / "c2.csv", "--state-out", tmp_path / "c.state", "-q"],
+                       capture_output=True, text=True)
+    assert r.returncode == 0 and (tmp_path / "c.state").read_bytes()[:4] == b"TATX", r.stderr
+    r = subprocess.run([exe, "--ins1", tmp_path / "ins1.csv", "--imu2", tmp_path / "imu2.csv",
+                        "--out", tmp_path / "c3.csv", "--state-out", tmp_path / "imu2.csv"],
+                       capture_output=True, text=True)
+    assert r.returncode == 2
     r = subprocess.run([exe, "--log", cap, "--set", "bus.ins1_profile=imu"], capture_output=True,
                        text=True)
     assert r.returncode == 2
+
+
+@pytest.fixture(scope="module")
+def car2(tmp_path_factory):
+    """The car drive of seed 2 (master at 10 Hz, 15 ms late) and its CSV-run estimate."""
+    from twinalign import scenario
+    d = tmp_path_factory.mktemp("car2")
+    transfer_sim.write_outputs(transfer_sim.simulate(scenario.load("car_swing"), seed=2), d)
+    subprocess.run([str(ROOT / "build" / "twinalign"), "--ins1", d / "ins1.csv", "--imu2",
+                    d / "imu2.csv", "--out", d / "csv.csv", "-q"], check=True)
+    return d
+
+
+@pytest.mark.parametrize("profile", ["sbg", "xsens", "oxts"])
+def test_vendor_master_beside_the_imu(car2, tmp_path, profile):
+    """A vendor INS as the master (its own frames, clock and 1 ms transmit delay + jitter;
+    twinalign-ins2can --profile1 P --imu2) and the MEMS IMU on IMU2_A/IMU2_B, tagged in GPS time,
+    through `twinalign --log`: every master record fused, the misalignment within 1 arcmin and 3
+    sigma of the truth. The time offset takes what the vendor's clock adds: OxTS's DateTime
+    puts the master's records (15 ms late, off GPS's 10 ms grid) on that grid, 5 ms later."""
+    from twinalign import estimate, ins2can
+    cap = tmp_path / "cap.log"
+    # SBG's default IDs reach 0x110's range: INS2 elsewhere
+    ins2can.convert_imu(car2 / "ins1.csv", car2 / "imu2.csv", cap, bases=(0x100, 0x300),
+                        profile1=profile, seed=3)
+    r = subprocess.run([str(ROOT / "build" / "twinalign"), "--log", cap,
+                        "--set", f"bus.ins1_profile={profile}", "--set", "bus.ins2_profile=imu",
+                        "--set", "bus.ins2_base=0x300", "--out", tmp_path / "log.csv"],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    print("\n" + r.stdout)
+    assert "1001 INS1 epochs, 9999 IMU samples (0 incomplete, 1 without clock)" in r.stdout
+    assert "1001 INS1 records: 1000 fused" in r.stdout and "healthy" in r.stdout
+    est = estimate.read(tmp_path / "log.csv")
+    truth = estimate.truth_angles(car2 / "truth.json")
+    _, err, sig = estimate.errors(est, truth)
+    assert np.all(np.abs(err[-1]) <= 60.0), err[-1]
+    assert np.all(np.abs(err[-1]) <= 3 * sig[-1]), (err[-1], sig[-1])
+    dt = est["time_offset_ms"][-1]
+    assert abs(dt - (-20.0 if profile == "oxts" else -15.0)) < 1.0, dt
+
+
+def test_ins2can_imu_takes_a_vendor_master_only(car2, tmp_path):
+    import sys
+    cmd = [sys.executable, "-m", "twinalign.ins2can", "--ins1", car2 / "ins1.csv", "--imu2",
+           car2 / "imu2.csv", "--out", tmp_path / "c.log"]
+    r = subprocess.run(cmd + ["--profile1", "xsens"], capture_output=True, text=True)
+    assert r.returncode == 0 and "wrote 27009 frames" in r.stdout, r.stderr
+    r = subprocess.run(cmd + ["--profile2", "sbg"], capture_output=True, text=True)
+    assert r.returncode == 2 and "no --profile2" in r.stderr
 
 
 def test_observability_for_the_transfer_mode(tmp_path):

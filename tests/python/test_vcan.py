@@ -7,7 +7,8 @@ r1: 300 s of the paper drive at 3x: accuracy, equal to `twinalign --log`, no out
     interface down for 1 s (one candump -D recording through it). r3: r1's traffic with the daemon SIGKILLed half-way and restarted.
 r4: twinalign-replay and python-can's logger on the same bus.
 r5: the 600 s capture with faults at 3x. r6: two SBG units at 1x. r7: an Xsens INS1 and an
-    OxTS INS2 at 1x. r8: transfer alignment, INS2 a raw MEMS IMU, at 1x.
+    OxTS INS2 at 1x. r8: transfer alignment, INS2 a raw MEMS IMU, at 1x; r8b: the daemon
+    started again on r8's state file, 20 s of the drive.
 """
 
 import json
@@ -30,7 +31,7 @@ def runs():
     data, out = ROOT / "build" / "vcan-data", ROOT / "build" / "vcan-out"
     subprocess.run([str(ROOT / ".venv" / "bin" / "python"), str(ROOT / "tests" / "vcan" / "prepare.py"),
                     str(data)], check=True)
-    if os.environ.get("TA_VCAN_REUSE") != "1" or not (out / "r8.notes").exists():
+    if os.environ.get("TA_VCAN_REUSE") != "1" or not (out / "r8b.notes").exists():
         subprocess.run(["rm", "-rf", str(out)], check=True)
         # sh reads a script as it runs it: run a copy, so that editing the tree cannot change it
         script = data / "scenarios.sh"
@@ -327,4 +328,45 @@ def test_r8_transfer_alignment_live_equals_offline(runs):
           f"equal to the offline epochs within {worst:.4f} arcsec")
     assert worst <= 0.01 + 5e-5 and rows >= 990
     assert np.all(np.abs(live - off) <= 0.01 + 5e-5)
+    assert np.all(np.abs(live - t) <= 60.0)
+    assert n["state_bytes"] > 0            # its calibration saved at SIGTERM
+    # the 10 Hz master reads alive through the drive (three of its periods allowed, not 50 ms):
+    # every status from 2 s in to the last that saw INS1 says both streams alive
+    st = res.status
+    t0, t1 = st[0][0], max(t for t, v in st if v["INS1_Alive"])
+    mid = [v for t, v in st if t0 + 2.0 < t < t1]
+    assert len(mid) >= 90 and all(v["INS1_Alive"] and v["INS2_Alive"] and not v["Unpaired"]
+                                  for v in mid), [dict(v) for v in mid if not v["INS1_Alive"]][:3]
+
+
+def test_r8b_transfer_calibration_resumed(runs):
+    """The daemon in transfer mode restarted on the state file r8 left: it says it resumed, with
+    r8's final estimate; its first outputs already carry r8's uncertainty (a start from scratch
+    has a 3 deg prior), the status says Resumed, the slave starts anew on the new time line
+    (every INS1 record of the 20 s fused), and the estimate stays within 1 arcmin of the truth."""
+    data, out = runs
+    n = notes(out, "r8b")
+    assert n["player_exit"] == 0 and n["daemon_exit"] == 0
+    text, _ = daemon_summary(out, "r8b")
+    m = re.search(r"resumed from \S+: dtheta (\S+) dgamma (\S+) dpsi (\S+) arcsec, "
+                  r"sigma (\S+) (\S+) (\S+)", text)
+    assert m, text[-2000:]
+    resumed = np.array([float(m.group(i)) for i in (1, 2, 3)])
+    r8 = last_estimate(can2est.read(out / "r8.rec.log"))
+    res = can2est.read(out / "r8b.rec.log")
+    assert sum(res.lost.values()) == 0, res.lost
+    assert any(v["Resumed"] == 1 for _, v in res.status)
+    first, live = res.rows[0], last_estimate(res)
+    sig0 = [first[f"sigma_{a}_arcsec"] for a in ("dtheta", "dgamma", "dpsi")]
+    def fused_in(run_text):
+        line = [l for l in run_text.splitlines() if "transfer alignment:" in l][-1]
+        return int(re.search(r"fused (\d+)", line).group(1))
+    fused = fused_in(text) - fused_in(daemon_summary(out, "r8")[0])   # the counters go on
+    truth_doc = json.loads((data / "transfer" / "truth.json").read_text())
+    t = np.array([truth_doc["misalignment_arcsec"][a] for a in ("dtheta", "dgamma", "dpsi")])
+    print(f"\nr8b: resumed at {resumed} (r8 ended at {r8}), first output sigma {sig0}, "
+          f"{fused} records fused, final {live}, truth error {live - t} arcsec")
+    assert np.all(np.abs(resumed - r8) <= 0.5)   # its last output, and any fusion after it
+    assert max(sig0) < 60.0
+    assert fused >= 195
     assert np.all(np.abs(live - t) <= 60.0)

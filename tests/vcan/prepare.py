@@ -106,6 +106,7 @@ def main(out):
         transfer_sim.write_outputs(transfer_sim.simulate(scenario.load("car_swing"), seed=3), tx)
         ins2can.convert_imu(tx / "ins1.csv", tx / "imu2.csv", out / "cap_imu.log")
     offline(out / "cap_imu.log", out / "offline_imu.csv", *IMU)
+    write(out / "cap_imu20.log", [r for r in lines_of(out / "cap_imu.log") if r[0] < 20.0])
 
 
 if __name__ == "__main__":

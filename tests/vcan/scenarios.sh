@@ -192,5 +192,18 @@ note r8 "player_exit $?"
 sleep 1
 stop_daemon r8
 stop_record
+note r8 "state_bytes $(stat -c %s "$STATE/r8.state" 2>/dev/null || echo 0)"
+# r8b: the daemon started again on r8's state file (saved at SIGTERM), 20 s of the same drive
+# from its start: the calibration resumed on a new time line, the slave started anew
+rm -f "$OUT"/r8b.*
+cp "$STATE/r8.state" "$STATE/r8b.state" 2>/dev/null
+record r8b r8b.rec.log
+start_daemon r8b --bus.ins2_profile imu
+sleep 1
+canplayer -I "$DATA/cap_imu20.log" vcan0=can0
+note r8b "player_exit $?"
+sleep 1
+stop_daemon r8b
+stop_record
 fi
 echo "scenarios done"

@@ -6,16 +6,17 @@ SBG (dbc/vendor/sbg.dbc, from SBG's public CAN protocol documentation): per EKF 
 EKF_INFO (the unit's power-up microsecond TIME_STAMP, 32 bits, wrapping every 4295 s), EKF_QUAT,
 EKF_EULER, EKF_POS and EKF_ALTITUDE (every pos_every epochs) and EKF_VEL_NED, in that order;
 STATUS_03 (solution status: navigation with position, attitude, heading, velocity and position
-valid) every 40 epochs; UTC_0 (TIME_STAMP and GPS time of week, whole milliseconds, truncated)
-every 200 epochs.
+valid) every 0.2 s; UTC_0 (TIME_STAMP and GPS time of week, whole milliseconds, truncated)
+every second (40 and 200 epochs of a 200 Hz CSV; at least every epoch).
 
 Xsens (dbc/vendor/xsens.dbc): per epoch SampleTime (the unit's power-up microseconds, 32 bits),
 GroupCounter, UtcTime (GPS time - 18 s, 100 us), Quaternion, EulerAngles, LatLon and
 AltitudeEllipsoid (every pos_every epochs), VelocityXYZ (ENU); StatusWord (filter valid, GNSS
-fix) every 40 epochs.
+fix) every 0.2 s.
 
-OxTS (dbc/vendor/oxts.dbc): at 100 Hz (every second epoch of a 200 Hz CSV, on GPS's 10 ms
-grid) DateTime (GPS time), HeadingPitchRoll, Velocity, LatitudeLongitude and Altitude.
+OxTS (dbc/vendor/oxts.dbc): at 100 Hz at most (every second epoch of a 200 Hz CSV, every epoch
+of a slower one; its times on GPS's 10 ms grid) DateTime (GPS time), HeadingPitchRoll, Velocity,
+LatitudeLongitude and Altitude.
 """
 
 import datetime
@@ -57,6 +58,11 @@ def gps_datetime(tow_s, leap_s=0):
     UTC)."""
     epoch = datetime.datetime(1980, 1, 6)
     return epoch + datetime.timedelta(weeks=GPS_WEEK, seconds=tow_s - leap_s)
+
+
+def epochs_per(period_s, rate_hz):
+    """How many epochs of a rate_hz CSV make period_s (at least one)."""
+    return max(1, int(round(period_s * rate_hz)))
 
 
 class _Unit:

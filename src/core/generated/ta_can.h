@@ -983,7 +983,7 @@ struct ta_can_ta_status_t {
     uint8_t tx_lost;
 
     /**
-     * both INSs alive, yet no epoch paired for the stream timeout: their time tags do not meet (different time bases, a jump of one clock); the estimate is held
+     * both INSs alive, yet no epoch paired for the stream timeout (or three epoch periods of the slower INS): their time tags do not meet (different time bases, a jump of one clock); the estimate is held
      *
      * Range: 0..1 (0..1 -)
      * Scale: 1
