@@ -1,5 +1,7 @@
 #include "rotation.h"
 
+#include <string.h>
+
 void ta_euler_to_dcm(ta_real psi, ta_real theta, ta_real gamma, ta_mat3 *c)
 {
     const ta_real sp = ta_sin(psi), cp = ta_cos(psi);
@@ -173,17 +175,23 @@ void ta_rotvec_to_quat(const ta_real phi[3], ta_real p[4])
     p[3] = phi[2] * hs;
 }
 
+void ta_quat_normalise(ta_real q[4])
+{
+    const ta_real n = 1 / ta_sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    int i;
+    for (i = 0; i < 4; ++i) {
+        q[i] *= n;
+    }
+}
+
 void ta_quat_rotate_left(ta_real q[4], const ta_real phi[3])
 {
-    ta_real p[4], r[4], n;
-    int i;
+    ta_real p[4], r[4];
     ta_rotvec_to_quat(phi, p);
     r[0] = p[0] * q[0] - p[1] * q[1] - p[2] * q[2] - p[3] * q[3];
     r[1] = p[0] * q[1] + p[1] * q[0] + p[2] * q[3] - p[3] * q[2];
     r[2] = p[0] * q[2] - p[1] * q[3] + p[2] * q[0] + p[3] * q[1];
     r[3] = p[0] * q[3] + p[1] * q[2] - p[2] * q[1] + p[3] * q[0];
-    n = 1 / ta_sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3]);
-    for (i = 0; i < 4; ++i) {
-        q[i] = r[i] * n;
-    }
+    ta_quat_normalise(r);
+    memcpy(q, r, sizeof r);
 }

@@ -50,6 +50,9 @@ void ta_dcm_to_quat(const ta_mat3 *c, ta_real q[4]);
 /** The unit quaternion (w, x, y, z) of exp([phi x]) (series near zero). */
 void ta_rotvec_to_quat(const ta_real phi[3], ta_real p[4]);
 
+/** q scaled to unit norm (q nonzero). */
+void ta_quat_normalise(ta_real q[4]);
+
 /** q <- q(phi) * q, renormalised: the rotation exp([phi x]) applied on the left. */
 void ta_quat_rotate_left(ta_real q[4], const ta_real phi[3]);
 

@@ -1,6 +1,8 @@
 /* The slave strapdown (strapdown.h; docs/filter.md, "Transfer alignment"). */
 #include "strapdown.h"
 
+#include <string.h>
+
 #include "earth.h"
 
 static void cross(const ta_real a[3], const ta_real b[3], ta_real c[3])
@@ -24,17 +26,14 @@ void ta_sd_rates(ta_real lat, ta_real alt, const ta_real v[3], ta_real w_ie[3], 
 
 void ta_quat_rotate_right(ta_real q[4], const ta_real phi[3])
 {
-    ta_real p[4], r[4], n;
-    int i;
+    ta_real p[4], r[4];
     ta_rotvec_to_quat(phi, p);
     r[0] = q[0] * p[0] - q[1] * p[1] - q[2] * p[2] - q[3] * p[3];
     r[1] = q[0] * p[1] + q[1] * p[0] + q[2] * p[3] - q[3] * p[2];
     r[2] = q[0] * p[2] - q[1] * p[3] + q[2] * p[0] + q[3] * p[1];
     r[3] = q[0] * p[3] + q[1] * p[2] - q[2] * p[1] + q[3] * p[0];
-    n = 1 / ta_sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3]);
-    for (i = 0; i < 4; ++i) {
-        q[i] = r[i] * n;
-    }
+    ta_quat_normalise(r);
+    memcpy(q, r, sizeof r);
 }
 
 void ta_sd_step(ta_real q[4], ta_real v[3], const ta_real dang[3], const ta_real dvel[3],

@@ -262,7 +262,7 @@ static int hist_interp(const ta_tx *f, int64_t t, ta_tx_point *out)
         const ta_tx_point *hi = hist_at(f, b), *lo = hist_at(f, b + 1);
         if (t >= lo->t_us) {
             const ta_real u = (ta_real)(t - lo->t_us) / (ta_real)(hi->t_us - lo->t_us);
-            ta_real dot = 0, n = 0, s;
+            ta_real dot = 0, s;
             int i;
             for (i = 0; i < 4; ++i) {
                 dot += lo->q[i] * hi->q[i];
@@ -270,12 +270,8 @@ static int hist_interp(const ta_tx *f, int64_t t, ta_tx_point *out)
             s = dot < 0 ? -1 : 1;
             for (i = 0; i < 4; ++i) {
                 out->q[i] = (1 - u) * lo->q[i] + u * s * hi->q[i];
-                n += out->q[i] * out->q[i];
             }
-            n = 1 / ta_sqrt(n);
-            for (i = 0; i < 4; ++i) {
-                out->q[i] *= n;
-            }
+            ta_quat_normalise(out->q);
             for (i = 0; i < 3; ++i) {
                 out->v[i] = (1 - u) * lo->v[i] + u * hi->v[i];
                 out->w_n[i] = (1 - u) * lo->w_n[i] + u * hi->w_n[i];
@@ -452,8 +448,6 @@ static void fuse(ta_tx *f, int64_t t1, const ta_ins_sample *m, const ta_tx_point
     f->t_fused_us = t1;
 }
 
-static int finite_state(const ta_tx *f);
-
 /* A state no longer finite is not repaired piecewise: the filter starts over from its priors
  * (the counters and the time line kept), the slave from the next INS1 record. */
 static void restart_if_broken(ta_tx *f, uint32_t fused_before)
@@ -462,7 +456,7 @@ static void restart_if_broken(ta_tx *f, uint32_t fused_before)
      * moves the slave's solution and the variances (an O(n) look, not O(n^2)) */
     int ok = 1, i;
     if (f->count.fused != fused_before) {
-        ok = finite_state(f);
+        ok = ta_tx_finite(f);
     } else {
         for (i = 0; i < 4; ++i) {
             ok &= ta_finite(f->q[i]);
@@ -629,7 +623,7 @@ int ta_tx_imu(ta_tx *f, const ta_imu_sample *s)
 
 /* ---- outputs ------------------------------------------------------------------------------ */
 
-static int finite_state(const ta_tx *f)
+int ta_tx_finite(const ta_tx *f)
 {
     int i, j;
     for (i = 0; i < 4; ++i) {
@@ -656,11 +650,6 @@ static int finite_state(const ta_tx *f)
     return ta_finite(f->dt);
 }
 
-int ta_tx_finite(const ta_tx *f)
-{
-    return finite_state(f);
-}
-
 int ta_tx_estimate(const ta_tx *f, ta_estimate *out)
 {
     ta_mat3 cm;
@@ -671,7 +660,7 @@ int ta_tx_estimate(const ta_tx *f, ta_estimate *out)
     }
     memset(out, 0, sizeof *out);
     out->t_us = f->t_fused_us;
-    if (!finite_state(f)) {
+    if (!ta_tx_finite(f)) {
         for (i = 0; i < 3; ++i) {
             out->sigma[i] = TA_PI;
         }

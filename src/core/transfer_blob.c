@@ -18,6 +18,7 @@
 
 #include "blob_io.h"
 #include "internal.h"
+#include "rotation.h"
 #include "twinalign/transfer.h"
 
 #define TX_BLOB_VERSION 1u
@@ -47,6 +48,11 @@ static const size_t CFG_AT[N_CFG] = {
 static ta_real *cfg_field(ta_tx_config *c, int i)
 {
     return (ta_real *)(void *)((char *)c + CFG_AT[i]);
+}
+
+static ta_real cfg_value(const ta_tx_config *c, int i)
+{
+    return *(const ta_real *)(const void *)((const char *)c + CFG_AT[i]);
 }
 
 static void walk_config(io_t *io, ta_tx_config *c)
@@ -139,8 +145,6 @@ int ta_tx_restore(ta_tx *f, const uint8_t *buf, size_t len)
     ta_tx_config cfg, ignored;
     io_t io;
     ta_status st;
-    ta_real n;
-    int i;
     if (f == NULL || buf == NULL) {
         return TA_ERR_ARG;
     }
@@ -162,11 +166,7 @@ int ta_tx_restore(ta_tx *f, const uint8_t *buf, size_t len)
     io.mode = IO_LOAD;
     io.n = HEADER;
     walk(&io, f, &ignored);
-    n = ta_sqrt(f->q_mis[0] * f->q_mis[0] + f->q_mis[1] * f->q_mis[1] +
-                f->q_mis[2] * f->q_mis[2] + f->q_mis[3] * f->q_mis[3]);
-    for (i = 0; i < 4; ++i) {
-        f->q_mis[i] /= n;
-    }
+    ta_quat_normalise(f->q_mis);
     ta_tx_reopen_biases(f);
     return TA_OK;
 }
@@ -178,9 +178,7 @@ int ta_tx_config_equal(const ta_tx_config *a, const ta_tx_config *b)
         return 0;
     }
     for (i = 0; i < N_CFG; ++i) {
-        const ta_real x = *(const ta_real *)(const void *)((const char *)a + CFG_AT[i]);
-        const ta_real y = *(const ta_real *)(const void *)((const char *)b + CFG_AT[i]);
-        if (!(x == y)) {
+        if (!(cfg_value(a, i) == cfg_value(b, i))) {
             return 0;
         }
     }
