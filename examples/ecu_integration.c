@@ -12,7 +12,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "generated/ta_can.h"
+#include "bus/generated/ta_can.h"
 #include "twinalign/bus.h"
 
 static ta_bus bus;                   /* the firmware owns it: no heap */

@@ -1,28 +1,25 @@
 # The portable core: compiled once per scalar type (tests run both), plus the alias
 # twinalign::core for the type the programs use (TA_SCALAR).
+# The portable core, one folder ("room") per subsystem; the rooms depend on each other in this
+# order and never back: math, settings, filter, time, state, transfer, vendor, bus.
 set(TA_CORE_SOURCES
-  rotation.c
-  earth.c
-  model.c
-  config.c
-  keys.c
-  pair.c
-  coarse.c
-  filter.c
-  measurement.c
-  quantisation.c
-  strapdown.c
-  transfer.c
-  transfer_blob.c
-  estimate.c
-  blob.c
-  blob_io.c
-  interp.c
-  ud.c
-  bus.c
-  can_codec.c
-  vendor.c
-  generated/ta_can.c
+  # math: rotations, the earth model, UD factors, INS samples interpolated, finiteness
+  math/numeric.c math/rotation.c math/earth.c math/ud.c math/interp.c
+  # settings: the key table (defaults, ranges, names) and the rules between keys
+  settings/keys.c settings/config.c
+  # filter: the dual-INS filter (step, noise model, measurements, models, estimate, rounding weights)
+  filter/filter.c filter/noise.c filter/measurement.c filter/model.c filter/estimate.c
+  filter/quantisation.c
+  # time: INS2 paired to INS1's time tags, the coarse time search
+  time/pair.c time/coarse.c
+  # state: the blob walk and the dual-INS filter's state blob
+  state/blob_io.c state/filter_blob.c
+  # transfer: transfer alignment (INS2 a raw IMU): its filter, the slave's strapdown, its blob
+  transfer/transfer.c transfer/strapdown.c transfer/transfer_blob.c
+  # vendor: what the vendor profiles share (their IDs, resolutions, angle and time helpers)
+  vendor/common.c
+  # bus: CAN frames in and out (assembly, pairing, outputs), the twinalign contract's codec
+  bus/bus.c bus/can_codec.c bus/generated/ta_can.c
 )
 
 # The vendor INS profiles compiled in (dbc/vendor/): each adds its mapping and its generated
@@ -33,7 +30,7 @@ foreach(p ${TA_PROFILES})
   if(NOT p MATCHES "^(sbg|xsens|oxts)$")
     message(FATAL_ERROR "TA_PROFILES: unknown profile '${p}' (sbg, xsens, oxts)")
   endif()
-  list(APPEND TA_CORE_SOURCES vendor_${p}.c generated/ta_${p}.c)
+  list(APPEND TA_CORE_SOURCES vendor/${p}.c vendor/generated/ta_${p}.c)
   string(TOUPPER ${p} P)
   list(APPEND TA_PROFILE_DEFS TA_WITH_${P}=1)
 endforeach()

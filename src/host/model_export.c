@@ -5,8 +5,8 @@
  */
 #include <string.h>
 
-#include "internal.h"
-#include "model.h"
+#include "filter/filter_internal.h"
+#include "filter/model.h"
 
 int ta_export_nx(void);
 void ta_export_F(double lat, double alt, const double vel[3], const double f_n[3],

@@ -8,8 +8,8 @@
 #include <stdint.h>
 #include <string.h>
 
-#include "can_codec.h"
-#include "generated/ta_can.h"
+#include "bus/can_codec.h"
+#include "bus/generated/ta_can.h"
 #include "twinalign/bus.h"
 
 #define PERIOD_US 5000

@@ -6,7 +6,7 @@
 
 #include <string.h>
 
-#include "generated/ta_can.h"
+#include "bus/generated/ta_can.h"
 
 static void test_attitude_round_trip_at_resolution(void **state)
 {

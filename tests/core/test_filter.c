@@ -7,8 +7,9 @@
 #include <math.h>
 #include <string.h>
 
-#include "internal.h"
-#include "rotation.h"
+#include "filter/filter_internal.h"
+#include "state/blob_io.h"
+#include "math/rotation.h"
 #include "twinalign/keys.h"
 #include "twinalign/twinalign.h"
 

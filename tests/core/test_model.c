@@ -8,8 +8,8 @@
 
 #include <string.h>
 
-#include "earth.h"
-#include "model.h"
+#include "math/earth.h"
+#include "filter/model.h"
 
 typedef double m3[3][3];
 static const double DEG = 3.14159265358979323846 / 180.0;

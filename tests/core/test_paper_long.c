@@ -10,7 +10,7 @@
 
 #include "ins_csv.h"
 #include "twinalign/twinalign.h"
-#include "ud.h"
+#include "math/ud.h"
 
 static const char *data_dir;
 

@@ -1,7 +1,7 @@
 /* Rotation conventions of docs/conventions.md, on their known cases. */
 #include "test_util.h"
 
-#include "rotation.h"
+#include "math/rotation.h"
 
 static const double DEG = 3.14159265358979323846 / 180.0;
 

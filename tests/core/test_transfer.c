@@ -7,10 +7,11 @@
 
 #include "test_util.h"
 
-#include "earth.h"
-#include "internal.h"
-#include "rotation.h"
-#include "strapdown.h"
+#include "math/earth.h"
+#include "filter/filter_internal.h"
+#include "state/blob_io.h"
+#include "math/rotation.h"
+#include "transfer/strapdown.h"
 #include "twinalign/keys.h"
 #include "twinalign/transfer.h"
 

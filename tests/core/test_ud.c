@@ -3,7 +3,7 @@
 
 #include <string.h>
 
-#include "ud.h"
+#include "math/ud.h"
 
 static unsigned long lcg = 12345;
 static double rnd(void)

@@ -10,12 +10,12 @@
 #include <stdint.h>
 #include <string.h>
 
-#include "can_codec.h"
-#include "generated/ta_oxts.h"
-#include "generated/ta_sbg.h"
-#include "generated/ta_xsens.h"
+#include "bus/can_codec.h"
+#include "vendor/generated/ta_oxts.h"
+#include "vendor/generated/ta_sbg.h"
+#include "vendor/generated/ta_xsens.h"
 #include "twinalign/bus.h"
-#include "vendor.h"
+#include "vendor/vendor.h"
 
 #define PERIOD_US 5000
 #define PI 3.14159265358979323846

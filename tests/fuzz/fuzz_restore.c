@@ -7,7 +7,8 @@
 #include <stdint.h>
 #include <string.h>
 
-#include "../../src/core/internal.h"
+#include "filter/filter_internal.h"
+#include "state/blob_io.h"
 #include "fuzz_util.h"
 
 static ta_filter f, before;

@@ -91,7 +91,8 @@ def test_generated_codec_is_up_to_date(tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == sorted(names)
     for name in names:
         fresh = (tmp_path / name).read_text()
-        ours = (bus.ROOT / "src" / "core" / "generated" / name).read_text()
+        room = "bus" if name.startswith("ta_can.") else "vendor"
+        ours = (bus.ROOT / "src" / "core" / room / "generated" / name).read_text()
         assert fresh == ours, f"{name}: regenerate with tools/gen-can-codec"
         assert "cantools version" not in fresh     # no timestamp line to drift
 
