@@ -20,6 +20,29 @@ target_link_libraries(ta_size_probe_tx PRIVATE ${TA_LIB} m)
 target_compile_options(ta_size_probe_tx PRIVATE ${TA_WARNINGS})
 target_link_options(ta_size_probe_tx PRIVATE ${TA_LINK} -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/size_probe_tx.map)
 
+# The firmware size table (docs/guide-ecu.md): the dual-INS firmware on CAN (firmware_dual.c)
+# alone, with each compiled-in vendor profile attached for INS2, and with the transfer filter
+# attached; then transfer alignment alone and a firmware keeping every public function.
+set(TA_FIRMWARE_ARGS)
+set(TA_FIRMWARE_TARGETS)
+macro(ta_firmware name)
+  add_executable(ta_fw_${name} firmware_dual.c $<TARGET_OBJECTS:ta_board>)
+  target_link_libraries(ta_fw_${name} PRIVATE ${TA_LIB} m)
+  target_compile_options(ta_fw_${name} PRIVATE ${TA_WARNINGS})
+  target_compile_definitions(ta_fw_${name} PRIVATE ${ARGN})
+  target_link_options(ta_fw_${name} PRIVATE ${TA_LINK} -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/fw_${name}.map)
+  list(APPEND TA_FIRMWARE_ARGS --firmware ${name}=${CMAKE_CURRENT_BINARY_DIR}/fw_${name}.map)
+  list(APPEND TA_FIRMWARE_TARGETS ta_fw_${name})
+endmacro()
+ta_firmware(dual)
+foreach(p ${TA_PROFILES})
+  string(TOUPPER ${p} P)
+  ta_firmware(dual+${p} TA_FW_VENDOR2=ta_vendor_${p} TA_FW_PROFILE2=TA_PROFILE_${P})
+endforeach()
+ta_firmware(dual+transfer TA_FW_TRANSFER=1)
+list(APPEND TA_FIRMWARE_ARGS --firmware transfer-only=${CMAKE_CURRENT_BINARY_DIR}/size_probe_tx.map
+     --firmware every-function=${CMAKE_CURRENT_BINARY_DIR}/size_probe.map)
+
 # part of every build, and failing it fails the build: heap, stdio or stray symbols, a stack
 # above 2 KiB; it also prints the stack and size figures
 add_custom_target(ecu_checks ALL
@@ -32,9 +55,10 @@ add_custom_target(ecu_checks ALL
           --header ${PROJECT_SOURCE_DIR}/include/twinalign/pair.h
           --header ${PROJECT_SOURCE_DIR}/include/twinalign/transfer.h --name ${TA_SCALAR}
           --map ${CMAKE_CURRENT_BINARY_DIR}/size_probe.map
-          --tx-map ${CMAKE_CURRENT_BINARY_DIR}/size_probe_tx.map
+          --tx-map ${CMAKE_CURRENT_BINARY_DIR}/size_probe_tx.map ${TA_FIRMWARE_ARGS}
   VERBATIM)
-add_dependencies(ecu_checks ${TA_LIB} ta_sizeof_probe ta_size_probe ta_size_probe_tx)
+add_dependencies(ecu_checks ${TA_LIB} ta_sizeof_probe ta_size_probe ta_size_probe_tx
+                 ${TA_FIRMWARE_TARGETS})
 
 # CMocka for the target, from Debian's source package (tools/setup --ecu fetches it)
 set(TA_CMOCKA_SRC ${PROJECT_SOURCE_DIR}/.deps/cmocka-1.1.5 CACHE PATH "CMocka source tree")

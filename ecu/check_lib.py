@@ -3,7 +3,8 @@
   symbols: nm finds no heap (malloc/calloc/realloc/free), no stdio, and nothing undefined
            outside libm, libgcc's helpers and memset/memcpy;
   stack:   worst-case stack of every public entry point from GCC's call graph
-           (-fcallgraph-info=su), at most --stack-limit bytes (no recursion allowed);
+           (-fcallgraph-info=su), at most --stack-limit bytes (no recursion allowed); an
+           indirect call reaches any of the bus layer's plugged-in parts (PLUGGED);
   size:    flash (text + rodata + data) of the library, and of what a firmware keeping every
            public function links of it (--map of ecu/size_probe.c, linked with --gc-sections);
            RAM (data + bss + the caller's ta_filter, or ta_bus).
@@ -23,6 +24,11 @@ LIBM = {"sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sqrt", "floor", "
 ALLOWED = {"memset", "memcpy", "memmove"} | LIBM | {f + "f" for f in LIBM}
 LIBGCC = re.compile(r"^(__aeabi_|__gnu_|__gcc_|__udivmod|__divdi|__moddi|__umoddi|__udivdi|__clz|__ctz)")
 EXTERNAL_ALLOWANCE = 256    # bytes assumed for a call into libm/libgcc (not analysed here)
+# The bus layer reaches its optional parts through pointers an attach call sets (bus_internal.h,
+# vendor.h): every indirect call is taken to reach any of them (and, for the host's step hook,
+# the external allowance as well), so the worst case holds whatever a firmware attaches.
+PLUGGED = re.compile(r"bus/transfer_feed\.c:(imu|master|estimate|attitude)$"
+                     r"|vendor/(sbg|xsens|oxts)\.c:(decode|validity)$")
 
 
 def symbols(nm, lib):
@@ -45,6 +51,10 @@ def call_graph(objdir):
             nodes[m.group(1)] = (int(m.group(2)), m.group(3))
         for m in re.finditer(r'edge: \{ sourcename: "([^"]+)" targetname: "([^"]+)"', text):
             edges.setdefault(m.group(1), set()).add(m.group(2))
+    plugged = {n for n in nodes if PLUGGED.search(n)}
+    for callees in edges.values():
+        if "__indirect_call" in callees:
+            callees |= plugged
     return nodes, edges
 
 
@@ -68,6 +78,8 @@ def main():
     ap.add_argument("--header", required=True, action="append", help="public header (repeatable)")
     ap.add_argument("--map", help="map file of the size probe firmware")
     ap.add_argument("--tx-map", help="map file of the transfer-alignment size probe firmware")
+    ap.add_argument("--firmware", action="append", default=[], metavar="NAME=MAP",
+                    help="a firmware's map file for the size table (repeatable)")
     ap.add_argument("--stack-limit", type=int, default=2048)
     ap.add_argument("--name", default="ECU")
     args = ap.parse_args()
@@ -132,7 +144,45 @@ def main():
             print(f"{args.name}: FAIL: transfer functions missing from ecu/size_probe_tx.c: "
                   f"{' '.join(missing)}")
             ok = False
+    if args.firmware:
+        print(f"{args.name}: firmware sizes (bytes of flash linked with --gc-sections: "
+              f"text, rodata, data):")
+        print(f"  {'firmware':16s} {'twinalign':>9s} {'libm':>6s} {'libgcc':>6s} {'total':>6s}"
+              f" {'KiB':>5s}  double-precision code linked")
+        for spec in args.firmware:
+            name, path = spec.split("=", 1)
+            by_lib, doubles = firmware_size(path)
+            lib, libm, libgcc = (by_lib.get(k, 0) for k in (Path(args.lib).name, "libm.a",
+                                                              "libgcc.a"))
+            total = lib + libm + libgcc
+            print(f"  {name:16s} {lib:9d} {libm:6d} {libgcc:6d} {total:6d} {total / 1024:5.1f}"
+                  f"  {' '.join(doubles) or 'none'}")
     return 0 if ok else 1
+
+
+# libgcc's double-precision objects (_arm_muldf3.o, _fixunsdfdi.o, ...) and libm's double
+# functions (lib_a-s_round.o; the float ones are sf_, ef_, kf_)
+DOUBLE_CODE = re.compile(r"^(_arm_\w*df\w*|_\w*df\w*|lib_a-[sek]_\w+)\.o$")
+
+
+def firmware_size(map_path):
+    """Bytes per archive of the sections a firmware's link kept, and the double-precision
+    objects among them. Long section names wrap onto the next line in a GNU ld map."""
+    text = Path(map_path).read_text()
+    text = text[text.index("Linker script and memory map"):]
+    text = re.sub(r"^( \.\S+)\n\s+", r"\1 ", text, flags=re.M)
+    by_lib, doubles = {}, set()
+    pat = re.compile(r"^ \.(?:text|rodata|data)\S*\s+0x([0-9a-f]+)\s+0x([0-9a-f]+)\s+(\S+)$", re.M)
+    for m in pat.finditer(text):
+        addr, size, where = int(m.group(1), 16), int(m.group(2), 16), m.group(3)
+        a = re.search(r"([^/]+\.a)\(([^)]+)\)$", where)
+        if addr == 0 or size == 0 or not a:
+            continue
+        by_lib[a.group(1)] = by_lib.get(a.group(1), 0) + size
+        if a.group(1) in ("libm.a", "libgcc.a") and DOUBLE_CODE.match(a.group(2)):
+            if a.group(2) != "lib_a-s_lib_ver.o":     # libm's version word, no arithmetic
+                doubles.add(a.group(2)[:-2])
+    return by_lib, sorted(doubles)
 
 
 def linked_size(map_path, lib_name, public):

@@ -21,6 +21,7 @@ volatile ta_any_fn ta_size_probe_keep[] = {
     (ta_any_fn)ta_bus_set_hook,   (ta_any_fn)ta_bus_on_frame, (ta_any_fn)ta_bus_poll,
     (ta_any_fn)ta_bus_report,     (ta_any_fn)ta_bus_alive,    (ta_any_fn)ta_rebase,
     (ta_any_fn)ta_bus_rx_ids,     (ta_any_fn)ta_bus_attach_transfer,
+    (ta_any_fn)ta_bus_attach_vendor, (ta_any_fn)ta_bus_attach_profiles,
     (ta_any_fn)ta_initialised,    (ta_any_fn)ta_rebase_pending, (ta_any_fn)ta_filter_config,
     (ta_any_fn)ta_keys,           (ta_any_fn)ta_key_find,     (ta_any_fn)ta_key_field,
     (ta_any_fn)ta_key_field_const, (ta_any_fn)ta_key_value_size, (ta_any_fn)ta_key_in_range,

@@ -101,6 +101,8 @@ typedef struct {
 } ta_can_frame;
 
 #define TA_BUS_MSGS 6          /**< messages per INS (Time .. Longitude) */
+#define TA_IMU_MSG_A 8         /**< INS2 a raw IMU (ins2_profile imu): IMU2_A at ins2_base + 8 */
+#define TA_IMU_MSG_B 9         /**< IMU2_B at ins2_base + 9 */
 #define TA_BUS_OUT_MSGS 9      /**< output messages (TA_Estimate .. TA_LeverSigma) */
 #define TA_BUS_SLOTS 4         /**< epochs being assembled per INS */
 #define TA_BUS_PAIR_QUEUE TA_PAIR_QUEUE /**< INS1 epochs waiting for INS2 (pair.h) */
@@ -169,6 +171,9 @@ typedef struct {
     uint32_t no_clock;         /**< vendor epochs before their unit's clock was tied to GPS time
                                     (SBG: no UTC_0 yet since power-up), or without a solution
                                     status within status_max_age_us */
+    uint32_t unattached;       /**< frames on the IDs of an INS whose profile's code no attach
+                                    call has plugged in (ta_bus_attach_vendor,
+                                    ta_bus_attach_transfer) */
 } ta_bus_counters;
 
 /** An INS epoch as assembled: unwrapped time tag and sample (pair.h). */
@@ -258,6 +263,8 @@ typedef struct {
     ta_bus_step_hook hook;
     void *hook_user;
     ta_tx *tx;                 /* transfer alignment (INS2 profile imu): the host's filter */
+    const struct ta_bus_tx_plug_s *tx_plug;  /* its code, plugged in by ta_bus_attach_transfer */
+    const struct ta_bus_vendor_s *vendor[2]; /* a vendor INS's decoder (ta_bus_attach_vendor) */
     struct {                   /* the IMU sample being assembled, and its time line */
         int open;              /* IMU2_A taken, waiting for IMU2_B */
         uint8_t counter;
@@ -294,6 +301,32 @@ enum {
  * refuses, or bus.ins2_profile not imu). O(n^2) in the states.
  */
 ta_status ta_bus_attach_transfer(ta_bus *b, ta_tx *tx, const ta_tx_config *cfg);
+
+/**
+ * A vendor profile's decoder (src/core/vendor/<name>.c and its generated codec). The bus layer
+ * reaches a profile's code only through the attach call that names it, so that a firmware
+ * links the profiles it attaches and no other. Each exists only where CMake's TA_PROFILES
+ * compiled it in (default: all three); naming one that is not is a link error.
+ */
+typedef struct ta_bus_vendor_s ta_bus_vendor;
+extern const ta_bus_vendor ta_vendor_sbg;   /**< TA_PROFILE_SBG */
+extern const ta_bus_vendor ta_vendor_xsens; /**< TA_PROFILE_XSENS */
+extern const ta_bus_vendor ta_vendor_oxts;  /**< TA_PROFILE_OXTS */
+
+/**
+ * Plug vendor profile v's decoder in for INS ins (0: INS1, 1: INS2), after ta_bus_init and
+ * before its first frame. Until a decoder is attached, that INS's frames (the profile's IDs
+ * plus id_offset) are counted as unattached and not decoded. Returns TA_OK, or TA_ERR_ARG
+ * (NULL, ins not 0 or 1, or v not the profile bus.insN_profile names). O(1).
+ */
+ta_status ta_bus_attach_vendor(ta_bus *b, int ins, const ta_bus_vendor *v);
+
+/**
+ * Attach every compiled-in profile the configuration names (what the offline runner and the
+ * daemon call; it links every profile of TA_PROFILES: a firmware that knows its INSs calls
+ * ta_bus_attach_vendor instead). Returns TA_OK, or TA_ERR_ARG for NULL. O(1).
+ */
+ta_status ta_bus_attach_profiles(ta_bus *b);
 
 /** Fill cfg with the defaults above (the DBC's IDs and cycle times). O(1). */
 void ta_bus_config_default(ta_bus_config *cfg);

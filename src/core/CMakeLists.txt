@@ -18,8 +18,11 @@ set(TA_CORE_SOURCES
   transfer/transfer.c transfer/strapdown.c transfer/transfer_blob.c
   # vendor: what the vendor profiles share (their IDs, resolutions, angle and time helpers)
   vendor/common.c
-  # bus: CAN frames in and out (assembly, pairing, outputs), the twinalign contract's codec
-  bus/bus.c bus/can_codec.c bus/generated/ta_can.c
+  # bus: CAN frames in and out: routing and liveness (bus.c), the contract's assembly, vendor
+  # groups, an epoch paired and stepped, the outputs, the receive IDs, the attach calls of the
+  # optional parts (transfer filter, vendor profiles); the twinalign contract's codec
+  bus/bus.c bus/assembly.c bus/vendor_groups.c bus/epoch.c bus/outputs.c bus/rx_ids.c
+  bus/transfer_feed.c bus/attach_profiles.c bus/can_codec.c bus/generated/ta_can.c
 )
 
 # The vendor INS profiles compiled in (dbc/vendor/): each adds its mapping and its generated

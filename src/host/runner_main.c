@@ -492,6 +492,7 @@ static int run_log(const ta_settings *s, const options *o)
         fprintf(stderr, "%s: invalid configuration\n", prog);
         return 2;
     }
+    (void)ta_bus_attach_profiles(&r.bus);
     if (s->bus.profile[1] == TA_PROFILE_IMU) {
         if (ta_bus_attach_transfer(&r.bus, &r.tx, &s->tx) != TA_OK) {
             fprintf(stderr, "%s: invalid transfer configuration\n", prog);

@@ -630,6 +630,7 @@ static int configure(int argc, char **argv, int *reset)
         fprintf(stderr, "%s: the configuration is not valid together (see --print-config)\n", prog);
         return 2;
     }
+    (void)ta_bus_attach_profiles(&D.bus);
     if (D.s.bus.profile[1] == TA_PROFILE_IMU &&
         ta_bus_attach_transfer(&D.bus, &D.tx, &D.s.tx) != TA_OK) {
         fprintf(stderr, "%s: the transfer-alignment configuration (tx.*) is not valid: %s\n",

@@ -150,6 +150,7 @@ static void start(int p1, int p2)
     c.id_offset[1] = p2 == TA_PROFILE_SBG ? OFF2 : 0u;
     ta_config_default(&fc);
     assert_int_equal(ta_bus_init(&bus, &c, &fc), TA_OK);
+    assert_int_equal(ta_bus_attach_profiles(&bus), TA_OK);
     ta_bus_set_hook(&bus, record, NULL);
     n_seen = 0;
 }
@@ -294,6 +295,7 @@ static void test_twinalign_beside_sbg_and_the_receive_clock(void **state)
         c.clock[0] = c.clock[1] = clock;
         ta_config_default(&fc);
         assert_int_equal(ta_bus_init(&bus, &c, &fc), TA_OK);
+        assert_int_equal(ta_bus_attach_vendor(&bus, 1, &ta_vendor_sbg), TA_OK);
         ta_bus_set_hook(&bus, record, NULL);
         n_seen = 0;
         for (k = 0; k < 40; ++k) {
@@ -409,43 +411,43 @@ static void test_xsens_frames(void **state)
         m.q3 = q[3];
         ta_xsens_quaternion_pack(d, &m, sizeof d);
         assert_int_equal(d[0], (uint8_t)((uint16_t)q[0] >> 8));
-        assert_int_equal(ta_vendor_decode(TA_PROFILE_XSENS, 0x21, d, 8, &p), 1);
+        assert_int_equal(ta_vendor_xsens.decode(0x21, d, 8, &p), 1);
         assert_int_equal(p.kind, TA_VP_ATT);
         assert_true(fabs((double)p.v[0] - 30 * DEG) < 1e-4);
         assert_true(fabs((double)p.v[1] - 3 * DEG) < 1e-4);
         assert_true(fabs((double)p.v[2] + 2 * DEG) < 1e-4);
-        assert_int_equal(ta_vendor_decode(TA_PROFILE_XSENS, 0x21, d, 7, &p), -1);
+        assert_int_equal(ta_vendor_xsens.decode(0x21, d, 7, &p), -1);
         memset(d, 0, sizeof d);
-        assert_int_equal(ta_vendor_decode(TA_PROFILE_XSENS, 0x21, d, 8, &p), -2);
+        assert_int_equal(ta_vendor_xsens.decode(0x21, d, 8, &p), -2);
     }
     {
         struct ta_xsens_velocity_xyz_t m = {64, -32, 1};     /* ENU, 2^-6 m/s */
         ta_xsens_velocity_xyz_pack(d, &m, sizeof d);
-        assert_int_equal(ta_vendor_decode(TA_PROFILE_XSENS, 0x76, d, 6, &p), 1);
+        assert_int_equal(ta_vendor_xsens.decode(0x76, d, 6, &p), 1);
         assert_true(p.v[0] == 1 && p.v[1] == TA_R(-0.5) && p.v[2] == TA_R(0.015625));
     }
     {   /* UTC 2026-01-07 23:59:42.0001 is GPS 2026-01-08 00:00:00.0001 */
         struct ta_xsens_utc_time_t m = {26, 1, 7, 23, 59, 42, 1};
         ta_xsens_utc_time_pack(d, &m, sizeof d);
-        assert_int_equal(ta_vendor_decode(TA_PROFILE_XSENS, 0x07, d, 8, &p), 1);
+        assert_int_equal(ta_vendor_xsens.decode(0x07, d, 8, &p), 1);
         assert_int_equal(p.kind, TA_VP_GROUP_TIE);
         assert_true(p.ref_us == INT64_C(345600000100));
         m.tenth_ms = 10000;
         ta_xsens_utc_time_pack(d, &m, sizeof d);
-        assert_int_equal(ta_vendor_decode(TA_PROFILE_XSENS, 0x07, d, 8, &p), -2);
+        assert_int_equal(ta_vendor_xsens.decode(0x07, d, 8, &p), -2);
     }
     {
         struct ta_xsens_sample_time_t m = {0xDEADBEEFu};
         ta_xsens_sample_time_pack(d, &m, sizeof d);
         assert_int_equal(d[0], 0xDE);
-        assert_int_equal(ta_vendor_decode(TA_PROFILE_XSENS, 0x05, d, 4, &p), 1);
+        assert_int_equal(ta_vendor_xsens.decode(0x05, d, 4, &p), 1);
         assert_true(p.kind == TA_VP_GROUP && p.stamp == 0xDEADBEEFu);
     }
-    assert_int_equal(ta_vendor_validity(TA_PROFILE_XSENS, 0x1u), 0);      /* no filter */
-    assert_int_equal(ta_vendor_validity(TA_PROFILE_XSENS, 0x2u),
+    assert_int_equal(ta_vendor_xsens.validity(0x1u), 0);      /* no filter */
+    assert_int_equal(ta_vendor_xsens.validity(0x2u),
                      TA_NAV_READY | TA_VALID_ATT | TA_VALID_VEL);
-    assert_int_equal(ta_vendor_validity(TA_PROFILE_XSENS, 0x6u) & TA_VALID_POS, TA_VALID_POS);
-    assert_int_equal(ta_vendor_decode(TA_PROFILE_XSENS, 0x300, d, 8, &p), 0);  /* not its */
+    assert_int_equal(ta_vendor_xsens.validity(0x6u) & TA_VALID_POS, TA_VALID_POS);
+    assert_int_equal(ta_vendor_xsens.decode(0x300, d, 8, &p), 0);  /* not its */
 }
 
 static void test_oxts_frames(void **state)
@@ -456,35 +458,35 @@ static void test_oxts_frames(void **state)
     {
         struct ta_oxts_date_time_t m = {26, 20, 1, 8, 37, 5, 0, 0};   /* GPS time, .37 s */
         ta_oxts_date_time_pack(d, &m, sizeof d);
-        assert_int_equal(ta_vendor_decode(TA_PROFILE_OXTS, 0x600, d, 8, &p), 1);
+        assert_int_equal(ta_vendor_oxts.decode(0x600, d, 8, &p), 1);
         assert_int_equal(p.kind, TA_VP_GROUP_GPS);
         assert_true(p.ref_us == INT64_C(345605370000));
         m.time_hsecond = 100;
         ta_oxts_date_time_pack(d, &m, sizeof d);
-        assert_int_equal(ta_vendor_decode(TA_PROFILE_OXTS, 0x600, d, 8, &p), -2);
+        assert_int_equal(ta_vendor_oxts.decode(0x600, d, 8, &p), -2);
     }
     {
         struct ta_oxts_heading_pitch_roll_t m = {27000, 150, -225};   /* 270, 1.5, -2.25 deg */
         ta_oxts_heading_pitch_roll_pack(d, &m, sizeof d);
-        assert_int_equal(ta_vendor_decode(TA_PROFILE_OXTS, 0x607, d, 6, &p), 1);
+        assert_int_equal(ta_vendor_oxts.decode(0x607, d, 6, &p), 1);
         assert_true(fabs((double)p.v[0] - 270 * DEG) < 1e-6);
         assert_true(fabs((double)p.v[1] - 1.5 * DEG) < 1e-6);
         assert_true(fabs((double)p.v[2] + 2.25 * DEG) < 1e-6);
-        assert_int_equal(ta_vendor_decode(TA_PROFILE_OXTS, 0x607, d, 5, &p), -1);  /* short */
+        assert_int_equal(ta_vendor_oxts.decode(0x607, d, 5, &p), -1);  /* short */
         m.angle_heading = 36000;
         ta_oxts_heading_pitch_roll_pack(d, &m, sizeof d);
-        assert_int_equal(ta_vendor_decode(TA_PROFILE_OXTS, 0x607, d, 8, &p), -2);
+        assert_int_equal(ta_vendor_oxts.decode(0x607, d, 8, &p), -2);
     }
     {
         struct ta_oxts_velocity_t m = {100, -250, 5, 269};           /* N 1, E -2.5, D 0.05 */
         ta_oxts_velocity_pack(d, &m, sizeof d);
-        assert_int_equal(ta_vendor_decode(TA_PROFILE_OXTS, 0x603, d, 8, &p), 1);
+        assert_int_equal(ta_vendor_oxts.decode(0x603, d, 8, &p), 1);
         assert_true(fabs((double)p.v[0] + 2.5) < 1e-6 && fabs((double)p.v[1] - 1) < 1e-6 &&
                     fabs((double)p.v[2] + 0.05) < 1e-6);
     }
-    assert_int_equal(ta_vendor_decode(TA_PROFILE_OXTS, 0x604, d, 8, &p), 1);  /* unused */
+    assert_int_equal(ta_vendor_oxts.decode(0x604, d, 8, &p), 1);  /* unused */
     assert_int_equal(p.kind, TA_VP_UNUSED);
-    assert_int_equal(ta_vendor_decode(TA_PROFILE_OXTS, 0x608, d, 8, &p), 0);
+    assert_int_equal(ta_vendor_oxts.decode(0x608, d, 8, &p), 0);
     assert_false(ta_vendor_has_status(TA_PROFILE_OXTS));
 }
 

@@ -43,6 +43,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         n_ids = ta_bus_rx_ids(&bc, ids);
     }
     FUZZ_REQUIRE(ta_bus_init(&bus, &bc, &c) == TA_OK);
+    FUZZ_REQUIRE(ta_bus_attach_profiles(&bus) == TA_OK);
     if (bc.profile[1] == TA_PROFILE_IMU) {
         ta_tx_config xc;
         ta_tx_config_default(&xc);

@@ -13,13 +13,11 @@
 #include <stdint.h>
 
 #include "twinalign/bus.h"
+#include "vendor/vendor.h"  /* the validity bits (TA_VALID_*, TA_NAV_READY) */
 
 /** Message indices within an INS's six (ID = base + index). */
 enum { TA_MSG_TIME, TA_MSG_ATTITUDE, TA_MSG_ROLL_VEL_E, TA_MSG_VEL_NU, TA_MSG_LAT_ALT,
        TA_MSG_LONGITUDE };
-
-/** Validity bits of the Time frame, as ta_ins_part.flags. */
-enum { TA_VALID_ATT = 1u, TA_VALID_VEL = 2u, TA_VALID_POS = 4u, TA_NAV_READY = 8u };
 
 /** What one INS frame carries. v[] by message: Attitude heading, pitch [rad]; RollVelE roll
  * [rad], v_E [m/s]; VelNU v_N, v_U [m/s]; LatAlt lat [rad], alt [m]; Longitude lon [rad]. */
@@ -38,8 +36,6 @@ int ta_codec_decode_ins(int msg, const uint8_t data[8], ta_ins_part *out);
  * Returns 0, or 1 if a value was saturated to its range. */
 int ta_codec_encode_ins(int msg, const ta_ins_part *in, uint8_t data[8]);
 
-/** INS2 as a raw IMU (bus.ins2_profile = imu): the pair's IDs are ins2_base + these. */
-enum { TA_IMU_MSG_A = 8, TA_IMU_MSG_B = 9 };
 
 /** What one IMU frame carries. A: t_low (24 bits of the time tag, us), v[0], v[1] = angular
  * increments x, y [rad]; B: v[0] = angular increment z [rad], v[1..3] = velocity increments

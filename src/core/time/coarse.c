@@ -194,7 +194,7 @@ int ta_coarse_push(ta_coarse *c, int ins, const ta_timed_sample *e)
                 const ta_real den = m[b - 1] - 2 * m[b] + m[b + 1];
                 ta_real frac = den > 0 ? TA_R(0.5) * (m[b - 1] - m[b + 1]) / den : 0;
                 frac = frac > TA_R(0.5) ? TA_R(0.5) : (frac < TA_R(-0.5) ? TA_R(-0.5) : frac);
-                c->offset_us = (int64_t)(((ta_real)(b - LAGS) + frac) * (ta_real)BIN);
+                c->offset_us = ta_span_us(((ta_real)(b - LAGS) + frac) * (ta_real)BIN);
                 c->state = TA_COARSE_FOUND;
                 return c->state;
             }

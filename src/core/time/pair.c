@@ -56,7 +56,7 @@ ta_status ta_pair_time_config(ta_pair *p, const ta_config *cfg)
     }
     ms = cfg->time_offset_ms;
     ms = ms > 1000 ? 1000 : (ms < -1000 ? -1000 : ms);
-    p->shift_us = (int64_t)(ms * 1000 + (ms >= 0 ? TA_R(0.5) : TA_R(-0.5)));
+    p->shift_us = ta_span_us(ms * 1000 + (ms >= 0 ? TA_R(0.5) : TA_R(-0.5)));
     p->apply_us = ta_quantised(cfg) ? TA_COARSE_APPLY_QUANTISED_US : TA_COARSE_APPLY_US;
     p->vel_lsb = cfg->vel_lsb_mps[0] > cfg->vel_lsb_mps[1] ? cfg->vel_lsb_mps[0] : cfg->vel_lsb_mps[1];
     p->att_lsb = (cfg->att_lsb_arcsec[0] > cfg->att_lsb_arcsec[1] ? cfg->att_lsb_arcsec[0]

@@ -172,7 +172,7 @@ static void start_filter(ta_tx *f)
     f->var_min[TA_TX_DT] = sq(TA_R(1e-7));
     f->var_max[TA_TX_DT] = sq(TA_R(1));
     {   /* at most every 5 ms, and at every sample of a slower IMU */
-        const int64_t period = (int64_t)(TA_R(1e6) / c->imu_rate_hz);
+        const int64_t period = ta_span_us(TA_R(1e6) / c->imu_rate_hz);
         f->hist_every_us = period >= HIST_SPACING_US ? 0 : HIST_SPACING_US;
     }
 }
@@ -489,7 +489,7 @@ static void restart_if_broken(ta_tx *f, uint32_t fused_before)
 static void serve_pending(ta_tx *f)
 {
     while (f->pend_n > 0) {
-        const int64_t ts = f->pend[0].t_us + (int64_t)(f->dt * TA_R(1e6));
+        const int64_t ts = f->pend[0].t_us + ta_span_us(f->dt * TA_R(1e6));
         if (ts > f->t_imu_us) {
             break;
         }
@@ -585,7 +585,7 @@ int ta_tx_imu(ta_tx *f, const ta_imu_sample *s)
         /* the newest waiting record the slave has reached starts it */
         int started = 0;
         ta_ins_sample m;
-        while (f->pend_n > 0 && f->pend[0].t_us + (int64_t)(f->dt * TA_R(1e6)) <= s->t_us) {
+        while (f->pend_n > 0 && f->pend[0].t_us + ta_span_us(f->dt * TA_R(1e6)) <= s->t_us) {
             m = f->pend[0].s;
             memmove(&f->pend[0], &f->pend[1], (f->pend_n - 1) * sizeof f->pend[0]);
             f->pend_n--;
