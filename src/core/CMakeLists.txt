@@ -14,8 +14,10 @@ set(TA_CORE_SOURCES
   time/pair.c time/coarse.c
   # state: the blob walk and the dual-INS filter's state blob
   state/blob_io.c state/filter_blob.c
-  # transfer: transfer alignment (INS2 a raw IMU): its filter, the slave's strapdown, its blob
-  transfer/transfer.c transfer/strapdown.c transfer/transfer_blob.c
+  # transfer: transfer alignment (INS2 a raw IMU): samples and records, covariance, the slave's
+  # history, fusion, estimate, the slave's strapdown, its blob
+  transfer/transfer.c transfer/covariance.c transfer/history.c transfer/fusion.c
+  transfer/estimate.c transfer/strapdown.c transfer/transfer_blob.c
   # vendor: what the vendor profiles share (their IDs, resolutions, angle and time helpers)
   vendor/common.c
   # bus: CAN frames in and out: routing and liveness (bus.c), the contract's assembly, vendor

@@ -207,6 +207,37 @@ static void test_sbg_groups_decode_and_pair(void **state)
     }
 }
 
+/* A profile's decoder comes only with its attach call: until then the unit's frames are
+ * counted as unattached, never decoded; an attach must match the configured profile. */
+static void test_vendor_frames_wait_for_their_attach(void **state)
+{
+    ta_bus_config c;
+    ta_config fc;
+    int k;
+    (void)state;
+    ta_bus_config_default(&c);
+    c.profile[0] = c.profile[1] = TA_PROFILE_SBG;
+    c.id_offset[1] = OFF2;
+    ta_config_default(&fc);
+    assert_int_equal(ta_bus_init(&bus, &c, &fc), TA_OK);
+    ta_bus_set_hook(&bus, record, NULL);
+    n_seen = 0;
+    assert_int_equal(ta_bus_attach_vendor(&bus, 0, &ta_vendor_xsens), TA_ERR_ARG);  /* not sbg */
+    assert_int_equal(ta_bus_attach_vendor(&bus, 2, &ta_vendor_sbg), TA_ERR_ARG);
+    assert_int_equal(ta_bus_attach_vendor(NULL, 0, &ta_vendor_sbg), TA_ERR_ARG);
+    assert_int_equal(ta_bus_attach_vendor(&bus, 0, NULL), TA_ERR_ARG);
+    assert_int_equal(ta_bus_attach_vendor(&bus, 0, &ta_vendor_sbg), TA_OK);       /* INS1 only */
+    for (k = 0; k < 40; ++k) {
+        both(k);
+    }
+    assert_int_equal(bus.count.epochs[0], 40);
+    assert_int_equal(bus.count.epochs[1], 0);
+    assert_int_equal(bus.count.unattached, 40 * 5 + 2 * 1);   /* 5 per group, status and UTC */
+    assert_int_equal(bus.count.foreign, 0);
+    assert_int_equal(bus.count.paired, 0);
+    assert_int_equal(ta_bus_attach_profiles(NULL), TA_ERR_ARG);
+}
+
 static void test_sbg_malformed_counted_never_fused(void **state)
 {
     uint8_t d[8] = {0};
@@ -520,6 +551,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_sbg_groups_decode_and_pair),
+        cmocka_unit_test(test_vendor_frames_wait_for_their_attach),
         cmocka_unit_test(test_sbg_malformed_counted_never_fused),
         cmocka_unit_test(test_sbg_restart_ties_the_clock_anew),
         cmocka_unit_test(test_twinalign_beside_sbg_and_the_receive_clock),

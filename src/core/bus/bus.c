@@ -128,7 +128,7 @@ static void take_frame(ta_bus *b, const ta_can_frame *fr, int64_t now)
             }
         } else if (b->cfg.profile[i] != TA_PROFILE_TWINALIGN) {
             if (b->vendor[i] != NULL) {
-                if (ta_bus_take_vendor_frame(b, i, fr, now)) {
+                if (b->groups->take(b, i, fr, now)) {
                     return;
                 }
             } else {
@@ -169,7 +169,9 @@ int ta_bus_on_frame(ta_bus *b, const ta_can_frame *frame, int64_t rx_us, ta_can_
     now = clock_advance(b, rx_us);
     ++b->count.frames;
     ta_bus_expire(b, now);
-    ta_bus_expire_vendor(b, now);
+    if (b->groups != NULL) {
+        b->groups->expire(b, now);
+    }
     take_frame(b, frame, now);
     return ta_bus_emit(b, now, out);
 }
@@ -182,6 +184,8 @@ int ta_bus_poll(ta_bus *b, int64_t rx_us, ta_can_frame *out)
     }
     now = clock_advance(b, rx_us);
     ta_bus_expire(b, now);
-    ta_bus_expire_vendor(b, now);
+    if (b->groups != NULL) {
+        b->groups->expire(b, now);
+    }
     return ta_bus_emit(b, now, out);
 }

@@ -31,7 +31,15 @@ struct ta_bus_tx_plug_s {
     /** The transfer filter's estimate, with its counters as the dual-INS filter's. */
     void (*estimate)(const ta_bus *b, ta_estimate *est);
     /** INS2's attitude in INS1's body frame (ta_tx_attitude); TA_OK or its error. */
-    ta_status (*attitude)(const ta_bus *b, ta_real *heading, ta_real *pitch, ta_real *roll);
+    ta_status (*attitude)(const ta_bus *b, ta_real *roll, ta_real *pitch, ta_real *heading);
+};
+
+/** A vendor unit's group assembly (vendor_groups.c), plugged in by ta_bus_attach_vendor. */
+struct ta_bus_groups_plug_s {
+    /** A frame for vendor INS ins: 1 if it is the INS's (taken or counted), 0 if not. */
+    int (*take)(ta_bus *b, int ins, const ta_can_frame *fr, int64_t now);
+    /** Close the groups open longer than epoch_timeout_us at now. */
+    void (*expire)(ta_bus *b, int64_t now);
 };
 
 /* bus.c */
@@ -45,10 +53,6 @@ void ta_bus_deliver(ta_bus *b, int ins, const ta_bus_slot *sl, int64_t now);
 /* assembly.c: message msg (TA_MSG_*) of INS ins in the twinalign contract */
 void ta_bus_take_contract(ta_bus *b, int ins, int msg, const ta_can_frame *fr, int64_t now);
 void ta_bus_expire(ta_bus *b, int64_t now);
-
-/* vendor_groups.c: 1 if fr is INS ins's (taken or counted), 0 if not */
-int ta_bus_take_vendor_frame(ta_bus *b, int ins, const ta_can_frame *fr, int64_t now);
-void ta_bus_expire_vendor(ta_bus *b, int64_t now);
 
 /* outputs.c */
 int ta_bus_emit(ta_bus *b, int64_t now, ta_can_frame *out);

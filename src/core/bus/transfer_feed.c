@@ -100,9 +100,9 @@ static void estimate(const ta_bus *b, ta_estimate *est)
     est->count.rejected_input = b->tx->count.rejected;
 }
 
-static ta_status attitude(const ta_bus *b, ta_real *heading, ta_real *pitch, ta_real *roll)
+static ta_status attitude(const ta_bus *b, ta_real *roll, ta_real *pitch, ta_real *heading)
 {
-    return ta_tx_attitude(b->tx, heading, pitch, roll);
+    return ta_tx_attitude(b->tx, roll, pitch, heading);
 }
 
 static const struct ta_bus_tx_plug_s plug = {imu, master, estimate, attitude};

@@ -186,7 +186,7 @@ static void take_vendor(ta_bus *b, int ins, const ta_vendor_part *p, int64_t now
     }
 }
 
-void ta_bus_expire_vendor(ta_bus *b, int64_t now)
+static void groups_expire(ta_bus *b, int64_t now)
 {
     int ins;
     for (ins = 0; ins < 2; ++ins) {
@@ -198,7 +198,7 @@ void ta_bus_expire_vendor(ta_bus *b, int64_t now)
 }
 
 /* A frame of a vendor INS: 1 taken (or counted), 0 not this INS's. */
-int ta_bus_take_vendor_frame(ta_bus *b, int ins, const ta_can_frame *fr, int64_t now)
+static int groups_take(ta_bus *b, int ins, const ta_can_frame *fr, int64_t now)
 {
     ta_vendor_part p;
     int r;
@@ -219,11 +219,14 @@ int ta_bus_take_vendor_frame(ta_bus *b, int ins, const ta_can_frame *fr, int64_t
     return 1;
 }
 
+static const struct ta_bus_groups_plug_s plug = {groups_take, groups_expire};
+
 ta_status ta_bus_attach_vendor(ta_bus *b, int ins, const ta_bus_vendor *v)
 {
     if (b == NULL || v == NULL || ins < 0 || ins > 1 || b->cfg.profile[ins] != v->profile) {
         return TA_ERR_ARG;
     }
     b->vendor[ins] = v;
+    b->groups = &plug;
     return TA_OK;
 }

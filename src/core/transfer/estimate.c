@@ -1,0 +1,126 @@
+/* What the transfer filter reports: its estimate and status, the slave's biases, INS2's
+ * attitude in INS1's body frame, and whether all of it is finite. */
+#include <string.h>
+
+#include "math/numeric.h"
+#include "math/rotation.h"
+#include "transfer/transfer_internal.h"
+
+int ta_tx_finite(const ta_tx *f)
+{
+    int i, j;
+    for (i = 0; i < 4; ++i) {
+        if (!ta_finite(f->q[i]) || !ta_finite(f->q_mis[i])) {
+            return 0;
+        }
+    }
+    for (i = 0; i < NX; ++i) {
+        if (!(f->cov.d[i] > 0) || !ta_finite(f->cov.d[i]) || !ta_finite(f->x[i])) {
+            return 0;
+        }
+        for (j = 0; j < NX; ++j) {
+            if (!ta_finite(f->cov.ut[i][j])) {
+                return 0;
+            }
+        }
+    }
+    for (i = 0; i < 3; ++i) {
+        if (!ta_finite(f->v[i]) || !ta_finite(f->bg[i]) || !ta_finite(f->ba[i]) ||
+            !ta_finite(f->lever[i])) {
+            return 0;
+        }
+    }
+    return ta_finite(f->dt);
+}
+
+int ta_tx_estimate(const ta_tx *f, ta_estimate *out)
+{
+    ta_mat3 cm;
+    ta_real psi, theta, gamma, conv;
+    int i;
+    if (f == NULL || out == NULL) {
+        return TA_ERR_ARG;
+    }
+    memset(out, 0, sizeof *out);
+    out->t_us = f->t_fused_us;
+    if (!ta_tx_finite(f)) {
+        for (i = 0; i < 3; ++i) {
+            out->sigma[i] = TA_PI;
+        }
+        if (f->count.fused > 0) {
+            out->flags |= TA_FLAG_INITIALISED;
+        }
+        return TA_OK;
+    }
+    out->flags |= TA_FLAG_HEALTHY;
+    ta_quat_to_dcm(f->q_mis, &cm);
+    ta_dcm_to_euler(&cm, &psi, &theta, &gamma);
+    out->angle[0] = theta;
+    out->angle[1] = gamma;
+    out->angle[2] = psi;
+    conv = f->cfg.converged_sigma_arcsec * TA_ARCSEC;
+    for (i = 0; i < 3; ++i) {
+        const ta_real pm = ta_tx_var(f, TA_TX_MU + i), pl = ta_tx_var(f, TA_TX_LEV + i);
+        out->sigma[i] = ta_sqrt(pm > 0 ? pm : 0);
+        out->lever[i] = f->lever[i];
+        out->sigma_lever[i] = f->cfg.lever_sigma_m > 0 ? ta_sqrt(pl > 0 ? pl : 0) : 0;
+    }
+    out->time_offset = f->dt;
+    {
+        const ta_real pt = ta_tx_var(f, TA_TX_DT);
+        out->sigma_time_offset = f->cfg.time_offset_sigma_ms > 0 ? ta_sqrt(pt > 0 ? pt : 0) : 0;
+    }
+    if (f->count.fused > 0) {
+        out->flags |= TA_FLAG_INITIALISED;
+        for (i = 0; i < 3; ++i) {
+            if (out->sigma[i] < conv) {
+                out->flags |= (uint32_t)TA_FLAG_CONV_THETA << i;
+            }
+        }
+    }
+    if (f->cfg.time_offset_sigma_ms == 0 ||
+        out->sigma_time_offset < f->cfg.converged_time_offset_ms * TA_R(1e-3)) {
+        out->flags |= TA_FLAG_CONV_TIME;
+    }
+    if (f->cfg.lever_sigma_m == 0 ||
+        (out->sigma_lever[0] < f->cfg.converged_lever_m &&
+         out->sigma_lever[1] < f->cfg.converged_lever_m &&
+         out->sigma_lever[2] < f->cfg.converged_lever_m)) {
+        out->flags |= TA_FLAG_CONV_LEVER;
+    }
+    return TA_OK;
+}
+
+int ta_tx_biases(const ta_tx *f, ta_real bg[3], ta_real sigma_bg[3], ta_real ba[3],
+                 ta_real sigma_ba[3])
+{
+    int i;
+    if (f == NULL || bg == NULL || sigma_bg == NULL || ba == NULL || sigma_ba == NULL) {
+        return TA_ERR_ARG;
+    }
+    for (i = 0; i < 3; ++i) {
+        const ta_real pg = ta_tx_var(f, TA_TX_BG + i), pa = ta_tx_var(f, TA_TX_BA + i);
+        bg[i] = f->bg[i];
+        ba[i] = f->ba[i];
+        sigma_bg[i] = ta_sqrt((pg > 0 ? pg : 0) + ta_tx_sq(f->cfg.master_gyro_bias_dph * DPH));
+        sigma_ba[i] = ta_sqrt((pa > 0 ? pa : 0) + ta_tx_sq(f->cfg.master_accel_bias_ug * UG));
+    }
+    return TA_OK;
+}
+
+int ta_tx_attitude(const ta_tx *f, ta_real *roll, ta_real *pitch, ta_real *heading)
+{
+    ta_mat3 c2, cm, c1;
+    ta_real psi, theta, gamma;
+    if (f == NULL || roll == NULL || pitch == NULL || heading == NULL || !f->started) {
+        return TA_ERR_ARG;
+    }
+    ta_quat_to_dcm(f->q, &c2);
+    ta_quat_to_dcm(f->q_mis, &cm);
+    ta_mat3_mult(&c2, &cm, &c1);
+    ta_dcm_to_euler(&c1, &psi, &theta, &gamma);
+    *roll = gamma;
+    *pitch = theta;
+    *heading = psi > 0 ? 2 * TA_PI - psi : -psi;
+    return TA_OK;
+}
