@@ -22,7 +22,8 @@ target_link_options(ta_size_probe_tx PRIVATE ${TA_LINK} -Wl,-Map=${CMAKE_CURRENT
 
 # The firmware size table (docs/guide-ecu.md): the dual-INS firmware on CAN (firmware_dual.c)
 # alone, with each compiled-in vendor profile attached for INS2, and with the transfer filter
-# attached; then transfer alignment alone and a firmware keeping every public function.
+# attached; a transfer-alignment firmware without the bus (firmware_transfer.c); then the probes
+# keeping every transfer function and every public function.
 set(TA_FIRMWARE_ARGS)
 set(TA_FIRMWARE_TARGETS)
 macro(ta_firmware name)
@@ -40,7 +41,13 @@ foreach(p ${TA_PROFILES})
   ta_firmware(dual+${p} TA_FW_VENDOR2=ta_vendor_${p} TA_FW_PROFILE2=TA_PROFILE_${P})
 endforeach()
 ta_firmware(dual+transfer TA_FW_TRANSFER=1)
-list(APPEND TA_FIRMWARE_ARGS --firmware transfer-only=${CMAKE_CURRENT_BINARY_DIR}/size_probe_tx.map
+add_executable(ta_fw_transfer firmware_transfer.c $<TARGET_OBJECTS:ta_board>)
+target_link_libraries(ta_fw_transfer PRIVATE ${TA_LIB} m)
+target_compile_options(ta_fw_transfer PRIVATE ${TA_WARNINGS})
+target_link_options(ta_fw_transfer PRIVATE ${TA_LINK} -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/fw_transfer.map)
+list(APPEND TA_FIRMWARE_TARGETS ta_fw_transfer)
+list(APPEND TA_FIRMWARE_ARGS --firmware transfer=${CMAKE_CURRENT_BINARY_DIR}/fw_transfer.map
+     --firmware every-ta_tx=${CMAKE_CURRENT_BINARY_DIR}/size_probe_tx.map
      --firmware every-function=${CMAKE_CURRENT_BINARY_DIR}/size_probe.map)
 
 # part of every build, and failing it fails the build: heap, stdio or stray symbols, a stack

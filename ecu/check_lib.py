@@ -25,10 +25,15 @@ ALLOWED = {"memset", "memcpy", "memmove"} | LIBM | {f + "f" for f in LIBM}
 LIBGCC = re.compile(r"^(__aeabi_|__gnu_|__gcc_|__udivmod|__divdi|__moddi|__umoddi|__udivdi|__clz|__ctz)")
 EXTERNAL_ALLOWANCE = 256    # bytes assumed for a call into libm/libgcc (not analysed here)
 # The bus layer reaches its optional parts through pointers an attach call sets (bus_internal.h,
-# vendor.h): every indirect call is taken to reach any of them (and, for the host's step hook,
-# the external allowance as well), so the worst case holds whatever a firmware attaches.
-PLUGGED = re.compile(r"bus/transfer_feed\.c:(imu|master|estimate|attitude)$"
-                     r"|vendor/(sbg|xsens|oxts)\.c:(decode|validity)$")
+# vendor.h): an indirect call in a file on the left may reach any function on the right (and,
+# for the host's step hook, the external allowance as well), so the worst case holds whatever
+# a firmware attaches.
+PLUGGED = [
+    (r"bus/bus\.c$", r"bus/transfer_feed\.c:imu$|bus/vendor_groups\.c:groups_(take|expire)$"),
+    (r"bus/epoch\.c$", r"bus/transfer_feed\.c:master$"),
+    (r"bus/outputs\.c$", r"bus/transfer_feed\.c:(estimate|attitude)$"),
+    (r"bus/vendor_groups\.c$", r"vendor/(sbg|xsens|oxts)\.c:(decode|validity)$"),
+]
 
 
 def symbols(nm, lib):
@@ -44,18 +49,24 @@ def symbols(nm, lib):
 
 
 def call_graph(objdir):
-    nodes, edges = {}, {}
+    nodes, edges, indirect = {}, {}, []
     for ci in Path(objdir).rglob("*.ci"):
         text = ci.read_text()
         for m in re.finditer(r'node: \{ title: "([^"]+)" label: "[^"]*?\\n[^"]*?\\n(\d+) bytes \(([^)]*)\)', text):
             nodes[m.group(1)] = (int(m.group(2)), m.group(3))
-        for m in re.finditer(r'edge: \{ sourcename: "([^"]+)" targetname: "([^"]+)"', text):
+        for m in re.finditer(r'edge: \{ sourcename: "([^"]+)" targetname: "([^"]+)"'
+                             r'(?: label: "([^":]+))?', text):
             edges.setdefault(m.group(1), set()).add(m.group(2))
-    plugged = {n for n in nodes if PLUGGED.search(n)}
-    for callees in edges.values():
-        if "__indirect_call" in callees:
-            callees |= plugged
-    return nodes, edges
+            if m.group(2) == "__indirect_call":
+                indirect.append((m.group(1), m.group(3) or ""))
+    unresolved = []
+    for caller, site in indirect:
+        known = [targets for where, targets in PLUGGED if re.search(where, site)]
+        if not known:
+            unresolved.append(f"{caller} ({site})")
+        for targets in known:
+            edges[caller] |= {n for n in nodes if re.search(targets, n)}
+    return nodes, edges, unresolved
 
 
 def worst(fn, nodes, edges, path=()):
@@ -93,10 +104,14 @@ def main():
         print(f"{args.name}: FAIL: not allowed in the ECU library: {' '.join(bad + heap)}")
         ok = False
 
-    nodes, edges = call_graph(args.objdir)
+    nodes, edges, unresolved = call_graph(args.objdir)
     if not nodes:
         print(f"{args.name}: FAIL: no call graph (.ci) files under {args.objdir}")
         return 1
+    if unresolved:
+        print(f"{args.name}: FAIL: indirect calls whose targets PLUGGED does not name: "
+              f"{' '.join(sorted(set(unresolved)))}")
+        ok = False
     print(f"{args.name}: worst-case stack per public entry point (bytes; calls into libm/libgcc "
           f"counted as {EXTERNAL_ALLOWANCE}):")
     public = sorted(set().union(*(public_entry_points(h) for h in args.header)))

@@ -56,7 +56,7 @@
  *
  * Vendor profiles (profile[i] != TA_PROFILE_TWINALIGN). That INS's frames are the vendor's
  * (dbc/vendor/, decoded by code cantools generates from it), at the vendor's IDs plus
- * id_offset[i]; the assembly is in bus.c's "vendor groups" comment: a group opened by its time
+ * id_offset[i]; the assembly is in src/core/bus/vendor_groups.c's comment: a group opened by its time
  * frame (SBG EKF_INFO, Xsens SampleTime, OxTS DateTime), complete with attitude (SBG and Xsens:
  * their quaternions; OxTS: HeadingPitchRoll) and velocity (position joining when it comes), its
  * validity from the vendor's last solution status (SBG STATUS_03, Xsens StatusWord, at most
@@ -207,7 +207,7 @@ typedef struct {
     int alive;
     int64_t last_rx_us;        /* receive time of the last complete epoch */
     int64_t period_us;         /* the intervals between complete epochs, followed (0: none) */
-    /* a vendor profile's group being assembled (bus.c, "vendor groups") */
+    /* a vendor profile's group being assembled (bus/vendor_groups.c) */
     int grp_open;
     uint16_t grp_have;         /* bit per TA_VP_* part */
     int grp_gps;               /* its time is GPS time already (not the unit's stamp) */
@@ -265,6 +265,7 @@ typedef struct {
     ta_tx *tx;                 /* transfer alignment (INS2 profile imu): the host's filter */
     const struct ta_bus_tx_plug_s *tx_plug;  /* its code, plugged in by ta_bus_attach_transfer */
     const struct ta_bus_vendor_s *vendor[2]; /* a vendor INS's decoder (ta_bus_attach_vendor) */
+    const struct ta_bus_groups_plug_s *groups; /* the vendor group assembly, with the first */
     struct {                   /* the IMU sample being assembled, and its time line */
         int open;              /* IMU2_A taken, waiting for IMU2_B */
         uint8_t counter;

@@ -3,7 +3,7 @@
  * (ta_bus_config) settings. It drives the defaults (ta_config_default, ta_bus_config_default),
  * the validation (ta_init, ta_bus_init, ta_config_problem), the state blob's configuration
  * fields (ta_save, ta_restore) and, on a host, the "key = value" parser and --print-config.
- * Adding a setting is one row here (src/core/keys.c) plus the code that uses it.
+ * Adding a setting is one row here (src/core/settings/keys.c) plus the code that uses it.
  *
  * Names. Filter keys are the ta_config field names ("rate_hz"); a per-INS key has two values,
  * INS1's and INS2's, written "ins1.NAME" and "ins2.NAME" ("NAME" alone sets both). Bus keys

@@ -295,7 +295,7 @@ typedef struct {
     int f_last_ok;            /* epochs, if they had it): a propagation takes it at its middle */
     int64_t acc_dt_us;        /* sums since the last fusion: time after t_fused_us, */
     ta_real acc_r[5];         /* residuals (dV_E, dV_N, attitude x3), */
-    ta_real acc_hv[2][4];     /* velocity rows' sensitivity to dt and r (timing.c), */
+    ta_real acc_hv[2][4];     /* velocity rows' sensitivity to dt and r (measurement.c), */
     ta_real acc_ha[3];        /* attitude rows' sensitivity to dt, */
     ta_real acc_f[3];         /* INS1's specific force in n (when epochs carry it), */
     ta_real acc_v[3];         /* INS1's velocity, */
@@ -313,7 +313,7 @@ typedef struct {
     ta_real c_est[3][3];      /* derived at each fusion: exp([mu x]) C_hat */
     ta_real r_e[2];           /* measurement variances: velocity, attitude */
     ta_real c1_prev[3][3];    /* INS1's attitude and velocity at the last accepted epoch, */
-    ta_real v1_prev[3];       /* for its rates (timing.c) */
+    ta_real v1_prev[3];       /* for its rates (measurement.c) */
     int prev_ok;              /* they are of the epoch just before (no gap since) */
     ta_real w_mid[3], a_mid[3]; /* INS1's rates over the step to it */
     int mid_ok;               /* they are of the step just before */

@@ -1,12 +1,16 @@
 # The portable core: compiled once per scalar type (tests run both), plus the alias
 # twinalign::core for the type the programs use (TA_SCALAR).
 # The portable core, one folder ("room") per subsystem; the rooms depend on each other in this
-# order and never back: math, settings, filter, time, state, transfer, vendor, bus.
+# order and never back: math, vendor, settings, filter, time, state, transfer, bus.
 set(TA_CORE_SOURCES
   # math: rotations, the earth model, UD factors, INS samples interpolated, finiteness
   math/numeric.c math/rotation.c math/earth.c math/ud.c math/interp.c
-  # settings: the key table (defaults, ranges, names) and the rules between keys
-  settings/keys.c settings/config.c
+  # vendor: what the vendor profiles share (their IDs, resolutions, angle and time helpers)
+  vendor/common.c
+  # settings: the key table (key_rows.h): each group's numbers and rules (filter_keys.c, bus_keys.c,
+  # tx_keys.c), the walks over them (keys.c), the table's text (key_text.c), the filter's defaults
+  settings/keys.c settings/filter_keys.c settings/bus_keys.c settings/tx_keys.c
+  settings/key_text.c settings/config.c
   # filter: the dual-INS filter (step, noise model, measurements, models, estimate, rounding weights)
   filter/filter.c filter/noise.c filter/measurement.c filter/model.c filter/estimate.c
   filter/quantisation.c
@@ -18,8 +22,6 @@ set(TA_CORE_SOURCES
   # history, fusion, estimate, the slave's strapdown, its blob
   transfer/transfer.c transfer/covariance.c transfer/history.c transfer/fusion.c
   transfer/estimate.c transfer/strapdown.c transfer/transfer_blob.c
-  # vendor: what the vendor profiles share (their IDs, resolutions, angle and time helpers)
-  vendor/common.c
   # bus: CAN frames in and out: routing and liveness (bus.c), the contract's assembly, vendor
   # groups, an epoch paired and stepped, the outputs, the receive IDs, the attach calls of the
   # optional parts (transfer filter, vendor profiles); the twinalign contract's codec

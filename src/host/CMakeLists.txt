@@ -8,14 +8,14 @@ foreach(scalar float double)
   target_compile_options(twinalign_host_${scalar} PRIVATE ${TA_WARNINGS})
   target_compile_definitions(twinalign_host_${scalar} PUBLIC _POSIX_C_SOURCE=200809L)
 
-  add_executable(twinalign_${scalar} runner_main.c runner_transfer.c)
+  add_executable(twinalign_${scalar} runner_main.c runner_csv.c runner_log.c runner_transfer.c runner_output.c)
   target_link_libraries(twinalign_${scalar} PRIVATE twinalign_host_${scalar})
   target_compile_options(twinalign_${scalar} PRIVATE ${TA_WARNINGS})
   set_target_properties(twinalign_${scalar} PROPERTIES OUTPUT_NAME twinalign-${scalar}
                         RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 endforeach()
 
-add_executable(twinalign runner_main.c runner_transfer.c)
+add_executable(twinalign runner_main.c runner_csv.c runner_log.c runner_transfer.c runner_output.c)
 target_link_libraries(twinalign PRIVATE twinalign_host_${TA_SCALAR})
 target_compile_options(twinalign PRIVATE ${TA_WARNINGS})
 set_target_properties(twinalign PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,5 +1,6 @@
-/* What the runner's modes share (runner_main.c, runner_transfer.c): output files written
- * under a temporary name, the estimate CSV's leading columns. Host side. */
+/* What the runner's files share: runner_main.c (command line, settings), runner_csv.c (two INS
+ * CSVs), runner_log.c (a CAN capture), runner_transfer.c (an IMU CSV), runner_output.c (output
+ * files under a temporary name, the estimate CSV and its summary, the state file). Host side. */
 #ifndef TWINALIGN_RUNNER_H
 #define TWINALIGN_RUNNER_H
 
@@ -13,6 +14,18 @@
 
 extern const char *const prog;
 
+/* What the command line asked for. */
+typedef struct {
+    const char *in1, *in2, *imu2, *out, *model, *config, *log, *out_log, *state_out;
+    const char *sets[64];
+    int nsets, lenient, quiet, print_config, rate_set;
+    double rate; /* estimate rows per second, CSV mode */
+} runner_opts;
+
+/* The modes: each returns the exit status. */
+int run_csv(const ta_settings *s, const runner_opts *o);
+int run_log(const ta_settings *s, const runner_opts *o);
+
 /* An output file written under a temporary name and renamed over its path only when the run
  * succeeded, so that a failed run leaves no partial output (and an old one intact). */
 typedef struct {
@@ -25,8 +38,29 @@ typedef struct {
  * NULL with a message if it cannot be written. */
 FILE *open_estimate_with(out_file *o, const char *out, const char *more_columns);
 
+/* Open path for writing under a temporary name beside it (stdout for "-"); NULL if it cannot. */
+FILE *out_open(out_file *o, const char *path);
+
 /* Close; keep it (rename) when ok, else remove it. Returns 0, or 1 with a message. */
 int out_close(out_file *o, int ok);
+
+/* Nonzero, with a message, if output out (what) is the same file as input in (in_what). */
+int same_file(const char *out, const char *what, const char *in, const char *in_what);
+
+/* The estimate CSV with the common columns only. */
+FILE *open_estimate(out_file *o, const char *out);
+
+/* One estimate row, with its line's end. */
+void write_row(FILE *fp, const ta_estimate *e);
+
+/* The summary's last lines: model, health, the three angles, time offset and lever arm. */
+void print_estimate(const ta_settings *s, const ta_estimate *est);
+
+/* Nonzero, with a message, if the final estimate is not healthy (the run then exits 1). */
+int final_unhealthy(const ta_estimate *est);
+
+/* The dual-INS calibration to path (NULL: nothing). Returns 0, or 1 with a message. */
+int save_final(const ta_filter *f, const char *path);
 
 /* The common columns of an estimate row, without the line's end. */
 void write_fields(FILE *fp, const ta_estimate *e);

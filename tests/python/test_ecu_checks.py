@@ -50,3 +50,40 @@ def test_violations_fail(tmp_path, body, what):
     r = _lib(tmp_path, body)
     assert r.returncode != 0, r.stdout
     assert what in r.stdout, r.stdout
+
+
+def test_indirect_call_unnamed_fails(tmp_path):
+    r = _lib(tmp_path, "void ta_entry(void);\nvoid (*volatile hook)(void);\n"
+                       "void ta_entry(void) { hook(); }\n")
+    assert r.returncode != 0, r.stdout
+    assert "indirect calls whose targets" in r.stdout, r.stdout
+
+
+def test_plugged_part_counts_in_the_stack(tmp_path):
+    """An indirect call of the bus layer reaches its plugged-in parts: their stack counts."""
+    (tmp_path / "bus").mkdir()
+    files = {
+        "bus/bus.c": "void ta_entry(void);\nextern void (*volatile plug)(void);\n"
+                     "void ta_entry(void) { plug(); }\n",
+        "bus/transfer_feed.c": "void g(volatile char *);\nvoid (*volatile plug)(void);\n"
+                               "static void imu(void) { volatile char b[4096]; g(b); }\n"
+                               "void (*volatile plug)(void) = imu;\n",
+    }
+    objs = []
+    for name, body in files.items():
+        src = tmp_path / name
+        src.write_text(body)
+        obj = src.with_suffix(".o")
+        subprocess.run(["gcc", "-std=c99", "-O1", "-fstack-usage", "-fcallgraph-info=su", "-c",
+                        str(src), "-o", str(obj)], check=True, cwd=src.parent)
+        objs.append(str(obj))
+    lib = tmp_path / "libx.a"
+    subprocess.run(["ar", "rcs", str(lib), *objs], check=True)
+    (tmp_path / "probe.c").write_text("char ta_probe_filter[1];\n")
+    subprocess.run(["gcc", "-c", str(tmp_path / "probe.c"), "-o", str(tmp_path / "probe.o")], check=True)
+    (tmp_path / "h.h").write_text(HEADER_TEXT)
+    r = subprocess.run([sys.executable, str(CHECK), "--nm", "nm", "--size", "size", "--lib", str(lib),
+                        "--objdir", str(tmp_path), "--probe", str(tmp_path / "probe.o"),
+                        "--header", str(tmp_path / "h.h"), "--stack-limit", "2048"],
+                       capture_output=True, text=True)
+    assert r.returncode != 0 and "above 2048" in r.stdout, r.stdout

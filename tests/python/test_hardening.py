@@ -181,7 +181,7 @@ def test_daemon_cleans_a_stale_temporary_and_says_what_it_saved(tmp_path):
 # ---- every setting at both ends of its range: never a NaN ----------------------------------
 
 def real_keys():
-    src = (ROOT / "src" / "core" / "keys.c").read_text()
+    src = (ROOT / "src" / "core" / "settings" / "key_rows.h").read_text()
     return re.findall(r'REAL\((\w+), \d, \d+, "[^"]*", ([^,]+), ([^,]+), ([^,]+),', src)
 
 

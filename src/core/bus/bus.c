@@ -16,13 +16,13 @@ void ta_bus_config_default(ta_bus_config *c)
         return;
     }
     memset(c, 0, sizeof *c);
-    ta_keys_default(TA_KEYS_BUS, c);
+    ta_keys_default(&ta_bus_keys, c);
 }
 
 ta_status ta_bus_init(ta_bus *b, const ta_bus_config *cfg, const ta_config *fcfg)
 {
     ta_status st;
-    if (b == NULL || cfg == NULL || fcfg == NULL || ta_bus_config_problem(cfg) != NULL) {
+    if (b == NULL || cfg == NULL || fcfg == NULL || !ta_bus_config_valid(cfg)) {
         return TA_ERR_ARG;
     }
     st = ta_init(&b->filter, fcfg);

@@ -10,7 +10,7 @@
 #ifndef TWINALIGN_UD_H
 #define TWINALIGN_UD_H
 
-#include "filter/model.h"
+#include "twinalign/twinalign.h"  /* ta_ud, ta_work, ta_sparse */
 
 /**
  * Time update U D U^T <- Phi U D U^T Phi^T + Q for Phi = I + dt F + dt^2/2 F^2 (F sparse,

@@ -9,10 +9,5 @@ void ta_config_default(ta_config *cfg)
         return;
     }
     memset(cfg, 0, sizeof *cfg);
-    ta_keys_default(TA_KEYS_FILTER, cfg);
-}
-
-int ta_config_valid(const ta_config *c)
-{
-    return ta_config_problem(c) == NULL;
+    ta_keys_default(&ta_filter_keys, cfg);
 }

@@ -33,13 +33,14 @@ static int time_line_valid(int64_t t_last, int64_t t_fused, int64_t acc_dt, uint
     return acc_dt >= 0 && (n_vel == 0 ? acc_dt == 0 : acc_dt / (int64_t)n_vel <= t_last - t_fused);
 }
 
-/* The configuration's persisted keys, in their blob order (keys.c, column blob): a real for
- * each REAL value, a u32 for the others. Ranges are checked later, on the whole configuration
- * (ta_config_problem). */
+/* The configuration's persisted keys, in their blob order (key_rows.h, column blob; only
+ * filter keys have one): a real for each REAL value, a u32 for the others. Ranges are checked
+ * later, on the whole configuration (ta_config_valid). */
 static void walk_config(io_t *io, ta_config *cfg)
 {
-    size_t n, i;
-    const ta_key *keys = ta_keys(&n);
+    const ta_key_num *keys = ta_filter_keys.row;
+    const size_t n = ta_filter_keys.n;
+    size_t i;
     unsigned pos;
     int ins;
     for (pos = 1; pos <= n; ++pos) {
@@ -49,7 +50,7 @@ static void walk_config(io_t *io, ta_config *cfg)
             continue; /* no key there (test_keys holds the places contiguous) */
         }
         for (ins = 0; ins <= (keys[i].per_ins ? 1 : 0); ++ins) {
-            void *p = ta_key_field(&keys[i], cfg, ins);
+            void *p = ta_key_num_field(&keys[i], cfg, ins);
             if (keys[i].kind == TA_KEY_REAL) {
                 ta_real v = *(ta_real *)p;
                 v = ta_io_real(io, &v, ANY);
@@ -212,8 +213,9 @@ static void walk(io_t *io, ta_filter *f, ta_config *cfg)
 
 size_t ta_blob_size(void)
 {
-    size_t n, i, reals = N_STATE_REALS, words = N_STATE_WORDS;
-    const ta_key *keys = ta_keys(&n);
+    const ta_key_num *keys = ta_filter_keys.row;
+    const size_t n = ta_filter_keys.n;
+    size_t i, reals = N_STATE_REALS, words = N_STATE_WORDS;
     for (i = 0; i < n; ++i) {
         if (keys[i].blob != 0) {
             const size_t values = keys[i].per_ins ? 2u : 1u;

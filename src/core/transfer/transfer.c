@@ -23,7 +23,7 @@ void ta_tx_config_default(ta_tx_config *cfg)
 {
     if (cfg != NULL) {
         memset(cfg, 0, sizeof *cfg);
-        ta_keys_default(TA_KEYS_TRANSFER, cfg);
+        ta_keys_default(&ta_tx_keys, cfg);
     }
 }
 
@@ -50,7 +50,7 @@ static void start_filter(ta_tx *f);
 
 int ta_tx_init(ta_tx *f, const ta_tx_config *cfg)
 {
-    if (f == NULL || cfg == NULL || ta_tx_config_problem(cfg) != NULL) {
+    if (f == NULL || cfg == NULL || !ta_tx_config_valid(cfg)) {
         return TA_ERR_ARG;
     }
     memset(f, 0, sizeof *f);

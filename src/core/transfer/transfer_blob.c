@@ -16,6 +16,7 @@
 #include <stddef.h>
 #include <string.h>
 
+#include "settings/settings.h"
 #include "state/blob_io.h"
 #include "math/numeric.h"
 #include "transfer/transfer_internal.h"
@@ -63,7 +64,7 @@ static void walk_config(io_t *io, ta_tx_config *c)
         ta_real *v = cfg_field(c, i);
         const ta_real x = ta_io_real(io, v, FINITE);
         if (io->mode == IO_CHECK) {
-            *v = x;                /* checked whole afterwards (ta_tx_config_problem) */
+            *v = x;                /* checked whole afterwards (ta_tx_config_valid) */
         }
     }
 }
@@ -159,7 +160,7 @@ int ta_tx_restore(ta_tx *f, const uint8_t *buf, size_t len)
     io.n = HEADER;
     memset(&cfg, 0, sizeof cfg);
     walk(&io, f, &cfg);
-    if (io.bad || ta_tx_config_problem(&cfg) != NULL) {
+    if (io.bad || !ta_tx_config_valid(&cfg)) {
         return TA_ERR_BLOB_FORMAT;
     }
     /* load onto a started filter: the slave stopped, its rows opened at its next start */

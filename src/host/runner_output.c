@@ -1,0 +1,172 @@
+/* What the runner writes: output files under a temporary name, renamed when the run succeeds
+ * and never over an input; the estimate CSV and its summary lines; the state file. */
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "persist.h"
+#include "runner.h"
+
+void write_fields(FILE *fp, const ta_estimate *e)
+{
+    const unsigned conv = e->flags & 7u;
+    fprintf(fp, "%.6f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%u,%u,%lu,%lu,", (double)e->t_us * 1e-6,
+            (double)e->angle[0] * ARCSEC_PER_RAD, (double)e->angle[1] * ARCSEC_PER_RAD,
+            (double)e->angle[2] * ARCSEC_PER_RAD, (double)e->sigma[0] * ARCSEC_PER_RAD,
+            (double)e->sigma[1] * ARCSEC_PER_RAD, (double)e->sigma[2] * ARCSEC_PER_RAD, conv,
+            (e->flags & TA_FLAG_HEALTHY) ? 1u : 0u, (unsigned long)e->count.gated,
+            (unsigned long)e->count.rejected_input);
+    fprintf(fp, "%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%u,%u,%u",
+            (double)e->time_offset * 1e3, (double)e->sigma_time_offset * 1e3,
+            (double)e->lever[0], (double)e->lever[1], (double)e->lever[2],
+            (double)e->sigma_lever[0], (double)e->sigma_lever[1], (double)e->sigma_lever[2],
+            (e->flags & TA_FLAG_CONV_TIME) ? 1u : 0u, (e->flags & TA_FLAG_CONV_LEVER) ? 1u : 0u,
+            (e->flags & TA_FLAG_TIME_UNALIGNED) ? 1u : 0u);
+}
+
+void write_row(FILE *fp, const ta_estimate *e)
+{
+    write_fields(fp, e);
+    fputc('\n', fp);
+}
+
+int save_final(const ta_filter *f, const char *path)
+{
+    char err[512];
+    if (path != NULL && ta_state_save(path, f, err, sizeof err) != 0) {
+        fprintf(stderr, "%s: --state-out: %s\n", prog, err);
+        return 1;
+    }
+    return 0;
+}
+
+int save_final_transfer(const ta_tx *f, const char *path)
+{
+    char err[512];
+    if (path != NULL && ta_tx_state_save(path, f, err, sizeof err) != 0) {
+        fprintf(stderr, "%s: --state-out: %s\n", prog, err);
+        return 1;
+    }
+    return 0;
+}
+
+/* The run ends on an estimate that cannot be trusted (not finite: the filter was restarting):
+ * said, and an error, rather than a file whose last row looks like a result. */
+int final_unhealthy(const ta_estimate *est)
+{
+    if (est->flags & TA_FLAG_HEALTHY) {
+        return 0;
+    }
+    fprintf(stderr, "%s: the final estimate is not healthy (the filter's state was not finite "
+            "and restarts): no result, no state saved\n", prog);
+    return 1;
+}
+
+FILE *out_open(out_file *o, const char *path)
+{
+    o->path = path;
+    o->tmp[0] = '\0';
+    if (strcmp(path, "-") == 0) {
+        o->fp = stdout;
+        return o->fp;
+    }
+    if (snprintf(o->tmp, sizeof o->tmp, "%s.tmp", path) >= (int)sizeof o->tmp) {
+        errno = ENAMETOOLONG;
+        o->fp = NULL;
+        return NULL;
+    }
+    o->fp = fopen(o->tmp, "w");
+    if (o->fp == NULL) {
+        o->tmp[0] = '\0';
+    }
+    return o->fp;
+}
+
+/* Close; keep it (rename) when ok, else remove it. Returns 0, or 1 with a message. */
+int out_close(out_file *o, int ok)
+{
+    int rc = 0;
+    if (o->fp == NULL || o->fp == stdout) {
+        return 0;
+    }
+    if (fclose(o->fp) != 0 && ok) {
+        fprintf(stderr, "%s: %s: write failed: %s\n", prog, o->path, strerror(errno));
+        rc = 1;
+    }
+    o->fp = NULL;
+    if (ok && rc == 0 && rename(o->tmp, o->path) != 0) {
+        fprintf(stderr, "%s: %s: cannot rename %s over it: %s\n", prog, o->path, o->tmp,
+                strerror(errno));
+        rc = 1;
+    }
+    if (!ok || rc != 0) {
+        (void)remove(o->tmp);
+    }
+    return rc;
+}
+
+/* Nonzero (with a message) if output would overwrite one of the inputs. */
+int same_file(const char *out, const char *what, const char *in, const char *in_what)
+{
+    struct stat a, b;
+    if (out == NULL || in == NULL || strcmp(out, "-") == 0 || strcmp(in, "-") == 0 ||
+        stat(out, &a) != 0 || stat(in, &b) != 0) {
+        return 0;
+    }
+    if (a.st_dev == b.st_dev && a.st_ino == b.st_ino) {
+        fprintf(stderr, "%s: %s %s is the %s file: it would be overwritten\n", prog, what, out,
+                in_what);
+        return 1;
+    }
+    return 0;
+}
+
+#define EST_HEADER "t,dtheta_arcsec,dgamma_arcsec,dpsi_arcsec,sigma_dtheta_arcsec," \
+                   "sigma_dgamma_arcsec,sigma_dpsi_arcsec,converged,healthy,gated,rejected," \
+                   "time_offset_ms,sigma_time_offset_ms,lever_x_m,lever_y_m,lever_z_m," \
+                   "sigma_lever_x_m,sigma_lever_y_m,sigma_lever_z_m,conv_time,conv_lever," \
+                   "time_unaligned"
+
+/* The estimate CSV: stdout for "-"; NULL with a message if it cannot be written. */
+FILE *open_estimate_with(out_file *o, const char *out, const char *more_columns)
+{
+    FILE *fo = out_open(o, out);
+    if (fo == NULL) {
+        fprintf(stderr, "%s: %s: cannot write: %s\n", prog, out, strerror(errno));
+        return NULL;
+    }
+    fprintf(fo, "%s%s\n", EST_HEADER, more_columns);
+    return fo;
+}
+
+FILE *open_estimate(out_file *o, const char *out)
+{
+    return open_estimate_with(o, out, "");
+}
+
+/* The summary's last lines: model, health, the three angles. */
+void print_estimate(const ta_settings *s, const ta_estimate *est)
+{
+    static const char *axis[3] = {"dtheta", "dgamma", "dpsi"};
+    int i;
+    printf("model %s, %s\n", s->filter.model == TA_MODEL_PAPER ? "paper" : "dcm",
+           (est->flags & TA_FLAG_HEALTHY) ? "healthy" : "NOT healthy");
+    for (i = 0; i < 3; ++i) {
+        printf("%-7s %12.4f arcsec  sigma %8.4f  %s\n", axis[i],
+               (double)est->angle[i] * ARCSEC_PER_RAD, (double)est->sigma[i] * ARCSEC_PER_RAD,
+               (est->flags & (TA_FLAG_CONV_THETA << i)) ? "converged" : "not converged");
+    }
+    printf("time offset %9.4f ms  sigma %8.4f  %s\n", (double)est->time_offset * 1e3,
+           (double)est->sigma_time_offset * 1e3,
+           s->filter.time_offset_sigma_ms > 0
+               ? ((est->flags & TA_FLAG_TIME_UNALIGNED) ? "NOT aligned: too little motion to find it"
+                  : (est->flags & TA_FLAG_CONV_TIME) ? "converged" : "not converged")
+               : "configured");
+    printf("lever arm   %.4f %.4f %.4f m  sigma %.4f %.4f %.4f  %s\n", (double)est->lever[0],
+           (double)est->lever[1], (double)est->lever[2], (double)est->sigma_lever[0],
+           (double)est->sigma_lever[1], (double)est->sigma_lever[2],
+           s->filter.lever_sigma_m > 0 ? ((est->flags & TA_FLAG_CONV_LEVER) ? "converged" : "not converged")
+                                       : "configured");
+}
