@@ -170,8 +170,10 @@ def main():
             lib, libm, libgcc = (by_lib.get(k, 0) for k in (Path(args.lib).name, "libm.a",
                                                               "libgcc.a"))
             total = lib + libm + libgcc
+            shown = ("its scalar type" if args.name == "double" and doubles
+                     else " ".join(doubles) or "none")
             print(f"  {name:16s} {lib:9d} {libm:6d} {libgcc:6d} {total:6d} {total / 1024:5.1f}"
-                  f"  {' '.join(doubles) or 'none'}")
+                  f"  {shown}")
     return 0 if ok else 1
 
 

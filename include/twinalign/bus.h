@@ -55,8 +55,8 @@
  * (counted in encode_clamped); a sigma that saturates reads 655.35 arcsec, "at least".
  *
  * Vendor profiles (profile[i] != TA_PROFILE_TWINALIGN). That INS's frames are the vendor's
- * (dbc/vendor/, decoded by code cantools generates from it), at the vendor's IDs plus
- * id_offset[i]; the assembly is in src/core/bus/vendor_groups.c's comment: a group opened by its time
+ * (dbc/vendor/, decoded by code cantools generates from it, once the profile is attached:
+ * ta_bus_attach_vendor), at the vendor's IDs plus id_offset[i]; the assembly is in src/core/bus/vendor_groups.c's comment: a group opened by its time
  * frame (SBG EKF_INFO, Xsens SampleTime, OxTS DateTime), complete with attitude (SBG and Xsens:
  * their quaternions; OxTS: HeadingPitchRoll) and velocity (position joining when it comes), its
  * validity from the vendor's last solution status (SBG STATUS_03, Xsens StatusWord, at most
@@ -333,7 +333,9 @@ ta_status ta_bus_attach_profiles(ta_bus *b);
 void ta_bus_config_default(ta_bus_config *cfg);
 
 /**
- * Validate the configurations and start: filter fresh (ta_init), nothing assembled, no hook.
+ * Validate the configurations and start: filter fresh (ta_init), nothing assembled, no hook,
+ * nothing attached (a vendor INS's frames wait for ta_bus_attach_vendor or
+ * ta_bus_attach_profiles, an IMU INS2's for ta_bus_attach_transfer).
  * Returns TA_OK, or TA_ERR_ARG for a NULL pointer, a filter configuration ta_init refuses, or
  * base IDs whose six messages overlap or do not fit in 11 (29) bits, zero timeouts or spans.
  * On error b is untouched. O(n^2) in the filter's states.
