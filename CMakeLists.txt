@@ -13,6 +13,18 @@ endif()
 set(TA_SCALAR "double" CACHE STRING "Scalar type of the core used by the programs: float or double")
 set_property(CACHE TA_SCALAR PROPERTY STRINGS float double)
 option(TA_BUILD_TESTS "Build the CMocka unit tests" ON)
+# The time shift between the INSs the pairing can find (its coarse search) and hold (its epoch
+# buffers): wide finds +-0.5 s and holds 0.64 s at 200 Hz; narrow finds +-0.1 s and holds
+# 0.12 s, for 11 KiB less RAM in float (docs/guide-ecu.md). The ECU presets take narrow.
+set(TA_TIME_SHIFT "wide" CACHE STRING "time shift the pairing finds and holds: wide or narrow")
+set_property(CACHE TA_TIME_SHIFT PROPERTY STRINGS wide narrow)
+if(TA_TIME_SHIFT STREQUAL "narrow")
+  set(TA_TIME_SHIFT_DEFS TA_PAIR_QUEUE=24 TA_PAIR_HISTORY=24 TA_COARSE_LAGS=5)
+elseif(TA_TIME_SHIFT STREQUAL "wide")
+  set(TA_TIME_SHIFT_DEFS)
+else()
+  message(FATAL_ERROR "TA_TIME_SHIFT must be wide or narrow, got '${TA_TIME_SHIFT}'")
+endif()
 option(TA_BUILD_FUZZ "Build the libFuzzer harnesses (clang; preset fuzz)" OFF)
 option(TA_ENABLE_ASSERT "Check the core's invariants (TA_ASSERT; tools/setup turns it on)" OFF)
 

@@ -7,10 +7,12 @@
            indirect call reaches any of the bus layer's plugged-in parts (PLUGGED);
   size:    flash (text + rodata + data) of the library, and of what a firmware keeping every
            public function links of it (--map of ecu/size_probe.c, linked with --gc-sections);
+           the firmware table (--firmware NAME=MAP): what each firmware links of libtwinalign,
+           libm and libgcc, and whether a float firmware links double-precision code (it fails);
            RAM (data + bss + the caller's ta_filter, or ta_bus).
 
 Usage: check_lib.py --nm NM --size SIZE --lib LIB --objdir DIR --probe PROBE.o --header H...
-                    [--map PROBE.map]
+                    [--map PROBE.map] [--tx-map PROBE_TX.map] [--firmware NAME=MAP ...]
 """
 
 import argparse
@@ -174,6 +176,10 @@ def main():
                      else " ".join(doubles) or "none")
             print(f"  {name:16s} {lib:9d} {libm:6d} {libgcc:6d} {total:6d} {total / 1024:5.1f}"
                   f"  {shown}")
+            if args.name == "float" and doubles:
+                print(f"{args.name}: FAIL: firmware {name} links double-precision code: "
+                      f"{' '.join(doubles)}")
+                ok = False
     return 0 if ok else 1
 
 

@@ -29,8 +29,10 @@
  * paired epoch carries the shift it was paired with (ta_epoch.ins2_shift_us): the filter adds
  * it to its estimate of the remaining offset.
  *
- * Sizes (compile-time, override with -D): TA_PAIR_QUEUE and TA_PAIR_HISTORY bound the offset
- * the shift can bridge (0.64 s each at 200 Hz by default; an ECU build with 32 has 0.16 s).
+ * Sizes (compile-time; CMake's TA_TIME_SHIFT sets them for the library and whoever links it):
+ * TA_PAIR_QUEUE and TA_PAIR_HISTORY bound the offset the shift can bridge, TA_COARSE_LAGS the
+ * one the coarse search can find. wide (the default): 128 each, 0.64 s at 200 Hz, and +-0.5 s;
+ * narrow (the ECU presets): 24 each, 0.12 s, and +-0.1 s, for 11 KiB less RAM in float.
  *
  * C99, no heap, no OS calls; every call O(1) except ta_pair_next's bounded drop loop
  * (O(TA_PAIR_QUEUE)) and its O(log TA_PAIR_HISTORY) search, and ta_pair_push during the coarse

@@ -108,12 +108,17 @@ static void yawing(double t, double still, ta_timed_sample *e)
     e->s.vel[1] = TA_R(still ? 0.0 : 10 * cos(yaw));
 }
 
-/* INS2 300 ms late (its record tagged t is of t - 0.3 s) and -120 ms: the coarse search finds
- * it, the shift follows, the paired INS2 is then of INS1's time; a still vehicle never decides. */
+/* The range the coarse search looks over: +-0.5 s, or +-0.1 s with TA_TIME_SHIFT narrow. */
+#define RANGE_US ((int64_t)TA_COARSE_LAGS * TA_COARSE_BIN_US)
+
+/* INS2 300 ms late (its record tagged t is of t - 0.3 s) and -120 ms (60 and -50 ms within a
+ * narrow range): the coarse search finds it, the shift follows, the paired INS2 is then of
+ * INS1's time; a still vehicle never decides. */
 static void test_coarse_search_finds_the_offset(void **state)
 {
     static ta_pair p;
-    static const int64_t offsets[2] = {300000, -120000};
+    static const int64_t offsets[2] = {RANGE_US >= 500000 ? 300000 : RANGE_US * 6 / 10,
+                                       RANGE_US >= 500000 ? -120000 : -RANGE_US / 2};
     ta_config c;
     ta_epoch out;
     int j, k, n;
@@ -175,12 +180,41 @@ static void test_coarse_search_finds_the_offset(void **state)
     assert_int_equal(ta_pair_time_config(NULL, &c), TA_ERR_ARG);
 }
 
+/* An offset beyond the range searched is never "found" at the range's edge: the search goes on
+ * (the filter's status then says unaligned), the shift stays where it was. */
+static void test_coarse_search_beyond_its_range_decides_nothing(void **state)
+{
+    static ta_pair p;
+    const int64_t offset = 2 * RANGE_US;
+    ta_config c;
+    ta_epoch out;
+    int k;
+    (void)state;
+    ta_config_default(&c);
+    assert_int_equal(ta_pair_init(&p, 20000), TA_OK);
+    assert_int_equal(ta_pair_time_config(&p, &c), TA_OK);
+    for (k = 0; k < 8000; ++k) {
+        ta_timed_sample a, b;
+        const int64_t t = (int64_t)k * 5000;
+        yawing((double)t * 1e-6, 0, &a);
+        yawing((double)(t - offset) * 1e-6, 0, &b);
+        a.t_us = b.t_us = t;
+        assert_int_equal(ta_pair_push(&p, 1, &b), TA_OK);
+        assert_int_equal(ta_pair_push(&p, 0, &a), TA_OK);
+        while (ta_pair_next(&p, &out) > 0) {
+        }
+    }
+    assert_int_equal(ta_pair_coarse_state(&p), TA_COARSE_SEARCHING);
+    assert_true(ta_pair_shift(&p) == 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_exact_interpolated_and_span),
         cmocka_unit_test(test_queue_reset_flush_and_errors),
         cmocka_unit_test(test_coarse_search_finds_the_offset),
+        cmocka_unit_test(test_coarse_search_beyond_its_range_decides_nothing),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
