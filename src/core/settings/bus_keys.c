@@ -6,16 +6,8 @@
 #include "twinalign/bus.h"
 #include "vendor/vendor.h"
 
-#define FKEY(name, kind, per, blob, off, unit, def, lo, hi, idef, ilo, ihi, names, help)
-#define BKEY(name, kind, per, blob, off, unit, def, lo, hi, idef, ilo, ihi, names, help) \
-    {kind, per, blob, off, def, lo, hi, idef, ilo, ihi},
-#define XKEY(name, kind, per, blob, off, unit, def, lo, hi, idef, ilo, ihi, names, help)
-static const ta_key_num ROWS[] = {
-#include "settings/key_rows.h"
-};
-#undef FKEY
-#undef BKEY
-#undef XKEY
+#define TA_ROWS_BUS
+#include "settings/key_numbers.h"
 
 const ta_key_rows ta_bus_keys = {ROWS, sizeof ROWS / sizeof ROWS[0]};
 

@@ -3,16 +3,8 @@
 
 #include "settings/settings.h"
 
-#define FKEY(name, kind, per, blob, off, unit, def, lo, hi, idef, ilo, ihi, names, help) \
-    {kind, per, blob, off, def, lo, hi, idef, ilo, ihi},
-#define BKEY(name, kind, per, blob, off, unit, def, lo, hi, idef, ilo, ihi, names, help)
-#define XKEY(name, kind, per, blob, off, unit, def, lo, hi, idef, ilo, ihi, names, help)
-static const ta_key_num ROWS[] = {
-#include "settings/key_rows.h"
-};
-#undef FKEY
-#undef BKEY
-#undef XKEY
+#define TA_ROWS_FILTER
+#include "settings/key_numbers.h"
 
 const ta_key_rows ta_filter_keys = {ROWS, sizeof ROWS / sizeof ROWS[0]};
 

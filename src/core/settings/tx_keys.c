@@ -5,16 +5,8 @@
 #include "settings/settings.h"
 #include "twinalign/transfer.h"
 
-#define FKEY(name, kind, per, blob, off, unit, def, lo, hi, idef, ilo, ihi, names, help)
-#define BKEY(name, kind, per, blob, off, unit, def, lo, hi, idef, ilo, ihi, names, help)
-#define XKEY(name, kind, per, blob, off, unit, def, lo, hi, idef, ilo, ihi, names, help) \
-    {kind, per, blob, off, def, lo, hi, idef, ilo, ihi},
-static const ta_key_num ROWS[] = {
-#include "settings/key_rows.h"
-};
-#undef FKEY
-#undef BKEY
-#undef XKEY
+#define TA_ROWS_TRANSFER
+#include "settings/key_numbers.h"
 
 const ta_key_rows ta_tx_keys = {ROWS, sizeof ROWS / sizeof ROWS[0]};
 
