@@ -127,7 +127,7 @@ static void take_frame(ta_bus *b, const ta_can_frame *fr, int64_t now)
                 return;
             }
         } else if (b->cfg.profile[i] != TA_PROFILE_TWINALIGN) {
-            if (b->vendor[i] != NULL) {
+            if (b->vendor[i] != NULL && b->groups != NULL) {   /* attached together */
                 if (b->groups->take(b, i, fr, now)) {
                     return;
                 }

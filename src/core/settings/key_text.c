@@ -194,6 +194,8 @@ const char *ta_tx_config_problem(const ta_tx_config *c)
 
 const char *ta_bus_config_problem(const ta_bus_config *c)
 {
+    static const char both[] = "bus.ins1_base, bus.ins2_base, bus.insN_id_offset, "
+                               "bus.insN_profile: INS1's and INS2's IDs overlap";
     /* worded in ta_bus_config_rule's order */
     static const char *const rule[8] = {
         "bus.ins1_profile: not in this build (CMake TA_PROFILES)",
@@ -201,8 +203,7 @@ const char *ta_bus_config_problem(const ta_bus_config *c)
         "bus.ins1_base, bus.ins1_id_offset, bus.extended: INS1's IDs do not fit in the ID width",
         "bus.ins2_base, bus.ins2_id_offset, bus.extended: INS2's IDs do not fit in the ID width",
         "bus.out_base, bus.extended: the nine output IDs do not fit in the ID width",
-        "bus.ins1_base, bus.ins2_base, bus.insN_id_offset, bus.insN_profile: INS1's and INS2's "
-        "IDs overlap",
+        both,
         "bus.ins1_base, bus.ins1_id_offset, bus.out_base: INS1's and the output IDs overlap",
         "bus.ins2_base, bus.ins2_id_offset, bus.out_base: INS2's and the output IDs overlap"};
     const char *bad;
