@@ -518,7 +518,9 @@ static void test_oxts_frames(void **state)
     assert_int_equal(ta_vendor_oxts.decode(0x604, d, 8, &p), 1);  /* unused */
     assert_int_equal(p.kind, TA_VP_UNUSED);
     assert_int_equal(ta_vendor_oxts.decode(0x608, d, 8, &p), 0);
-    assert_false(ta_vendor_has_status(TA_PROFILE_OXTS));
+    assert_null(ta_vendor_oxts.validity);          /* its status is not read */
+    assert_non_null(ta_vendor_sbg.validity);
+    assert_non_null(ta_vendor_xsens.validity);
 }
 
 static void test_rx_ids_for_acceptance_filters(void **state)

@@ -91,6 +91,7 @@ static void close_group(ta_bus *b, int ins, int64_t now)
 {
     ta_bus_ins *s = &b->ins[ins];
     ta_bus_slot *sl = &b->vendor_slot;
+    const ta_bus_vendor *v = b->vendor[ins];
     int64_t t;
     if (!s->grp_open) {
         return;
@@ -100,7 +101,7 @@ static void close_group(ta_bus *b, int ins, int64_t now)
         ++b->count.incomplete;
         return;
     }
-    if (ta_vendor_has_status(b->cfg.profile[ins]) &&
+    if (v->validity != NULL &&          /* a profile that reads a status waits for one */
         (!s->have_status || now - s->status_rx_us > (int64_t)b->cfg.status_max_age_us)) {
         ++b->count.no_clock;
         return;
@@ -116,8 +117,8 @@ static void close_group(ta_bus *b, int ins, int64_t now)
         return;
     }
     memset(sl, 0, sizeof *sl);
-    sl->flags = (uint8_t)(b->vendor[ins]->validity != NULL
-                              ? b->vendor[ins]->validity(s->status)
+    sl->flags = (uint8_t)(v->validity != NULL
+                              ? v->validity(s->status)
                               : TA_NAV_READY | TA_VALID_ATT | TA_VALID_VEL | TA_VALID_POS);
     sl->need = (s->grp_have & GRP_POS) == GRP_POS && (sl->flags & TA_VALID_POS) ? NEED_POS : 0u;
     sl->tag = (uint64_t)t & TAG_MASK;

@@ -63,6 +63,5 @@ int ta_bus_config_rule(const ta_bus_config *c)
 
 int ta_bus_config_valid(const ta_bus_config *c)
 {
-    int ins;
-    return c != NULL && ta_keys_first_bad(&ta_bus_keys, c, &ins) < 0 && ta_bus_config_rule(c) == 0;
+    return c != NULL && ta_keys_first_bad(&ta_bus_keys, c) < 0 && ta_bus_config_rule(c) == 0;
 }

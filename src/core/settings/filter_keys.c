@@ -15,6 +15,5 @@ int ta_config_rule(const ta_config *c)
 
 int ta_config_valid(const ta_config *c)
 {
-    int ins;
-    return c != NULL && ta_keys_first_bad(&ta_filter_keys, c, &ins) < 0 && ta_config_rule(c) == 0;
+    return c != NULL && ta_keys_first_bad(&ta_filter_keys, c) < 0 && ta_config_rule(c) == 0;
 }

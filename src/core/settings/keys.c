@@ -83,18 +83,7 @@ int ta_key_num_same(const ta_key_num *k, const void *a, const void *b)
     return 1;
 }
 
-int ta_keys_same(const ta_key_rows *rows, const void *a, const void *b)
-{
-    size_t i;
-    for (i = 0; i < rows->n; ++i) {
-        if (!ta_key_num_same(&rows->row[i], a, b)) {
-            return 0;
-        }
-    }
-    return 1;
-}
-
-int ta_keys_first_bad(const ta_key_rows *rows, const void *cfg, int *ins)
+int ta_keys_first_bad(const ta_key_rows *rows, const void *cfg)
 {
     const ta_key_num *k = rows->row;
     const size_t n = rows->n;
@@ -103,7 +92,6 @@ int ta_keys_first_bad(const ta_key_rows *rows, const void *cfg, int *ins)
     for (i = 0; i < n; ++i) {
         for (which = 0; which <= (k[i].per_ins ? 1 : 0); ++which) {
             if (!ta_key_num_in_range(&k[i], cfg, which)) {
-                *ins = which;
                 return (int)i;
             }
         }

@@ -44,12 +44,9 @@ void ta_keys_default(const ta_key_rows *rows, void *cfg);
 /** Nonzero if a and b hold the same value(s) of key k. O(1). */
 int ta_key_num_same(const ta_key_num *k, const void *a, const void *b);
 
-/** Nonzero if a and b hold the same value of every key of the rows. O(keys). */
-int ta_keys_same(const ta_key_rows *rows, const void *a, const void *b);
-
-/** The index (into rows) of the first key out of its range in cfg and *ins its INS (0 for a
- * key of one value), or -1 if every one is within. O(keys). */
-int ta_keys_first_bad(const ta_key_rows *rows, const void *cfg, int *ins);
+/** The index (into rows) of the first key out of its range in cfg, or -1 if every one is
+ * within. O(keys). */
+int ta_keys_first_bad(const ta_key_rows *rows, const void *cfg);
 
 /** The rules between keys, once each is in range: 0 if they hold, else which one is broken
  * (1..; key_text.c words each as ta_config_problem, ta_bus_config_problem and

@@ -17,7 +17,6 @@ int ta_tx_config_rule(const ta_tx_config *c)
 
 int ta_tx_config_valid(const ta_tx_config *c)
 {
-    int ins;
-    return c != NULL && ta_keys_first_bad(&ta_tx_keys, c, &ins) < 0 &&
+    return c != NULL && ta_keys_first_bad(&ta_tx_keys, c) < 0 &&
            ta_tx_config_rule(c) == 0;
 }
