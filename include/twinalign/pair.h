@@ -100,6 +100,7 @@ typedef struct {
     int enabled;                /* searching */
     ta_real acc_weight;         /* s: the acceleration channels' weight against the rates */
     ta_real noise_floor;        /* (rad/s)^2: one rounding step's squared rate in a bin */
+    int64_t bin_us;             /* the bin (TA_COARSE_BIN_US for the pairing) */
     int state;                  /* ta_coarse_state */
     ta_coarse_stream s[2];
     int have_center;

@@ -48,6 +48,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "twinalign/pair.h"
 #include "twinalign/twinalign.h"
 
 #ifdef __cplusplus
@@ -93,8 +94,10 @@ typedef struct {
                                        default 1 */
     ta_real init_vel_sigma_mps;   /**< slave velocity error at start [m/s]; default 0.5 */
     ta_real init_mis_sigma_deg;   /**< misalignment prior 1-sigma [deg]; default 3 */
-    ta_real time_offset_ms;       /**< dt prior mean [ms], [-200, 200]; default 0 */
-    ta_real time_offset_sigma_ms; /**< dt prior 1-sigma [ms], 0 = held; default 30 */
+    ta_real time_offset_ms;       /**< dt prior mean [ms], [-1000, 1000]; default 0. The IMU's
+                                       tags are shifted by it; the dt state is what remains */
+    ta_real time_offset_sigma_ms; /**< dt prior 1-sigma [ms], [0, 200], 0 = held; default 30.
+                                       Estimated, a coarse search runs too (ta_tx, "Time") */
     ta_real lever_m[3];           /**< lever arm prior mean [m] in b1; default 0 */
     ta_real lever_sigma_m;        /**< lever arm prior 1-sigma per axis [m], 0 = held; default 1 */
     ta_real converged_sigma_arcsec; /**< misalignment converged below this sigma; default 30 */
@@ -104,6 +107,14 @@ typedef struct {
     ta_real max_gap_s;            /**< an IMU step longer than this restarts the slave from the
                                        next INS1 record (estimate kept); default 0.1 */
     ta_real max_speed_mps;        /**< input validation; default 300 */
+    ta_real consistency_window_s; /**< the consistency monitor's window (ta_nis) [s], [1, 3600];
+                                       default 10 */
+    ta_real noise_learn_max;      /**< INS1's noise is learnt from the data (nis.h) up to this many
+                                       times vel_noise_mps and att_noise_arcsec (sigma), [1, 1e4];
+                                       1 = not learnt; default 100 */
+    ta_real unaligned_after_s;    /**< TA_FLAG_TIME_UNALIGNED after this long [s] of fused records
+                                       with the coarse search undecided or dt not converged;
+                                       [1, 1e6]; default 60 */
 } ta_tx_config;
 
 /** One IMU sample: increments over (t_prev, t_us], INS2's body axes (right, forward, up). */
@@ -126,6 +137,11 @@ typedef struct {
     uint32_t gated;      /**< scalar updates rejected by the innovation gate */
     uint32_t bounded;    /**< variances clamped */
     uint32_t restarts;   /**< the whole filter restarted: its state was no longer finite */
+    uint32_t updates;    /**< scalar updates offered (gated ones included) */
+    uint32_t inconsistent; /**< consistency windows that closed out of their band */
+    uint32_t reopened;   /**< the slave restarted from INS1 (as after a gap): a consistency
+                              window with most of its updates gated */
+    uint32_t realigned;  /**< the calibration restarted on the time base the coarse search found */
 } ta_tx_counters;
 
 /** A point of the slave's history. */
@@ -141,6 +157,14 @@ typedef struct {
 /** The transfer filter. Treat as opaque. */
 typedef struct ta_tx_s {
     ta_tx_config cfg;
+    /* the time base, kept when the filter restarts (before x) */
+    ta_coarse coarse;             /* the coarse search: the IMU's rates against INS1's */
+    int64_t shift_us;             /* the IMU's sample tagged t counts as of t - shift */
+    ta_real c1_prev[3][3], v1_prev[3]; /* INS1's last record, for its rates */
+    int64_t t1_prev_us;
+    int have1_prev;
+    int64_t t_first_us;           /* the first record fused on this time base (UNALIGNED) */
+    int have_first;
     ta_real x[TA_TX_NX];
     ta_ud cov;                    /* covariance of x, factorised */
     ta_work work;                 /* scratch of the factor routines; meaningless between calls */
@@ -175,10 +199,26 @@ typedef struct ta_tx_s {
     int64_t t_fused_us;     /* INS1 tag of the last fused record */
     int have_master;        /* an INS1 record was taken: t_master_us valid */
     int64_t t_master_us;    /* the last INS1 record's tag */
+    ta_nis nis[2];          /* consistency of the velocity / attitude updates (nis.c) */
+    int restart_slave;      /* a lock-out seen: the slave restarts at the next IMU sample */
 } ta_tx;
 
 /** The defaults of every "tx." key. */
 void ta_tx_config_default(ta_tx_config *cfg);
+
+/** Slave IMU grades (the host key tx.slave_grade): typical turn-on biases and noise of a class. */
+typedef enum {
+    TA_TX_CONSUMER = 0,  /**< phone and drone MEMS: gyro bias 2 deg/s (7200 deg/h), accel 50 mg,
+                              ARW 0.5 deg/sqrt(h), VRW 300 ug/sqrt(Hz), bias walks 100 / 100 */
+    TA_TX_INDUSTRIAL,    /**< the defaults: 1000 deg/h, 10 mg, 0.3, 100, 20 / 20 */
+    TA_TX_TACTICAL,      /**< 10 deg/h, 1 mg, 0.1, 50, 1 / 5 */
+    TA_TX_NAVIGATION     /**< 0.01 deg/h, 0.05 mg, 0.002, 5, 0.001 / 0.1 */
+} ta_tx_grade;
+
+/** Set the slave's bias priors and noise (gyro_bias_dph, accel_bias_mg, gyro_arw_dpsh,
+ * accel_vrw_ugpshz, gyro_bias_rw_dph_sqrth, accel_bias_rw_ug_sqrts) from a grade; each may
+ * then be set on its own. Nothing else changes. TA_ERR_ARG for NULL or an unknown grade. O(1). */
+int ta_tx_config_grade(ta_tx_config *cfg, ta_tx_grade grade);
 
 /** First problem of cfg (the name of a key out of its range), or NULL if it is valid. */
 const char *ta_tx_config_problem(const ta_tx_config *cfg);
@@ -215,13 +255,21 @@ int ta_tx_master(ta_tx *f, int64_t t_us, const ta_ins_sample *m);
 
 /**
  * The estimate: misalignment (Euler angles of C_hat_b2^b1 and their sigmas), time offset and
- * lever arm with sigmas, flags (TA_FLAG_CONV_* against the tx thresholds, only while healthy;
- * TA_FLAG_HEALTHY; TA_FLAG_INITIALISED once a record was fused). A state that is no longer
+ * lever arm with sigmas, flags (TA_FLAG_CONV_* against the tx thresholds, only while healthy
+ * and consistent; TA_FLAG_HEALTHY; TA_FLAG_INITIALISED once a record was fused;
+ * TA_FLAG_INCONSISTENT and TA_FLAG_GATED of the consistency monitor, with nis[] and
+ * gated_frac[] of its last window: index 0 velocity, 1 attitude, as in the dual filter). A state that is no longer
  * finite never reads as an estimate: angles 0, sigmas pi, not healthy, nothing converged; the
  * next sample or record restarts the filter (priors, the slave stopped; counted restarts).
  * Counters are left zero (ta_tx_counters hold them). O(TA_TX_NX^2).
  */
 int ta_tx_estimate(const ta_tx *f, ta_estimate *out);
+
+/** The time base: the IMU's sample tagged t counts as of t - shift [us] (the prior's mean,
+ * then what the coarse search found); the time offset of ta_tx_estimate is this plus the dt
+ * state. A feeder that merges stored streams feeds the IMU's sample tagged t with INS1's
+ * records up to t - shift (twinalign's runner does). 0 for NULL. O(1). */
+int64_t ta_tx_time_shift(const ta_tx *f);
 
 /** The bias estimates with their sigmas: gyro [rad/s] and accelerometer [m/s^2], b2. The
  * sigmas are the filter's with INS1's own bias grade (master_*_bias) added in quadrature: the

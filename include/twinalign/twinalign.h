@@ -128,6 +128,12 @@ enum {
                                        held at its configured value */
     TA_FLAG_CONV_LEVER = 1u << 6, /**< lever arm: every component's sigma below
                                        converged_lever_m, or held at its configured value */
+    TA_FLAG_INCONSISTENT = 1u << 8, /**< the last window's innovations (velocity or attitude)
+                                       were larger than the filter's own uncertainty allows
+                                       (ta_nis): the data do not support the estimate's sigmas,
+                                       and nothing reads converged while this holds */
+    TA_FLAG_GATED = 1u << 9,      /**< more than 10 % of the last window's updates (velocity or
+                                       attitude) were rejected by the gate */
     TA_FLAG_TIME_UNALIGNED = 1u << 7 /**< the time offset is estimated and not converged after
                                        unaligned_after_s of epochs: the two streams could not be
                                        aligned in time (too little motion, or an offset beyond
@@ -184,6 +190,12 @@ typedef struct {
                                        is (docs/filter.md, "Quantised outputs") */
     ta_real vel_lsb_mps[2];       /**< its velocity resolution per NED axis [m/s], [0, 1];
                                        0 = not quantised (default) */
+    ta_real consistency_window_s; /**< the consistency monitor's window (ta_nis) [s], [1, 3600];
+                                       default 10 */
+    ta_real noise_learn_max;      /**< the measurement noise is learnt from the data (nis.h) up to
+                                       this many times the configured vel_noise_mps and
+                                       att_noise_arcsec (sigma), [1, 1e4]; 1 = as configured,
+                                       not learnt; default 100 */
 } ta_config;
 
 /** One INS output epoch (the INS output CSV of docs/conventions.md, in SI). */
@@ -223,6 +235,8 @@ typedef struct {
     uint32_t att_skipped;     /**< attitude updates skipped at a singular attitude (paper model) */
     uint32_t bounded;         /**< variances clamped to their bounds */
     uint32_t resets;          /**< velocity or platform-angle states re-opened after a jump */
+    uint32_t updates;         /**< scalar updates offered (gated ones included) */
+    uint32_t inconsistent;    /**< consistency windows that closed out of their band */
 } ta_counters;
 
 /** The calibration result. */
@@ -235,6 +249,14 @@ typedef struct {
     ta_real lever[3];    /**< lever arm r [m] in b1 */
     ta_real sigma_lever[3]; /**< its 1-sigma [m]; 0 when held at its configured value */
     uint32_t flags;      /**< TA_FLAG_* */
+    ta_real nis[2];      /**< the last consistency window's mean normalised innovation squared,
+                              velocity and attitude updates: about 1 when the data fit the
+                              model, above ta_nis's band TA_FLAG_INCONSISTENT; 0 before the first
+                              window closed */
+    ta_real gated_frac[2]; /**< the same window's fraction of updates gated, [0, 1] */
+    ta_real noise[2];    /**< the measurement noise in use, learnt (noise_learn_max): velocity
+                              [m/s] and attitude [rad] difference noise per axis and epoch (in
+                              transfer alignment INS1's); the configured values until learnt */
     ta_counters count;
 } ta_estimate;
 
@@ -272,11 +294,34 @@ typedef struct {
     ta_real d[TA_NX];
 } ta_ud;
 
+/**
+ * The consistency monitor of one measurement group (velocity or attitude differences): the
+ * normalised innovations squared (NIS, nu^2 / s, each clipped at TA_NIS_CLIP) of its scalar
+ * updates, gated ones included, summed over a window of consistency_window_s and tested, when
+ * the window closes, against the chi-square band of their count (src/core/math/nis.c). Part of
+ * the filters' state; read it through ta_estimate / ta_tx_estimate.
+ */
+typedef struct {
+    ta_real sum;        /* clipped NIS of the open window, summed */
+    uint32_t n;         /* scalar updates offered in it */
+    uint32_t gated;     /* of them, rejected by the gate */
+    int64_t t0_us;      /* its start */
+    ta_real mean;       /* the last closed window's mean NIS (1 when consistent; 0: none yet) */
+    ta_real gated_frac; /* the last closed window's gated fraction */
+    uint32_t verdict;   /* of the last closed window: TA_NIS_OUT | TA_NIS_GATED */
+    ta_real white;      /* the white noise learnt from the residuals' differences: its variance
+                           per residual (an epoch's; in transfer alignment a record's) */
+    uint32_t white_n;   /* differences it is the mean of (saturating: then a running mean) */
+    uint32_t chain;     /* residuals held of the current chain of differences (0, 1, 2) */
+    ta_real last[3];    /* the chain's previous residual (transfer: posterior) per component */
+    ta_real d1[3];      /* its previous first difference (transfer: second differences) */
+} ta_nis;
+
 #define TA_QZ_PERIODS 8 /**< rounding patterns are looked for up to this period (quantisation.c) */
 
 /**
  * The filter. Treat as opaque: its layout may change between versions; persist it only
- * through ta_save / ta_restore. 11,520 bytes in double, 6,024 in float (x86-64).
+ * through ta_save / ta_restore. 11,768 bytes in double, 6,184 in float (x86-64).
  */
 typedef struct {
     ta_config cfg;
@@ -319,6 +364,7 @@ typedef struct {
     int mid_ok;               /* they are of the step just before */
     int64_t t_start_us;       /* first epoch of the current calibration (TIME_UNALIGNED) */
     int64_t shift_us;         /* the pairing's time shift the state's dt is relative to */
+    ta_nis nis[2];            /* consistency of the velocity / attitude updates (nis.c) */
     int initialised;
     int rebase;               /* ta_rebase called: the next epoch re-anchors the time */
     ta_counters count;

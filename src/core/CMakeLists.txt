@@ -3,8 +3,9 @@
 # The portable core, one folder ("room") per subsystem; the rooms depend on each other in this
 # order and never back: math, vendor, settings, filter, time, state, transfer, bus.
 set(TA_CORE_SOURCES
-  # math: rotations, the earth model, UD factors, INS samples interpolated, finiteness
-  math/numeric.c math/rotation.c math/earth.c math/ud.c math/interp.c
+  # math: rotations, the earth model, UD factors, INS samples interpolated, finiteness, the
+  # consistency monitor's NIS test
+  math/numeric.c math/rotation.c math/earth.c math/ud.c math/interp.c math/nis.c
   # vendor: what the vendor profiles share (their IDs, resolutions, angle and time helpers)
   vendor/common.c
   # settings: the key table (key_rows.h): each group's numbers and rules (filter_keys.c, bus_keys.c,

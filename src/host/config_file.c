@@ -9,7 +9,7 @@
 
 int ta_config_has_key(const char *key)
 {
-    return ta_key_find(key, NULL) != NULL;
+    return ta_key_find(key, NULL) != NULL || strcmp(key, "tx.slave_grade") == 0;
 }
 
 int ta_config_equal(const ta_config *a, const ta_config *b)
@@ -22,6 +22,52 @@ void ta_settings_default(ta_settings *s)
     ta_config_default(&s->filter);
     ta_bus_config_default(&s->bus);
     ta_tx_config_default(&s->tx);
+    s->tx_grade = -1;
+    s->tx_explicit = 0;
+}
+
+/* The keys a slave grade sets, in the order of its bits in tx_explicit. */
+static const char *const GRADE_KEYS[6] = {"tx.gyro_bias_dph", "tx.accel_bias_mg",
+                                          "tx.gyro_arw_dpsh", "tx.accel_vrw_ugpshz",
+                                          "tx.gyro_bias_rw_dph_sqrth", "tx.accel_bias_rw_ug_sqrts"};
+static const char *const GRADES[4] = {"consumer", "industrial", "tactical", "navigation"};
+
+/* tx.slave_grade: the grade's values for the keys not set on their own. */
+static int set_grade(ta_settings *s, const char *value, char *err, size_t errlen)
+{
+    ta_tx_config g = s->tx;
+    ta_real *const field[6] = {&s->tx.gyro_bias_dph, &s->tx.accel_bias_mg, &s->tx.gyro_arw_dpsh,
+                               &s->tx.accel_vrw_ugpshz, &s->tx.gyro_bias_rw_dph_sqrth,
+                               &s->tx.accel_bias_rw_ug_sqrts};
+    int i, grade = -1;
+    for (i = 0; i < 4; ++i) {
+        if (strcmp(value, GRADES[i]) == 0) {
+            grade = i;
+        }
+    }
+    if (grade < 0) {
+        snprintf(err, errlen, "tx.slave_grade: expected one of consumer, industrial, tactical, "
+                 "navigation, got '%s'", value);
+        return -1;
+    }
+    (void)ta_tx_config_grade(&g, (ta_tx_grade)grade);
+    {
+        const ta_real v[6] = {g.gyro_bias_dph, g.accel_bias_mg, g.gyro_arw_dpsh,
+                              g.accel_vrw_ugpshz, g.gyro_bias_rw_dph_sqrth,
+                              g.accel_bias_rw_ug_sqrts};
+        for (i = 0; i < 6; ++i) {
+            if (!(s->tx_explicit & (1u << i))) {
+                *field[i] = v[i];
+            }
+        }
+    }
+    s->tx_grade = grade;
+    return 0;
+}
+
+const char *ta_settings_grade_name(const ta_settings *s)
+{
+    return s->tx_grade >= 0 && s->tx_grade < 4 ? GRADES[s->tx_grade] : NULL;
 }
 
 static void *group_of(ta_settings *s, const ta_key *k)
@@ -127,9 +173,18 @@ int ta_settings_set(ta_settings *s, const char *key, const char *value, char *er
                                          "a CAN ID (0x... allowed)", "a number [ms]",
                                          "a number [Hz]"};
     int ins;
-    const ta_key *k = ta_key_find(key, &ins);
+    const ta_key *k;
     ta_settings trial = *s;
     int rc, i;
+    if (strcmp(key, "tx.slave_grade") == 0) {
+        return set_grade(s, value, err, errlen);
+    }
+    k = ta_key_find(key, &ins);
+    for (i = 0; i < 6; ++i) {
+        if (strcmp(key, GRADE_KEYS[i]) == 0) {
+            trial.tx_explicit |= 1u << i;   /* a key set on its own wins over any grade */
+        }
+    }
     if (k == NULL) {
         snprintf(err, errlen, "%s: unknown key", key);
         return -1;
@@ -378,5 +433,9 @@ void ta_settings_print(const ta_settings *s, void *stdio_file)
             }
             fputc('\n', fp);
         }
+    }
+    if (ta_settings_grade_name(s) != NULL) {
+        fprintf(fp, "tx.slave_grade = %s    # the slave's grade: the six tx bias and noise keys "
+                "above, those not set on their own\n", ta_settings_grade_name(s));
     }
 }

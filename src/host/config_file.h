@@ -20,6 +20,8 @@ typedef struct {
     ta_config filter;
     ta_bus_config bus;
     ta_tx_config tx;
+    int tx_grade;          /* tx.slave_grade as set (a ta_tx_grade), -1: none */
+    unsigned tx_explicit;  /* which of the grade's six keys were set on their own (they win) */
 } ta_settings;
 
 /** Defaults of all three (ta_config_default, ta_bus_config_default, ta_tx_config_default). */
@@ -27,11 +29,16 @@ void ta_settings_default(ta_settings *s);
 
 /**
  * Set one key from text: a filter key ("rate_hz"; a per-INS key alone sets both INSs, or one
- * with the prefix ins1. / ins2.) or a bus key ("bus.out_rate_hz"). The value must parse as the
+ * with the prefix ins1. / ins2.) or a bus key ("bus.out_rate_hz"). tx.slave_grade (consumer,
+ * industrial, tactical, navigation: ta_tx_config_grade) sets the slave's six bias and noise keys
+ * but those set on their own, before or after it: the order of keys never matters. The value must parse as the
  * key's kind and lie in the key's range; the rules between keys are left to
  * ta_settings_check. Returns 0, or -1 with err holding "key: reason" (s unchanged).
  */
 int ta_settings_set(ta_settings *s, const char *key, const char *value, char *err, size_t errlen);
+
+/** The slave grade set (tx.slave_grade), or NULL. */
+const char *ta_settings_grade_name(const ta_settings *s);
 
 /** The whole configuration, the rules between keys included (ta_config_problem,
  * ta_bus_config_problem). Returns 0, or -1 with err holding the problem. */

@@ -54,6 +54,7 @@ FILE *open_estimate(out_file *o, const char *out);
 void write_row(FILE *fp, const ta_estimate *e);
 
 /* The summary's last lines: model, health, the three angles, time offset and lever arm. */
+void print_consistency(const ta_estimate *e);
 void print_estimate(const ta_settings *s, const ta_estimate *est);
 
 /* Nonzero, with a message, if the final estimate is not healthy (the run then exits 1). */

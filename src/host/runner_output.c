@@ -24,6 +24,10 @@ void write_fields(FILE *fp, const ta_estimate *e)
             (double)e->sigma_lever[0], (double)e->sigma_lever[1], (double)e->sigma_lever[2],
             (e->flags & TA_FLAG_CONV_TIME) ? 1u : 0u, (e->flags & TA_FLAG_CONV_LEVER) ? 1u : 0u,
             (e->flags & TA_FLAG_TIME_UNALIGNED) ? 1u : 0u);
+    fprintf(fp, ",%u,%.3f,%.3f,%.1f,%.1f,%.5f,%.3f", (e->flags & TA_FLAG_INCONSISTENT) ? 1u : 0u,
+            (double)e->nis[0], (double)e->nis[1], 100.0 * (double)e->gated_frac[0],
+            100.0 * (double)e->gated_frac[1], (double)e->noise[0],
+            (double)e->noise[1] * ARCSEC_PER_RAD);
 }
 
 void write_row(FILE *fp, const ta_estimate *e)
@@ -127,7 +131,8 @@ int same_file(const char *out, const char *what, const char *in, const char *in_
                    "sigma_dgamma_arcsec,sigma_dpsi_arcsec,converged,healthy,gated,rejected," \
                    "time_offset_ms,sigma_time_offset_ms,lever_x_m,lever_y_m,lever_z_m," \
                    "sigma_lever_x_m,sigma_lever_y_m,sigma_lever_z_m,conv_time,conv_lever," \
-                   "time_unaligned"
+                   "time_unaligned,inconsistent,nis_vel,nis_att,gated_pct_vel,gated_pct_att," \
+                   "noise_vel_mps,noise_att_arcsec"
 
 /* The estimate CSV: stdout for "-"; NULL with a message if it cannot be written. */
 FILE *open_estimate_with(out_file *o, const char *out, const char *more_columns)
@@ -146,13 +151,38 @@ FILE *open_estimate(out_file *o, const char *out)
     return open_estimate_with(o, out, "");
 }
 
-/* The summary's last lines: model, health, the three angles. */
+/* The consistency monitor's line (and, when it holds, what it means): the last window's mean
+ * NIS per group, the gated fraction over the run and in the last window. */
+void print_consistency(const ta_estimate *e)
+{
+    const ta_real *nis = e->nis, *gated_frac = e->gated_frac;
+    const uint32_t gated = e->count.gated, updates = e->count.updates, flags = e->flags;
+    const uint32_t windows_out = e->count.inconsistent;
+    printf("consistency: NIS velocity %.2f, attitude %.2f (about 1 when the data fit); %lu of %lu "
+           "updates gated (%.1f %%; last window %.0f %%, %.0f %%); %lu windows out of band\n",
+           (double)nis[0], (double)nis[1], (unsigned long)gated, (unsigned long)updates,
+           updates > 0 ? 100.0 * gated / updates : 0.0, 100.0 * (double)gated_frac[0],
+           100.0 * (double)gated_frac[1], (unsigned long)windows_out);
+    printf("noise in use (learnt from the data, never below the configured): velocity %.4f m/s, "
+           "attitude %.2f arcsec\n",
+           (double)e->noise[0], (double)e->noise[1] * ARCSEC_PER_RAD);
+    if (flags & TA_FLAG_INCONSISTENT) {
+        printf("INCONSISTENT: the innovations are larger than the estimate's sigmas allow (INS "
+               "noise set too low, or a model that does not fit the data): no axis reads "
+               "converged\n");
+    } else if (flags & TA_FLAG_GATED) {
+        printf("GATED: more than 10 %% of the last window's updates were rejected by the gate\n");
+    }
+}
+
+/* The summary's last lines: model, health, consistency, the three angles. */
 void print_estimate(const ta_settings *s, const ta_estimate *est)
 {
     static const char *axis[3] = {"dtheta", "dgamma", "dpsi"};
     int i;
     printf("model %s, %s\n", s->filter.model == TA_MODEL_PAPER ? "paper" : "dcm",
            (est->flags & TA_FLAG_HEALTHY) ? "healthy" : "NOT healthy");
+    print_consistency(est);
     for (i = 0; i < 3; ++i) {
         printf("%-7s %12.4f arcsec  sigma %8.4f  %s\n", axis[i],
                (double)est->angle[i] * ARCSEC_PER_RAD, (double)est->sigma[i] * ARCSEC_PER_RAD,

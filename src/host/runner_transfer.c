@@ -33,6 +33,9 @@ void transfer_estimate(const ta_tx *f, ta_estimate *e)
 {
     ta_tx_estimate(f, e);
     e->count.gated = f->count.gated;
+    e->count.updates = f->count.updates;
+    e->count.inconsistent = f->count.inconsistent;
+    e->count.resets = f->count.reopened;
     e->count.rejected_input = f->count.rejected;
     e->count.used = f->count.fused;
 }
@@ -92,6 +95,7 @@ void print_transfer_estimate(const ta_tx *f, const ta_settings *s)
     transfer_estimate(f, &e);
     ta_tx_biases(f, bg, sbg, ba, sba);
     printf("%s\n", (e.flags & TA_FLAG_HEALTHY) ? "healthy" : "NOT healthy");
+    print_consistency(&e);
     for (i = 0; i < 3; ++i) {
         printf("%-7s %12.2f arcsec  sigma %8.2f  %s\n", axis[i],
                (double)e.angle[i] * ARCSEC_PER_RAD, (double)e.sigma[i] * ARCSEC_PER_RAD,
@@ -143,7 +147,10 @@ static int next_record(tx_run *r, ta_timed_sample *m, int *have_m, int *eof1)
     return 0;
 }
 
-/* Merge the two files on their tags. Returns 0 or an exit status. */
+/* Merge the two files on their tags, the IMU's on the time base the filter found (its clock
+ * 650 ms off INS1's: a receiver gets its sample tagged t when INS1's tagged t - 650 ms comes),
+ * so that neither stream runs ahead of what the other's buffers hold. Returns 0 or an exit
+ * status. */
 static int feed(tx_run *r)
 {
     ta_timed_sample m;
@@ -162,8 +169,8 @@ static int feed(tx_run *r)
             if (next_record(r, &m, &have_m, &eof1) != 0) {
                 return 1;
             }
-            if (!have_m || m.t_us > u.t_us) {
-                break;
+            if (!have_m || m.t_us > u.t_us - ta_tx_time_shift(&r->f)) {
+                break;   /* the IMU's tag on the time base: as a receiver gets them */
             }
             (void)ta_tx_master(&r->f, m.t_us, &m.s);
             maybe_row(r);

@@ -13,6 +13,19 @@ void daemon_on_step(void *user, const ta_filter *f, const ta_epoch *e, ta_status
     D.stepped = 1;
 }
 
+/* The consistency monitor's word for a status line: what an operator must read first. */
+static const char *consistency(uint32_t flags)
+{
+    return (flags & TA_FLAG_INCONSISTENT) ? "INCONSISTENT (data disagree with the sigmas)"
+           : (flags & TA_FLAG_GATED)      ? "consistent, over 10 % gated"
+                                          : "consistent";
+}
+
+static double gated_pct(uint32_t gated, uint32_t updates)
+{
+    return updates > 0 ? 100.0 * gated / updates : 0.0;
+}
+
 void daemon_log_status(const char *head)
 {
     ta_estimate e;
@@ -22,7 +35,7 @@ void daemon_log_status(const char *head)
         (void)ta_tx_estimate(&D.tx, &e);
         ta_log(TA_LOG_INFO,
                "%s: transfer alignment: dtheta %.2f dgamma %.2f dpsi %.2f arcsec, sigma %.2f %.2f "
-               "%.2f, converged %u, %s; INS1 %s, IMU %s; frames %lu (foreign %lu, wrong layout "
+               "%.2f, converged %u, %s, %s (NIS %.2f %.2f, gated %.1f %% of %lu updates, noise %.4f m/s %.1f arcsec); INS1 %s, IMU %s; frames %lu (foreign %lu, wrong layout "
                "%lu); INS1 epochs %lu, IMU samples %lu (incomplete %lu, no clock %lu, late %lu); "
                "fused %lu, too old %lu, gated %lu, rejected %lu, gaps %lu, restarts %lu; missed "
                "%lu, overruns %lu; output frames lost %lu; time offset %.3f ms (sigma %.3f)",
@@ -30,6 +43,9 @@ void daemon_log_status(const char *head)
                (double)e.angle[2] * ARCSEC_PER_RAD, (double)e.sigma[0] * ARCSEC_PER_RAD,
                (double)e.sigma[1] * ARCSEC_PER_RAD, (double)e.sigma[2] * ARCSEC_PER_RAD,
                e.flags & 7u, (e.flags & TA_FLAG_HEALTHY) ? "healthy" : "NOT healthy",
+               consistency(e.flags), (double)e.nis[0], (double)e.nis[1],
+               gated_pct(x->gated, x->updates), (unsigned long)x->updates, (double)e.noise[0],
+               (double)e.noise[1] * ARCSEC_PER_RAD,
                ta_bus_alive(&D.bus, 0) ? "alive" : "silent",
                ta_bus_alive(&D.bus, 1) ? "alive" : "silent", (unsigned long)c->frames,
                (unsigned long)c->foreign, (unsigned long)c->wrong_layout,
@@ -43,7 +59,8 @@ void daemon_log_status(const char *head)
     }
     ta_get_estimate(&D.bus.filter, &e);
     ta_log(TA_LOG_INFO,
-           "%s: dtheta %.2f dgamma %.2f dpsi %.2f arcsec, sigma %.2f %.2f %.2f, converged %u, %s; "
+           "%s: dtheta %.2f dgamma %.2f dpsi %.2f arcsec, sigma %.2f %.2f %.2f, converged %u, %s, %s "
+           "(NIS %.2f %.2f, gated %.1f %% of %lu updates, noise %.4f m/s %.1f arcsec); "
            "INS1 %s, INS2 %s; frames %lu (foreign %lu, wrong layout %lu, out of range %lu, "
            "duplicates %lu); epochs %lu/%lu, incomplete %lu, invalid %lu, late %lu, paired %lu, "
            "unpaired %lu, clock restarts %lu, no clock %lu; steps %lu, gated %lu, rejected %lu; missed %lu, "
@@ -54,6 +71,9 @@ void daemon_log_status(const char *head)
            (double)e.angle[2] * ARCSEC_PER_RAD, (double)e.sigma[0] * ARCSEC_PER_RAD,
            (double)e.sigma[1] * ARCSEC_PER_RAD, (double)e.sigma[2] * ARCSEC_PER_RAD,
            e.flags & 7u, (e.flags & TA_FLAG_HEALTHY) ? "healthy" : "NOT healthy",
+           consistency(e.flags), (double)e.nis[0], (double)e.nis[1],
+           gated_pct(e.count.gated, e.count.updates), (unsigned long)e.count.updates,
+           (double)e.noise[0], (double)e.noise[1] * ARCSEC_PER_RAD,
            ta_bus_alive(&D.bus, 0) ? "alive" : "silent", ta_bus_alive(&D.bus, 1) ? "alive" : "silent",
            (unsigned long)c->frames, (unsigned long)c->foreign, (unsigned long)c->wrong_layout,
            (unsigned long)c->out_of_range, (unsigned long)c->duplicates,

@@ -3,6 +3,7 @@ set(TA_CORE_TESTS
   test_rotation
   test_model
   test_ud
+  test_nis
   test_filter
   test_bus
   test_keys

@@ -236,6 +236,80 @@ static void test_gate_and_reset(void **state)
     assert_close((double)b.angle[2], MIS[2], (double)b.sigma[2]);
 }
 
+/* Deterministic noise in [-1, 1) (an LCG). */
+static double wobble(uint32_t *s)
+{
+    *s = *s * 1664525u + 1013904223u;
+    return (double)(*s >> 8) / 8388608.0 - 1.0;
+}
+
+/* The drive of make_epoch for 60 s with INS2's attitude 30 arcsec and its velocity 2 cm/s
+ * noisier (uniform, rms) than the configured 1 arcsec and 1 mm/s. */
+static void noisy_drive(ta_filter *f, const ta_config *c, ta_estimate *out)
+{
+    ta_epoch e;
+    uint32_t seed = 11;
+    int k, i;
+    assert_int_equal(ta_init(f, c), TA_OK);
+    for (k = 0; k < 12000; ++k) {
+        make_epoch(k, &e);
+        e.ins2.roll += (ta_real)(wobble(&seed) * 52 * 4.848e-6);
+        e.ins2.pitch += (ta_real)(wobble(&seed) * 52 * 4.848e-6);
+        e.ins2.heading += (ta_real)(wobble(&seed) * 52 * 4.848e-6);
+        for (i = 0; i < 2; ++i) {
+            e.ins2.vel[i] += (ta_real)(wobble(&seed) * 0.035);
+        }
+        assert_true(ta_step(f, &e) >= 0);
+    }
+    ta_get_estimate(f, out);
+}
+
+/* The consistency monitor and the noise learnt. On the drive as configured the windows pass
+ * and nothing is learnt (the noise stays at the configured values). Noisier than configured,
+ * the white noise is learnt (within 10 % of what was added) and the estimate is honest: within
+ * 3 sigma, consistent. With learning off (noise_learn_max 1) the same data read inconsistent
+ * and nothing converged; before the monitor they read converged, dpsi far off. */
+static void test_consistency_monitor(void **state)
+{
+    ta_config c;
+    static ta_filter f;
+    ta_estimate a;
+    int i;
+    (void)state;
+    ta_config_default(&c);
+    ta_init(&f, &c);
+    run(&f, 0, 12000);   /* 60 s */
+    ta_get_estimate(&f, &a);
+    assert_int_equal(a.flags & (TA_FLAG_INCONSISTENT | TA_FLAG_GATED), 0);
+    assert_true(a.nis[0] > 0 && (double)a.nis[0] < 1.5 && a.nis[1] > 0 && (double)a.nis[1] < 1.5);
+    assert_int_equal(a.count.inconsistent, 0);
+    assert_true(a.count.updates > 0 && a.count.gated == 0);
+    assert_close((double)a.noise[0], 1e-3, 1e-9);
+    assert_close((double)a.noise[1], 4.84813681e-6, 1e-12);
+    noisy_drive(&f, &c, &a);
+    assert_true(a.flags & TA_FLAG_HEALTHY);
+    assert_int_equal(a.flags & TA_FLAG_INCONSISTENT, 0);
+    assert_close((double)a.noise[0], 0.0202, 0.002);
+    assert_close((double)a.noise[1] / 4.848e-6, 30.0, 3.0);
+    for (i = 0; i < 3; ++i) {
+        assert_true(fabs((double)a.angle[i] - MIS[i]) <= 3 * (double)a.sigma[i]);
+    }
+    c.att_lsb_arcsec[1] = TA_R(0.5);  /* rounded attitudes keep their weights, learn nothing */
+    noisy_drive(&f, &c, &a);
+    assert_close((double)a.noise[1], 4.84813681e-6, 1e-12);
+    assert_close((double)a.noise[0], 0.0202, 0.002);
+    c.att_lsb_arcsec[1] = 0;
+    c.noise_learn_max = 1;
+    noisy_drive(&f, &c, &a);
+    assert_true(a.flags & TA_FLAG_HEALTHY);
+    assert_true(a.flags & TA_FLAG_INCONSISTENT);
+    assert_int_equal(a.flags & (TA_FLAG_CONV_THETA | TA_FLAG_CONV_GAMMA | TA_FLAG_CONV_PSI |
+                                TA_FLAG_CONV_TIME | TA_FLAG_CONV_LEVER), 0);
+    assert_true((double)a.nis[0] > 1.5 || (double)a.nis[1] > 1.5);
+    assert_true(a.count.inconsistent >= 3 && a.count.gated > 0);
+    assert_close((double)a.noise[1], 4.84813681e-6, 1e-12);
+}
+
 /* A resumed calibration on a new time line (an earlier one): it carries on, converged. */
 static void test_rebase_new_time_line(void **state)
 {
@@ -675,7 +749,18 @@ static void test_time_offset_and_lever_arm(void **state)
     ta_get_estimate(&f, &est);
     assert_true(est.flags & TA_FLAG_HEALTHY);
     assert_true(est.sigma_time_offset == 0 && est.sigma_lever[0] == 0);
-    assert_true((est.flags & (TA_FLAG_CONV_TIME | TA_FLAG_CONV_LEVER)) == (TA_FLAG_CONV_TIME | TA_FLAG_CONV_LEVER));
+    /* Found by the consistency monitor, not yet resolved: in float, the lever arm's velocity
+     * (w x r, w from consecutive float attitudes) carries rounding beyond the 1 mm/s velocity
+     * noise on this 1.7 m lever arm (velocity NIS about 7, 9 % of those updates gated), so the
+     * float build says inconsistent and claims no convergence; the estimate itself is good */
+    if (sizeof(ta_real) == 8) {
+        assert_true((est.flags & (TA_FLAG_CONV_TIME | TA_FLAG_CONV_LEVER)) == (TA_FLAG_CONV_TIME | TA_FLAG_CONV_LEVER));
+        assert_int_equal(est.flags & TA_FLAG_INCONSISTENT, 0);
+    } else if (!(est.flags & TA_FLAG_INCONSISTENT)) {
+        assert_true((est.flags & (TA_FLAG_CONV_TIME | TA_FLAG_CONV_LEVER)) == (TA_FLAG_CONV_TIME | TA_FLAG_CONV_LEVER));
+    } else {
+        assert_int_equal(est.flags & (TA_FLAG_CONV_TIME | TA_FLAG_CONV_LEVER), 0);
+    }
     assert_close((double)est.time_offset, 0.008, 1e-9);
     for (i = 0; i < 3; ++i) {
         assert_close((double)est.lever[i], lev[i], 1e-6);
@@ -857,6 +942,7 @@ int main(void)
         cmocka_unit_test(test_estimate_before_first_epoch),
         cmocka_unit_test(test_bad_inputs),
         cmocka_unit_test(test_gate_and_reset),
+        cmocka_unit_test(test_consistency_monitor),
         cmocka_unit_test(test_converges_on_turning_drive),
         cmocka_unit_test(test_gap_resumes),
         cmocka_unit_test(test_rebase_new_time_line),

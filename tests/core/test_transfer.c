@@ -271,6 +271,31 @@ static void test_config(void **state)
     assert_int_equal(ta_tx_init(NULL, &c), TA_ERR_ARG);
     assert_int_equal(ta_tx_init(&f, NULL), TA_ERR_ARG);
     assert_non_null(ta_key_find("tx.lever_sigma_m", NULL));
+    /* the grades: industrial is the defaults; each valid; nothing but the six keys moves */
+    {
+        ta_tx_config d, g;
+        ta_tx_config_default(&d);
+        g = d;
+        assert_int_equal(ta_tx_config_grade(&g, TA_TX_INDUSTRIAL), TA_OK);
+        assert_memory_equal(&g, &d, sizeof g);
+        assert_int_equal(ta_tx_config_grade(&g, TA_TX_CONSUMER), TA_OK);
+        assert_close(g.gyro_bias_dph, 7200, 0);
+        assert_close(g.accel_bias_mg, 50, 0);
+        assert_null(ta_tx_config_problem(&g));
+        g.gyro_bias_dph = d.gyro_bias_dph;
+        g.accel_bias_mg = d.accel_bias_mg;
+        g.gyro_arw_dpsh = d.gyro_arw_dpsh;
+        g.accel_vrw_ugpshz = d.accel_vrw_ugpshz;
+        g.gyro_bias_rw_dph_sqrth = d.gyro_bias_rw_dph_sqrth;
+        g.accel_bias_rw_ug_sqrts = d.accel_bias_rw_ug_sqrts;
+        assert_memory_equal(&g, &d, sizeof g);
+        assert_int_equal(ta_tx_config_grade(&g, TA_TX_TACTICAL), TA_OK);
+        assert_null(ta_tx_config_problem(&g));
+        assert_int_equal(ta_tx_config_grade(&g, TA_TX_NAVIGATION), TA_OK);
+        assert_null(ta_tx_config_problem(&g));
+        assert_int_equal(ta_tx_config_grade(&g, (ta_tx_grade)4), TA_ERR_ARG);
+        assert_int_equal(ta_tx_config_grade(NULL, TA_TX_CONSUMER), TA_ERR_ARG);
+    }
 }
 
 /* A level vehicle at rest, heading 30 deg: INS1's record and the IMU's exact sample. */
@@ -433,6 +458,80 @@ static int64_t run_at_rest(ta_tx *f, int64_t t0, int records)
     return t;
 }
 
+/* Deterministic noise in [-1, 1) (an LCG), for data that do not fit the configured model. */
+static double wobble(uint32_t *s)
+{
+    *s = *s * 1664525u + 1013904223u;
+    return (double)(*s >> 8) / 8388608.0 - 1.0;
+}
+
+/* 60 s at rest, INS1's attitude 300 arcsec and its velocity 5 cm/s noisier (uniform, rms)
+ * than its configured 5 arcsec and 5 mm/s (a flight controller's solution taken for a
+ * navigation INS's). */
+static void noisy_master(ta_tx *f, const ta_tx_config *c, ta_estimate *e)
+{
+    ta_ins_sample m;
+    ta_imu_sample s;
+    uint32_t seed = 7;
+    int64_t t = 0;
+    int k, i;
+    assert_int_equal(ta_tx_init(f, c), TA_OK);
+    for (k = 1; k <= 600; ++k) {
+        for (; t < (int64_t)k * 100000; t += 10000) {
+            s = imu(t + 10000);
+            assert_int_equal(ta_tx_imu(f, &s), TA_OK);
+        }
+        m = master();
+        m.roll += (ta_real)(wobble(&seed) * 520 * 4.848e-6);
+        m.pitch += (ta_real)(wobble(&seed) * 520 * 4.848e-6);
+        m.heading += (ta_real)(wobble(&seed) * 520 * 4.848e-6);
+        for (i = 0; i < 3; ++i) {
+            m.vel[i] = (ta_real)(wobble(&seed) * 0.087);
+        }
+        assert_int_equal(ta_tx_master(f, (int64_t)k * 100000, &m), TA_OK);
+    }
+    assert_int_equal(ta_tx_estimate(f, e), TA_OK);
+}
+
+/* The consistency monitor and the noise learnt: at rest with INS1 as configured the windows
+ * pass and the noise stays as configured; with INS1 far noisier its noise is learnt (within
+ * 15 %) and the estimate is honest (each axis within 3 sigma of the truth, 0); with learning
+ * off (tx.noise_learn_max 1) the same data read inconsistent and nothing converged. */
+static void test_consistency_monitor(void **state)
+{
+    ta_tx_config c;
+    static ta_tx f;
+    ta_estimate e;
+    int i;
+    (void)state;
+    ta_tx_config_default(&c);
+    assert_int_equal(ta_tx_init(&f, &c), TA_OK);
+    (void)run_at_rest(&f, 0, 600);
+    assert_int_equal(ta_tx_estimate(&f, &e), TA_OK);
+    assert_int_equal(e.flags & (TA_FLAG_INCONSISTENT | TA_FLAG_GATED), 0);
+    assert_true(e.nis[0] > 0 && e.nis[1] > 0 && (double)e.nis[1] < 1.5);
+    assert_int_equal(f.count.inconsistent, 0);
+    assert_int_equal(f.count.updates, 6 * f.count.fused);
+    assert_close((double)e.noise[0], 0.005, 1e-9);
+    noisy_master(&f, &c, &e);
+    assert_true(e.flags & TA_FLAG_HEALTHY);
+    assert_int_equal(e.flags & TA_FLAG_INCONSISTENT, 0);
+    assert_close((double)e.noise[0], 0.0502, 0.0075);
+    assert_close((double)e.noise[1] / 4.848e-6, 300.0, 45.0);
+    for (i = 0; i < 3; ++i) {
+        assert_true(fabs((double)e.angle[i]) <= 3 * (double)e.sigma[i]);
+    }
+    c.noise_learn_max = 1;
+    noisy_master(&f, &c, &e);
+    assert_true(e.flags & TA_FLAG_HEALTHY);
+    assert_true(e.flags & TA_FLAG_INCONSISTENT);
+    assert_int_equal(e.flags & (TA_FLAG_CONV_THETA | TA_FLAG_CONV_GAMMA | TA_FLAG_CONV_PSI |
+                                TA_FLAG_CONV_TIME | TA_FLAG_CONV_LEVER), 0);
+    assert_true((double)e.nis[1] > 1.5);
+    assert_true(f.count.inconsistent >= 3);
+    assert_true(f.count.gated > 0 && f.count.updates == 6 * f.count.fused);
+}
+
 static void test_calibration_blob(void **state)
 {
     static ta_tx f, g;
@@ -531,6 +630,7 @@ int main(void)
         cmocka_unit_test(test_waits_starts_fuses_and_restarts),
         cmocka_unit_test(test_pending_overflow),
         cmocka_unit_test(test_calibration_blob),
+        cmocka_unit_test(test_consistency_monitor),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

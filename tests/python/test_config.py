@@ -66,6 +66,33 @@ def test_keys_in_any_order(tmp_path, text):
         assert keys_of(r.stdout)[k] == v
 
 
+@pytest.mark.parametrize("prog", [RUNNER, DAEMON])
+@pytest.mark.parametrize("text", [
+    "tx.slave_grade = consumer\ntx.accel_bias_mg = 20\n",   # a key on its own wins, either order
+    "tx.accel_bias_mg = 20\ntx.slave_grade = consumer\n",
+])
+def test_slave_grade_sets_the_slave_keys_but_those_set(tmp_path, text, prog):
+    conf = tmp_path / "g.conf"
+    conf.write_text(text)
+    r = run("--config", conf, "--print-config", prog=prog)
+    assert r.returncode == 0, r.stderr
+    k = keys_of(r.stdout)
+    assert k["tx.gyro_bias_dph"] == "7200" and k["tx.accel_bias_mg"] == "20"
+    assert k["tx.gyro_arw_dpsh"] == "0.5" and k["tx.accel_vrw_ugpshz"] == "300"
+    assert k["tx.slave_grade"] == "consumer"
+    printed = tmp_path / "printed.conf"       # and what it prints reads back the same
+    printed.write_text(r.stdout)
+    again = run("--config", printed, "--print-config", prog=prog)
+    assert again.returncode == 0 and again.stdout == r.stdout
+    def grade(g):      # the runner's --set KEY=VALUE, the daemon's --KEY VALUE
+        return ("--set", f"tx.slave_grade={g}") if prog == RUNNER else ("--tx.slave_grade", g)
+    for g, gyro in (("navigation", "0.01"), ("tactical", "10"), ("industrial", "1000")):
+        r = run(*grade(g), "--print-config", prog=prog)
+        assert keys_of(r.stdout)["tx.gyro_bias_dph"] == gyro
+    r = run(*grade("phone"), "--print-config", prog=prog)
+    assert r.returncode == 2 and "expected one of consumer, industrial, tactical, navigation" in r.stderr
+
+
 def test_the_whole_is_checked_and_the_rule_named(tmp_path):
     conf = tmp_path / "bad.conf"
     conf.write_text("rate_hz = 5\n")

@@ -170,8 +170,13 @@ def test_every_preset_loads_and_has_the_motion_it_claims():
     for name in scenario.PRESETS:
         sc = scenario.load(name)
         kinds = {s.kind for s in sc.segments}
-        # the dual-INS drives last 600 s; the transfer ones (INS2 a raw IMU) 100 s
-        assert sc.profile.duration == (100.0 if sc.transfer is not None else 600.0)
+        # the dual-INS drives last 600 s; the transfer ones (INS2 a raw IMU) 100 s, the drone 90
+        assert sc.profile.duration == (600.0 if sc.transfer is None else 90.0 if name == "drone"
+                                       else 100.0)
+        if name == "drone":     # a flight controller's solution as the master, a clock 0.68 s off
+            assert {"roll", "pitch", "turn"} <= kinds and sc.time_offset_s == 0.68
+            assert sc.transfer.master_att_noise_deg == 0.1 and sc.transfer.master_alt_lsb_m == 0.1
+            assert sc.transfer.master_heading_wander_deg == 0.5
         if name == "car_swing":
             assert sum(s.kind == "roll" for s in sc.segments) == 6     # three swings out and back
             assert sc.transfer.master_rate_hz == 10 and sc.transfer.master_latency_s == 0.015

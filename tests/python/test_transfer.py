@@ -160,9 +160,9 @@ def test_from_a_capture_through_the_bus_layer(tmp_path):
                         tmp_path / "s.state", "-q"], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     blob = (tmp_path / "s.state").read_bytes()
-    # header, 145 reals (26 settings, q, dt, r, two biases, 14 variances, 91 factor entries),
-    # 11 counters and a tag, CRC
-    assert blob[:4] == b"TATX" and len(blob) == 8 + 145 * blob[6] + 4 * 13 + 4
+    # header, 148 reals (29 settings, q, dt, r, two biases, 14 variances, 91 factor entries),
+    # 15 counters, the tag and the time shift, CRC
+    assert blob[:4] == b"TATX" and len(blob) == 8 + 148 * blob[6] + 4 * 19 + 4
     r = subprocess.run([exe, "--ins1", tmp_path / "ins1.csv", "--imu2", tmp_path / "imu2.csv",
                         "--out", tmp_path / "c2.csv", "--state-out", tmp_path / "c.state", "-q"],
                        capture_output=True, text=True)
@@ -253,3 +253,43 @@ def test_report_for_the_transfer_mode(tmp_path):
     page = (tmp_path / "rep" / "index.md").read_text()
     assert "| gyro bias z [deg/h] |" in page and "| accel bias x [mg] |" in page
     assert "![biases](biases.png)" in page and (tmp_path / "rep" / "biases.png").stat().st_size > 10000
+
+
+@pytest.mark.parametrize("clock_s", [0.65, -0.65, 1.5])
+def test_raw_clocks_the_coarse_search_finds(tmp_path, clock_s):
+    """The IMU's own clock, `clock_s` off INS1's (its tags moved by that: dt = clock_s and the
+    master's 15 ms latency against it): within +-1 s the coarse search finds it to 5 ms, the
+    calibration restarts on that time base and ends within 3 sigma, converged; beyond, the
+    streams are flagged unaligned after tx.unaligned_after_s and nothing reads converged
+    (before the search a clock 650 ms off gave 8-24 deg errors, "healthy")."""
+    from twinalign import estimate, scenario
+    res = transfer_sim.simulate(scenario.load("car_swing"), seed=4)
+    transfer_sim.write_outputs(res, tmp_path)
+    truth = json.loads((tmp_path / "truth.json").read_text())
+    imu = (tmp_path / "imu2.csv").read_text().splitlines()
+    shifted = [imu[0]] + [f"{float(l.split(',', 1)[0]) + clock_s:.6f}," + l.split(",", 1)[1]
+                          for l in imu[1:]]
+    (tmp_path / "imu_clock.csv").write_text("\n".join(shifted) + "\n")
+    for scalar in ("float", "double"):
+        out = tmp_path / f"e_{scalar}.csv"
+        r = subprocess.run([ROOT / "build" / f"twinalign-{scalar}", "--ins1", tmp_path / "ins1.csv",
+                            "--imu2", tmp_path / "imu_clock.csv", "--out", out],
+                           capture_output=True, text=True)
+        assert r.returncode == 0, r.stderr
+        e = estimate.read(out)
+        want_ms = (clock_s + truth["time_offset_s"]) * 1e3
+        print(f"\nclock {clock_s:+.2f} s, {scalar}: time offset {e['time_offset_ms'][-1]:.3f} ms "
+              f"(truth {want_ms:.3f}), unaligned {int(e['time_unaligned'][-1])}, converged "
+              f"{int(e['converged'][-1])}, errors " +
+              " ".join(f"{e[a + '_arcsec'][-1] - truth['misalignment_arcsec'][a]:.1f}"
+                       f" ({abs(e[a + '_arcsec'][-1] - truth['misalignment_arcsec'][a]) / e['sigma_' + a + '_arcsec'][-1]:.1f} sigma)"
+                       for a in estimate.AXES))
+        if abs(clock_s) <= 1.0:
+            assert abs(e["time_offset_ms"][-1] - want_ms) < 5.0
+            assert e["time_unaligned"][-1] == 0 and int(e["converged"][-1]) == 7
+            for a in estimate.AXES:
+                err = e[a + "_arcsec"][-1] - truth["misalignment_arcsec"][a]
+                assert abs(err) <= 3 * e["sigma_" + a + "_arcsec"][-1], a
+        else:
+            assert e["time_unaligned"][-1] == 1 and int(e["converged"][-1]) == 0
+            assert e["conv_time"][-1] == 0 and e["conv_lever"][-1] == 0

@@ -6,7 +6,8 @@ messages with cantools from dbc/twinalign.dbc, and writes one estimate row per o
 of docs/conventions.md, then converged (bit 0 dtheta, 1 dgamma, 2 dpsi) and healthy, and, when
 the capture carries TA_Timing, TA_Lever and TA_LeverSigma, the time offset and lever arm columns
 of docs/conventions.md (time_offset_ms ... sigma_lever_z_m) and conv_time, conv_lever,
-time_unaligned, as twinalign's estimate CSV has them (at the bus's resolution). The time
+time_unaligned, as twinalign's estimate CSV has them (at the bus's resolution), and last
+inconsistent: TA_Status's Inconsistent bit as last received before the row (0 before any). The time
 is TA_EstimatePsi's Time_Tag_ms (the INS1 time tag of the estimate; millisecond resolution).
 Gaps in a message's 4-bit rolling counter are counted as lost frames and reported.
 """
@@ -38,6 +39,7 @@ class Outputs:
         self.status = []        # (capture time, decoded TA_Status)
         self.comp = []          # (capture time, heading, pitch, roll) [deg]
         self.lost = {n: 0 for n in NAMES}
+        self.inconsistent = 0   # TA_Status's Inconsistent bit, as last received
         self.frames = {n: 0 for n in NAMES}
 
 
@@ -65,6 +67,7 @@ def read(path, out_base=0x180, extended=False):
             res.frames[name] += 1
             if name == "TA_Status":
                 res.status.append((m.timestamp, v))
+                res.inconsistent = v["Inconsistent"]
             elif name == "TA_CompAttitude":
                 comp_att = (rc, v)
             elif name == "TA_CompRoll":
@@ -91,7 +94,7 @@ def _finish(res, got):
            "sigma_dtheta_arcsec": s["Sigma_DTheta"], "sigma_dgamma_arcsec": s["Sigma_DGamma"],
            "sigma_dpsi_arcsec": s["Sigma_DPsi"],
            "converged": e["Conv_Theta"] | (e["Conv_Gamma"] << 1) | (e["Conv_Psi"] << 2),
-           "healthy": e["Healthy"]}
+           "healthy": e["Healthy"], "inconsistent": res.inconsistent}
     if all(n in got for n in TIMING):
         tm, lv, ls = got["TA_Timing"], got["TA_Lever"], got["TA_LeverSigma"]
         row.update({"time_offset_ms": tm["Time_Offset"], "sigma_time_offset_ms": tm["Sigma_Time_Offset"],
@@ -104,7 +107,7 @@ def _finish(res, got):
 
 def write_csv(rows, fp):
     timing = any("time_offset_ms" in r for r in rows)
-    fp.write(HEADER + ("," + ",".join(TIMING_COLUMNS) if timing else "") + "\n")
+    fp.write(HEADER + ("," + ",".join(TIMING_COLUMNS) if timing else "") + ",inconsistent\n")
     for r in rows:
         line = (f"{r['t']:.3f},{r['dtheta_arcsec']:.2f},{r['dgamma_arcsec']:.2f},"
                 f"{r['dpsi_arcsec']:.2f},{r['sigma_dtheta_arcsec']:.2f},"
@@ -117,7 +120,7 @@ def write_csv(rows, fp):
                          f",{r['conv_time']},{r['conv_lever']},{r['time_unaligned']}")
             else:
                 line += ",nan" * 8 + ",0,0,0"
-        fp.write(line + "\n")
+        fp.write(line + f",{r['inconsistent']}\n")
 
 
 def main(argv=None):

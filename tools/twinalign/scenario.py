@@ -15,7 +15,7 @@ from .imu import ImuErrors
 from .trajectory import Initial, Profile, Segment
 
 PRESETS = ("paper", "straight", "level", "static", "figure8", "installed", "car_swing",
-           "car_straight", "aircraft")
+           "car_straight", "aircraft", "drone")
 DEG = math.pi / 180.0
 
 
@@ -36,10 +36,17 @@ class InsConfig:
 @dataclass(frozen=True)
 class Transfer:
     """INS2 delivers raw increments: INS1 (the master) at master_rate_hz, its records late by
-    master_latency_s; INS2's IMU at imu2_rate_hz."""
+    master_latency_s; INS2's IMU at imu2_rate_hz. The master's records may carry an aided
+    solution's output errors (a flight controller's): white attitude noise per axis, a heading
+    error wandering as a first-order Gauss-Markov process, white velocity noise, heights rounded."""
     master_rate_hz: float
     master_latency_s: float
     imu2_rate_hz: float
+    master_att_noise_deg: float = 0.0
+    master_vel_noise_mps: float = 0.0
+    master_heading_wander_deg: float = 0.0
+    master_heading_wander_tau_s: float = 60.0
+    master_alt_lsb_m: float = 0.0
 
 
 @dataclass
@@ -210,7 +217,9 @@ def _transfer(doc, imu_rate, out_rate):
     if "transfer" not in doc:
         return None
     sec = _mapping(doc, "transfer", "")
-    _no_unknown(sec, {"master_rate_hz", "master_latency_s", "imu2_rate_hz"}, "transfer")
+    _no_unknown(sec, {"master_rate_hz", "master_latency_s", "imu2_rate_hz", "master_att_noise_deg",
+                      "master_vel_noise_mps", "master_heading_wander_deg",
+                      "master_heading_wander_tau_s", "master_alt_lsb_m"}, "transfer")
     master = _number(sec, "master_rate_hz", "transfer", default=out_rate, positive=True)
     latency = _number(sec, "master_latency_s", "transfer", default=0.0, minimum=0.0, maximum=0.2)
     imu2 = _number(sec, "imu2_rate_hz", "transfer", default=100.0, minimum=50.0, maximum=1000.0)
@@ -220,7 +229,11 @@ def _transfer(doc, imu_rate, out_rate):
             base = "output_rate_hz" if key == "master_rate_hz" else "imu_rate_hz"
             raise ScenarioError(f"transfer.{key}", f"{base} ({of:g}) must be an integer multiple "
                                 f"of it ({rate:g})")
-    return Transfer(master, latency, imu2)
+    errs = {k: _number(sec, k, "transfer", default=0.0, minimum=0.0)
+            for k in ("master_att_noise_deg", "master_vel_noise_mps", "master_heading_wander_deg",
+                      "master_alt_lsb_m")}
+    tau = _number(sec, "master_heading_wander_tau_s", "transfer", default=60.0, positive=True)
+    return Transfer(master, latency, imu2, master_heading_wander_tau_s=tau, **errs)
 
 
 def parse(doc, name="scenario"):

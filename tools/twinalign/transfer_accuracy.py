@@ -156,7 +156,7 @@ def scenario_doc(name, master_rate=None, latency=None):
 def main(argv=None):
     p = argparse.ArgumentParser(prog="twinalign-transfer-accuracy", description=__doc__.split("\n")[0])
     p.add_argument("--scenario", default="car_swing", help="preset or file with a transfer "
-                   "section (default car_swing; also car_straight, aircraft)")
+                   "section (default car_swing; also car_straight, aircraft, drone)")
     p.add_argument("--seeds", type=int, default=10)
     p.add_argument("--master-rate-hz", type=float, help="override transfer.master_rate_hz")
     p.add_argument("--latency-s", type=float, help="override transfer.master_latency_s")

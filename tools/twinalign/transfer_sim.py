@@ -20,10 +20,30 @@ IMU_HEADER = "t,dang_x,dang_y,dang_z,dvel_x,dvel_y,dvel_z"
 
 
 class TransferResult:
-    def __init__(self, scenario, seed, ins1, t_master, imu_t, dang, dvel, realised, t_true):
+    def __init__(self, scenario, seed, ins1, t_master, imu_t, dang, dvel, realised, t_true,
+                 master_errors=None):
         self.scenario, self.seed, self.ins1 = scenario, seed, ins1
         self.t_master, self.imu_t, self.dang, self.dvel = t_master, imu_t, dang, dvel
         self.realised, self.t_true = realised, t_true
+        self.master_errors = master_errors   # per record: "phi" (n, 3) rad in n, "dv" (n, 3)
+
+
+def master_errors(tr, n, rng):
+    """An aided master's output errors at each of its n records (transfer section): attitude
+    phi in n (white per axis, plus a Gauss-Markov heading wander about the up axis), velocity."""
+    dt = 1.0 / tr.master_rate_hz
+    phi = rng.normal(0.0, np.radians(tr.master_att_noise_deg), (n, 3))
+    if tr.master_heading_wander_deg > 0:
+        a = np.exp(-dt / tr.master_heading_wander_tau_s)
+        s = np.radians(tr.master_heading_wander_deg)
+        w = np.empty(n)
+        w[0] = rng.normal(0.0, s)
+        q = rng.normal(0.0, s * np.sqrt(1 - a * a), n)
+        for i in range(1, n):
+            w[i] = a * w[i - 1] + q[i]
+        phi[:, 2] += w
+    dv = rng.normal(0.0, tr.master_vel_noise_mps, (n, 3))
+    return {"phi": phi, "dv": dv}
 
 
 def simulate(sc, seed=0):
@@ -33,8 +53,8 @@ def simulate(sc, seed=0):
     truth = trajectory.generate(sc.profile, sc.imu_rate_hz)
     ratio, _n_sub, _decim = sim.rates(sc)
     k = (len(truth.dtheta) // ratio) * ratio
-    seqs = np.random.SeedSequence(seed).spawn(2)
-    rng1, rng2 = (np.random.default_rng(s) for s in seqs)
+    seqs = np.random.SeedSequence(seed).spawn(3)   # the first two as before a third existed
+    rng1, rng2, rng3 = (np.random.default_rng(s) for s in seqs)
     out1, real1, tr1 = sim._run_ins(truth.lat, truth.lon, truth.alt, truth.v_n, truth.C_bn,
                                     truth.dtheta[:k], truth.dvel[:k], sc, sc.ins[0], rng1, False)
     t_true = truth.t[:k + 1:ratio]
@@ -49,8 +69,18 @@ def simulate(sc, seed=0):
     dth, dv, realised = imu_model.apply(dth, dv, 1.0 / tr.imu2_rate_hz, sc.ins[1].imu, rng2)
     imu_t = truth.t[per:n2 * per + 1:per] + sc.time_offset_s
     step = int(round(sc.output_rate_hz / tr.master_rate_hz))
-    return TransferResult(sc, seed, ins1, t_true[::step] + tr.master_latency_s, imu_t, dth, dv,
-                          realised, t_true)
+    t_master = t_true[::step] + tr.master_latency_s
+    errs = master_errors(tr, len(t_master), rng3)
+    return TransferResult(sc, seed, ins1, t_master, imu_t, dth, dv, realised, t_true, errs)
+
+
+def apply_master_errors(out, errs, alt_lsb):
+    """The master's records with its output errors: C_bn' = exp(-[phi x]) C_bn, v + dv, heights
+    rounded to alt_lsb (0: not)."""
+    from .rotation import rotvec_to_dcm
+    c = np.stack([rotvec_to_dcm(-p) for p in errs["phi"]]) @ out.C_bn
+    alt = np.round(out.alt / alt_lsb) * alt_lsb if alt_lsb > 0 else out.alt
+    return type(out)(lat=out.lat, lon=out.lon, alt=alt, v_n=out.v_n + errs["dv"], C_bn=c)
 
 
 def time_offset(sc):
@@ -95,6 +125,10 @@ def write_outputs(res, out_dir):
     sub = sim.InsRun(res.t_master, type(o)(**{f: getattr(o, f)[::step] for f in o.__dataclass_fields__}),
                      res.ins1.true_lat[::step], res.ins1.true_lon[::step], res.ins1.true_alt[::step],
                      res.ins1.true_v_n[::step], res.ins1.true_C_bn[::step], res.ins1.realised)
+    tr = res.scenario.transfer
+    if res.master_errors is not None and (tr.master_att_noise_deg or tr.master_vel_noise_mps or
+                                          tr.master_heading_wander_deg or tr.master_alt_lsb_m):
+        sub.out = apply_master_errors(sub.out, res.master_errors, tr.master_alt_lsb_m)
     sim.write_ins_csv(out_dir / "ins1.csv", sub)
     write_imu_csv(out_dir / "imu2.csv", res.imu_t, res.dang, res.dvel)
     sim.write_truth_csv(out_dir / "truth.csv", res.ins1, res.t_true)

@@ -250,6 +250,8 @@ int ta_codec_encode_out(int msg, const ta_out_values *v, uint8_t counter, uint8_
         m.overrun = (v->host_flags & TA_BUS_HOST_OVERRUN) ? 1u : 0u;
         m.resumed = (v->host_flags & TA_BUS_HOST_RESUMED) ? 1u : 0u;
         m.tx_lost = (v->host_flags & TA_BUS_HOST_TX_LOST) ? 1u : 0u;
+        m.inconsistent = (v->flags & TA_FLAG_INCONSISTENT) ? 1u : 0u;
+        m.gated = (v->flags & TA_FLAG_GATED) ? 1u : 0u;
         (void)ta_can_ta_status_pack(data, &m, 8);
         return 0;
     }

@@ -97,6 +97,9 @@ static void estimate(const ta_bus *b, ta_estimate *est)
     (void)ta_tx_estimate(b->tx, est);
     est->count.used = b->tx->count.fused;
     est->count.gated = b->tx->count.gated;
+    est->count.updates = b->tx->count.updates;
+    est->count.inconsistent = b->tx->count.inconsistent;
+    est->count.resets = b->tx->count.reopened;
     est->count.rejected_input = b->tx->count.rejected;
 }
 

@@ -4,6 +4,7 @@
 #include "filter/filter_internal.h"
 #include "filter/model.h"
 #include "math/rotation.h"
+#include "math/nis.h"
 #include "math/ud.h"
 
 int ta_filter_finite(const ta_filter *f)
@@ -92,22 +93,35 @@ void ta_get_estimate(const ta_filter *f, ta_estimate *out)
                                   ? ta_sqrt(ta_ud_element(&f->cov, TA_X_LEV + i, TA_X_LEV + i)) : 0;
     }
     out->flags = TA_FLAG_INITIALISED;
+    for (i = 0; i < 2; ++i) {
+        out->nis[i] = f->nis[i].mean;
+        out->gated_frac[i] = f->nis[i].gated_frac;
+        out->noise[i] = ta_sqrt(ta_noise_in_use(f, i));
+        if (f->nis[i].verdict & TA_NIS_OUT) {
+            out->flags |= TA_FLAG_INCONSISTENT;
+        }
+        if (f->nis[i].verdict & TA_NIS_GATED) {
+            out->flags |= TA_FLAG_GATED;
+        }
+    }
     if (ta_filter_finite(f)) { /* not healthy: nothing may claim convergence */
         const int conv_time = out->sigma_time_offset < f->cfg.converged_time_offset_ms * TA_R(1e-3);
         const int unaligned = f->cfg.time_offset_sigma_ms > 0 && !conv_time &&
                               (ta_real)(f->t_last_us - f->t_start_us) * TA_R(1e-6) > f->cfg.unaligned_after_s;
+        /* nor while the data disagree with the sigmas the flags would be read from */
+        const int trusted = !(out->flags & TA_FLAG_INCONSISTENT);
         out->flags |= TA_FLAG_HEALTHY;
-        if (conv_time) {
+        if (conv_time && trusted) {
             out->flags |= TA_FLAG_CONV_TIME;
         }
         if (out->sigma_lever[0] < f->cfg.converged_lever_m && out->sigma_lever[1] < f->cfg.converged_lever_m &&
-            out->sigma_lever[2] < f->cfg.converged_lever_m) {
+            out->sigma_lever[2] < f->cfg.converged_lever_m && trusted) {
             out->flags |= TA_FLAG_CONV_LEVER;
         }
         if (unaligned) {
             out->flags |= TA_FLAG_TIME_UNALIGNED;  /* and no misalignment axis converged */
         }
-        for (i = 0; i < 3 && !unaligned; ++i) {
+        for (i = 0; i < 3 && !unaligned && trusted; ++i) {
             if (out->sigma[i] < f->cfg.converged_sigma_arcsec * TA_ARCSEC) {
                 out->flags |= (uint32_t)TA_FLAG_CONV_THETA << i;
             }

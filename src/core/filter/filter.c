@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "math/earth.h"
+#include "math/nis.h"
 #include "filter/model.h"
 #include "filter/filter_internal.h"
 #include "settings/settings.h"
@@ -38,6 +39,8 @@ ta_status ta_init(ta_filter *f, const ta_config *cfg)
     ta_set_noise(f);
     set_prior_state(f);
     f->q_hat[0] = 1;
+    ta_nis_reset(&f->nis[0]);
+    ta_nis_reset(&f->nis[1]);
     return TA_OK;
 }
 
@@ -112,8 +115,8 @@ static void add_pending_noise(ta_filter *f)
  * innov is the residual against the prior, corrected here for the part of this epoch's update
  * already applied (dx). Returns 0, or 1 if the innovation gate rejected it.
  */
-int ta_scalar_update(ta_filter *f, const int *idx, const ta_real *val, int m, ta_real innov,
-                     ta_real r, ta_real dx[TA_NX])
+int ta_scalar_update(ta_filter *f, int group, const int *idx, const ta_real *val, int m,
+                     ta_real innov, ta_real r, ta_real dx[TA_NX])
 {
     ta_ud_meas *z = &f->work.z;
     ta_real *kg = f->work.kg;
@@ -123,10 +126,13 @@ int ta_scalar_update(ta_filter *f, const int *idx, const ta_real *val, int m, ta
         innov -= val[k] * dx[idx[k]];
     }
     ta_ud_prepare(&f->cov, idx, val, m, r, z);
+    f->count.updates++;
     if (f->cfg.gate_sigma > 0 && innov * innov > sq(f->cfg.gate_sigma) * z->s) {
         f->count.gated++;
+        ta_nis_add(&f->nis[group], innov, z->s, 1);
         return 1;
     }
+    ta_nis_add(&f->nis[group], innov, z->s, 0);
     ta_ud_update(&f->cov, z, kg);
     for (i = 0; i < TA_NX; ++i) {
         dx[i] += kg[i] * innov;
@@ -157,19 +163,11 @@ void ta_refresh_derived(ta_filter *f)
  * correction to a quaternion of a 3 deg rotation would round it away; mu itself keeps it. */
 #define FOLD_RAD TA_R(1e-5)
 
-/* A measurement group gated for reset_after_s without a break: its INS error states jumped.
- * They get their initial variance added (correlations kept, so it is exact in UD form). */
-static void track_gating(ta_filter *f, int group, int gated)
+/* A measurement group's INS error states (velocity: dV; attitude: phi) get their initial
+ * variance added (correlations kept, so it is exact in UD form). */
+static void reopen_group(ta_filter *f, int group)
 {
-    const uint32_t limit = (uint32_t)(f->cfg.reset_after_s * f->cfg.rate_hz / (ta_real)f->cfg.fuse_every) + 1;
     int i;
-    if (!gated) {
-        f->gated_run[group] = 0;
-        return;
-    }
-    if (++f->gated_run[group] < limit) {
-        return;
-    }
     for (i = 0; i < (group == 0 ? 2 : 3); ++i) {
         const int s = group == 0 ? TA_X_VE + i : TA_X_PHI_E + i;
         ta_ud_add_variance(&f->cov, s, group == 0 ? sq(f->cfg.init_vel_sigma_mps)
@@ -177,6 +175,41 @@ static void track_gating(ta_filter *f, int group, int gated)
     }
     f->gated_run[group] = 0;
     f->count.resets++;
+}
+
+/* A measurement group gated for reset_after_s without a break: its INS error states jumped,
+ * and are re-opened. */
+static void track_gating(ta_filter *f, int group, int gated)
+{
+    const uint32_t limit = (uint32_t)(f->cfg.reset_after_s * f->cfg.rate_hz / (ta_real)f->cfg.fuse_every) + 1;
+    if (!gated) {
+        f->gated_run[group] = 0;
+        return;
+    }
+    if (++f->gated_run[group] >= limit) {
+        reopen_group(f, group);
+    }
+}
+
+/* At each fusion, each group's consistency window (nis.c). A window that closes with most of
+ * its updates gated is a lock-out the consecutive-run test above cannot see (a few updates
+ * pass between the gated ones, the run starts again): its INS error states are re-opened as
+ * for a jump, so that the estimate follows the data again; if the data still disagree, the
+ * next window says so (TA_FLAG_INCONSISTENT). */
+static void monitor(ta_filter *f)
+{
+    const int64_t window_us = ta_span_us(f->cfg.consistency_window_s * TA_R(1e6));
+    int g;
+    for (g = 0; g < 2; ++g) {
+        if (ta_nis_tick(&f->nis[g], f->t_last_us, window_us)) {
+            if (f->nis[g].verdict & TA_NIS_OUT) {
+                f->count.inconsistent++;
+            }
+            if (f->nis[g].gated_frac > TA_R(0.5)) {
+                reopen_group(f, g);
+            }
+        }
+    }
 }
 
 static void clear_sums(ta_filter *f)
@@ -208,6 +241,8 @@ static void reopen_ins_errors(ta_filter *f)
     }
     f->gated_run[0] = f->gated_run[1] = 0;
     f->prev_ok = 0;
+    ta_nis_chain_break(&f->nis[0]);   /* no difference across the jump */
+    ta_nis_chain_break(&f->nis[1]);
     f->count.resets++;
 }
 
@@ -286,6 +321,7 @@ static void fuse(ta_filter *f, const ta_real x0[TA_NX], const ta_mat3 *c1)
         if (f->n_att > 0) {
             track_gating(f, 1, ta_attitude_fuse(f, c1, dx));
         }
+        monitor(f);
     }
     for (i = 0; i < TA_NX; ++i) {
         f->x[i] += dx[i];
@@ -533,7 +569,9 @@ ta_status ta_step(ta_filter *f, const ta_epoch *e)
         first = 1;
     }
     if (result == TA_GAP) {
-        f->prev_ok = 0;     /* no rate across a gap */
+        f->prev_ok = 0;     /* no rate across a gap, and no difference of residuals */
+        ta_nis_chain_break(&f->nis[0]);
+        ta_nis_chain_break(&f->nis[1]);
     }
     accumulate(f, e, &c1, &c2);
     if (first || result == TA_GAP || f->n_vel >= f->cfg.fuse_every) {

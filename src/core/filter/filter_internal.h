@@ -20,6 +20,14 @@ void ta_set_noise(ta_filter *f);
 /** As ta_set_noise, leaving the covariance as it is. */
 void ta_noise_model(ta_filter *f);
 
+/** Whether a measurement group learns its white noise (0 velocity, 1 attitude): not with a
+ * configured output resolution, whose rounding weights stand instead (measurement.c). */
+int ta_noise_learnt(const ta_filter *f, int group);
+
+/** The measurement variance in use for a group [per epoch]: learnt (math/nis.h) or as
+ * configured. O(1). */
+ta_real ta_noise_in_use(const ta_filter *f, int group);
+
 /** The misalignment estimate C_b2^b1 = exp([mu x]) C_hat. */
 void ta_estimate_dcm(const ta_filter *f, ta_mat3 *c);
 
@@ -30,13 +38,13 @@ void ta_attitude_dcm(const ta_ins_sample *s, ta_mat3 *c);
 void ta_refresh_derived(ta_filter *f);
 
 /**
- * One scalar measurement z = h x + v, var(v) = r, h given by its m nonzeros (idx, val):
- * Bierman's update of the factors, innovation gate (cfg.gate_sigma), the state correction
- * summed into dx. innov is the residual against the prior; the part of this fusion already in
+ * One scalar measurement z = h x + v, var(v) = r, h given by its m nonzeros (idx, val), of
+ * measurement group 0 (velocity) or 1 (attitude): Bierman's update of the factors, innovation
+ * gate (cfg.gate_sigma), the group's consistency monitor, the state correction summed into dx. innov is the residual against the prior; the part of this fusion already in
  * dx is taken off it here. Returns 0, or 1 if the gate rejected it (counted). O(n^2).
  */
-int ta_scalar_update(ta_filter *f, const int *idx, const ta_real *val, int m, ta_real innov,
-                     ta_real r, ta_real dx[TA_NX]);
+int ta_scalar_update(ta_filter *f, int group, const int *idx, const ta_real *val, int m,
+                     ta_real innov, ta_real r, ta_real dx[TA_NX]);
 
 /** INS1's motion at an epoch, from the step since the previous one (measurement.c): what the
  * time offset and the lever arm act through. All zero on a time line's first epoch. */

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "math/earth.h"
+#include "math/nis.h"
 #include "filter/filter_internal.h"
 #include "filter/model.h"
 
@@ -74,7 +75,7 @@ void ta_velocity_residual(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1, co
 {
     const ta_real dt = f->x[TA_X_DT];
     const ta_real *w = m->wl;
-    ta_real r_n[3], u[3][3], lev[3];
+    ta_real r_n[3], u[3][3], lev[3], res[TA_N_VEL];
     int i, k;
     /* the lever arm at t - dt: C_b1^n(t - dt) r = (I - dt [w x]) C_b1^n r; its velocity w x
      * that (at 15 ms and 1.2 m in a turn the centripetal part alone is 1e-4 m/s) */
@@ -90,13 +91,23 @@ void ta_velocity_residual(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1, co
     lev[1] = w[2] * r_n[0] - w[0] * r_n[2];
     for (i = 0; i < TA_N_VEL; ++i) {
         const int a1 = i == 0 ? 1 : 2, a2 = i == 0 ? 2 : 0;  /* (w x u)_i = w_a1 u_a2 - w_a2 u_a1 */
-        f->acc_r[i] += wq[i] * ((e->ins2.vel[i] - e->ins1.vel[i]) - f->x[TA_X_VEL + i] - lev[i] +
-                                m->a[i] * dt);
+        res[i] = (e->ins2.vel[i] - e->ins1.vel[i]) - f->x[TA_X_VEL + i] - lev[i] + m->a[i] * dt;
+        f->acc_r[i] += wq[i] * res[i];
         f->acc_hv[i][0] -= wq[i] * m->a[i];
         for (k = 0; k < 3; ++k) {
             f->acc_hv[i][1 + k] += wq[i] * (w[a1] * u[a2][k] - w[a2] * u[a1][k]);
         }
         f->acc_w[i] += wq[i];
+    }
+    /* its white noise, from this batch's differences (rounded outputs have the quantisation
+     * weights instead: their rounding would read as noise). A filter fusing every epoch has no
+     * batch: its differences run across the fusions, the state's corrections in them (a few
+     * seconds of pessimistic noise at the start, no more) */
+    if (ta_noise_learnt(f, 0)) {
+        if (f->n_vel == 0 && f->cfg.fuse_every > 1) {
+            ta_nis_chain_break(&f->nis[0]);
+        }
+        ta_nis_diff1(&f->nis[0], res, TA_N_VEL);
     }
 }
 
@@ -134,7 +145,8 @@ int ta_velocity_fuse(ta_filter *f, ta_real dx[TA_NX])
             idx[m] = TA_X_LEV + k;
             val[m++] = f->acc_hv[i][1 + k] / n;
         }
-        gated |= ta_scalar_update(f, idx, val, m, f->acc_r[i] / n + dt * pred, f->r_e[0] / n, dx);
+        gated |= ta_scalar_update(f, 0, idx, val, m, f->acc_r[i] / n + dt * pred,
+                                  ta_noise_in_use(f, 0) / n, dx);
     }
     return gated;
 }
@@ -186,6 +198,12 @@ void ta_attitude_residual_sum(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1
         f->count.att_skipped++;
         return;
     }
+    if (ta_noise_learnt(f, 1)) {
+        if (f->n_att == 0 && f->cfg.fuse_every > 1) {
+            ta_nis_chain_break(&f->nis[1]);
+        }
+        ta_nis_diff1(&f->nis[1], r, 3);
+    }
     for (i = 0; i < 3; ++i) {
         f->acc_r[TA_N_VEL + i] += wq[TA_N_VEL + i] * r[i];
         f->acc_ha[i] -= wq[TA_N_VEL + i] *
@@ -212,8 +230,9 @@ int ta_attitude_fuse(ta_filter *f, const ta_mat3 *c1, ta_real dx[TA_NX])
         }
         idx[6] = TA_X_DT;
         val[6] = f->acc_ha[i] / n;
-        gated |= ta_scalar_update(f, idx, val, TA_N_PHI + TA_N_MU + (dt_on ? 1 : 0),
-                                  f->acc_r[TA_N_VEL + i] / n, f->r_e[1] / n, dx);
+        gated |= ta_scalar_update(f, 1, idx, val, TA_N_PHI + TA_N_MU + (dt_on ? 1 : 0),
+                                  f->acc_r[TA_N_VEL + i] / n,
+                                  ta_noise_in_use(f, 1) / n, dx);
     }
     return gated;
 }

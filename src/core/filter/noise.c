@@ -4,6 +4,7 @@
 
 #include "filter/filter_internal.h"
 #include "math/earth.h"
+#include "math/nis.h"
 
 #define DEG (TA_PI / 180)
 #define DPH (DEG / 3600)                  /* deg/h -> rad/s */
@@ -111,3 +112,16 @@ void ta_noise_model(ta_filter *f)
     noise(f, 0);
 }
 
+
+int ta_noise_learnt(const ta_filter *f, int group)
+{
+    const ta_config *c = &f->cfg;
+    return group == 0 ? c->vel_lsb_mps[0] == 0 && c->vel_lsb_mps[1] == 0
+                      : c->att_lsb_arcsec[0] == 0 && c->att_lsb_arcsec[1] == 0;
+}
+
+ta_real ta_noise_in_use(const ta_filter *f, int group)
+{
+    return ta_nis_noise(&f->nis[group], f->r_e[group],
+                        ta_noise_learnt(f, group) ? f->cfg.noise_learn_max : 1);
+}

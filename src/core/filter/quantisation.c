@@ -112,7 +112,7 @@ void ta_quantisation_weights(ta_filter *f, const ta_epoch *e, ta_real w[5])
         }
     }
     for (k = 0; k < 5; ++k) {
-        const ta_real r = f->r_e[k < 2 ? 0 : 1];
+        const ta_real r = ta_noise_in_use(f, k < 2 ? 0 : 1);
         w[k] = r / (r + var[k]);
     }
 }

@@ -69,6 +69,10 @@
          "attitude output resolution [arcsec], 0 = not quantised (on CAN: the profile's)")
     REAL(vel_lsb_mps, 1, 30, "m/s", 0, 0, 1,
          "velocity output resolution [m/s], 0 = not quantised (on CAN: the profile's)")
+    REAL(consistency_window_s, 0, 31, "s", 10, 1, 3600,
+         "consistency monitor window: innovations tested against their chi-square band [s]")
+    REAL(noise_learn_max, 0, 32, "x", 100, 1, 1e4,
+         "measurement noise learnt from the data up to this many times the configured (1 = off)")
     BUSKEY("ins1_base", TA_KEY_ID, B(ins_base[0]), "", 0x100u, 0, 0x1FFFFFFFu,
          "first ID of INS1's six messages")
     BUSKEY("ins2_base", TA_KEY_ID, B(ins_base[1]), "", 0x110u, 0, 0x1FFFFFFFu,
@@ -131,7 +135,7 @@
          "slave velocity sigma at its start [m/s]")
     TXKEY("init_mis_sigma_deg", init_mis_sigma_deg, "deg", 3, 1e-4, 30,
          "misalignment prior 1-sigma [deg]")
-    TXKEY("time_offset_ms", time_offset_ms, "ms", 0, -200, 200,
+    TXKEY("time_offset_ms", time_offset_ms, "ms", 0, -1000, 1000,
          "the IMU's time offset, prior mean [ms]: its sample tagged t is of time t - offset")
     TXKEY("time_offset_sigma_ms", time_offset_sigma_ms, "ms", 30, 0, 200,
          "time offset prior 1-sigma [ms], 0 = held")
@@ -150,6 +154,12 @@
     TXKEY("max_gap_s", max_gap_s, "s", 0.1, 1e-3, 10, "a longer IMU step restarts the slave [s]")
     TXKEY("max_speed_mps", max_speed_mps, "m/s", 300, 1, 3000,
          "input validation: largest velocity component [m/s]")
+    TXKEY("consistency_window_s", consistency_window_s, "s", 10, 1, 3600,
+         "consistency monitor window: innovations tested against their chi-square band [s]")
+    TXKEY("noise_learn_max", noise_learn_max, "x", 100, 1, 1e4,
+         "INS1 noise learnt from the data up to this many times the configured (1 = off)")
+    TXKEY("unaligned_after_s", unaligned_after_s, "s", 60, 1, 1e6,
+         "time offset not found this long: streams flagged unaligned [s]")
 
 #undef REAL
 #undef TXKEY

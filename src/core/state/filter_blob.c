@@ -13,10 +13,11 @@
 
 #include "state/blob_io.h"
 #include "filter/filter_internal.h"
+#include "math/nis.h"
 #include "settings/settings.h"
 #include "twinalign/keys.h"
 
-#define TA_BLOB_VERSION 5u
+#define TA_BLOB_VERSION 6u
 #define HEADER TA_BLOB_HEADER
 
 
@@ -82,7 +83,8 @@ static void walk(io_t *io, ta_filter *f, ta_config *cfg)
     int64_t t_last, t_fused, acc_dt, t_start, shift;
     uint32_t *counters[] = {&f->count.epochs, &f->count.used, &f->count.rejected_input,
                             &f->count.rejected_time, &f->count.gaps, &f->count.gated,
-                            &f->count.att_skipped, &f->count.bounded, &f->count.resets};
+                            &f->count.att_skipped, &f->count.bounded, &f->count.resets,
+                            &f->count.updates, &f->count.inconsistent};
     size_t i;
     int j, k;
     walk_config(io, cfg);
@@ -203,13 +205,34 @@ static void walk(io_t *io, ta_filter *f, ta_config *cfg)
             }
         }
     }
+    /* version 6: the consistency monitors (nis.c) */
+    for (j = 0; j < 2; ++j) {
+        ta_nis *m = &f->nis[j];
+        const ta_real sum = ta_io_real(io, &m->sum, NONNEG);
+        const uint32_t n = ta_io_u32(io, &m->n, 0xFFFFFFFFu);
+        const uint32_t g = ta_io_u32(io, &m->gated, 0xFFFFFFFFu);
+        const int64_t t0 = ta_io_i64(io, &m->t0_us);
+        const ta_real mean = ta_io_real(io, &m->mean, NONNEG);
+        const ta_real frac = ta_io_real(io, &m->gated_frac, NONNEG);
+        ta_io_u32(io, &m->verdict, TA_NIS_OUT | TA_NIS_GATED);
+        ta_io_real(io, &m->white, NONNEG);
+        ta_io_u32(io, &m->white_n, TA_NIS_WHITE_N);
+        ta_io_u32(io, &m->chain, 2);
+        ta_io_reals(io, m->last, 3, FINITE);
+        ta_io_reals(io, m->d1, 3, FINITE);
+        if (io->mode == IO_CHECK &&
+            (g > n || !(sum <= (ta_real)n * TA_NIS_CLIP) || !(mean <= TA_NIS_CLIP) || !(frac <= 1) ||
+             (t0 != TA_NIS_NONE && (t0 > t_last || t0 < -TA_T_MAX_US)))) {
+            io->bad = 1;
+        }
+    }
 }
 
 /* The walk's state fields, counted (tests hold the total equal to what ta_save writes); the
  * configuration's come from the key table. */
 #define N_STATE_REALS (TA_NX + TA_NX * (TA_NX - 1) / 2 + TA_NX + 4 + 3 + 3 + (TA_NX - TA_NY) + \
-                       5 + 3 + 3 + 9 + 9 + 2 + 8 + 3 + 5 + 30 + 9 + 3 + 6)
-#define N_STATE_WORDS (5 * 2 + 9 + 9 + 1 + 10 * TA_QZ_PERIODS)
+                       5 + 3 + 3 + 9 + 9 + 2 + 8 + 3 + 5 + 30 + 9 + 3 + 6 + 2 * 10)
+#define N_STATE_WORDS (5 * 2 + 9 + 9 + 1 + 10 * TA_QZ_PERIODS + 2 + 2 * (5 + 2))
 
 size_t ta_blob_size(void)
 {

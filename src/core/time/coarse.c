@@ -9,7 +9,6 @@
 #include "time/coarse.h"
 #include "twinalign/pair.h"
 
-#define BIN TA_COARSE_BIN_US
 #define LAGS TA_COARSE_LAGS
 #define RING TA_COARSE_RING
 #define ACC_WEIGHT TA_R(0.05)       /* s: 1 m/s^2 counts as 0.05 rad/s */
@@ -34,7 +33,8 @@ void ta_coarse_start(ta_coarse *c, ta_real vel_lsb, ta_real att_lsb)
      * is NOISE_MARGIN of it: on the paper drive through SBG and Xsens frames rounding alone
      * stayed at 0.001-0.13 of it (and would have decided -130 ms for 0), its first turn
      * reached 0.7-1.7. */
-    c->noise_floor = att_lsb * att_lsb / (TA_R(1e-12) * (ta_real)BIN * (ta_real)BIN);
+    c->bin_us = TA_COARSE_BIN_US;
+    c->noise_floor = att_lsb * att_lsb / (TA_R(1e-12) * (ta_real)c->bin_us * (ta_real)c->bin_us);
     c->enabled = 1;
     c->state = TA_COARSE_SEARCHING;
     for (k = 0; k < 2; ++k) {
@@ -42,6 +42,12 @@ void ta_coarse_start(ta_coarse *c, ta_real vel_lsb, ta_real att_lsb)
             c->s[k].stamp[i] = -1;
         }
     }
+}
+
+void ta_coarse_start_bins(ta_coarse *c, int64_t bin_us)
+{
+    ta_coarse_start(c, 0, 0);
+    c->bin_us = bin_us;
 }
 
 static int64_t floor_div(int64_t a, int64_t b)
@@ -128,6 +134,30 @@ static int best_lag(const ta_coarse *c, ta_real m[RING])
     return have_second && second >= 2 * m[best] ? best : -1;
 }
 
+/* One sample of stream ins's channels, of time t_us, into its bin. */
+static void bin_sample(ta_coarse *c, int ins, int64_t t_us, const ta_real ch[TA_COARSE_CH])
+{
+    ta_coarse_stream *s = &c->s[ins];
+    const int64_t bin = floor_div(t_us, c->bin_us);
+    int i;
+    if (!s->have_bin) {
+        s->have_bin = 1;
+        s->bin = bin;
+        s->done = bin - 1;
+    } else if (bin > s->bin) {
+        close_bin(s);
+        s->bin = bin;
+    }
+    if (bin == s->bin) {
+        for (i = 0; i < TA_COARSE_CH; ++i) {
+            s->sum[i] += ch[i];
+        }
+        s->n++;
+    }
+}
+
+static int advance(ta_coarse *c);
+
 int ta_coarse_push(ta_coarse *c, int ins, const ta_timed_sample *e)
 {
     ta_coarse_stream *s = &c->s[ins];
@@ -139,7 +169,6 @@ int ta_coarse_push(ta_coarse *c, int ins, const ta_timed_sample *e)
     ta_attitude_dcm(&e->s, &cm);
     if (s->have && e->t_us > s->t_us && e->t_us - s->t_us <= MAX_STEP_US) {
         const ta_real h = (ta_real)(e->t_us - s->t_us) * TA_R(1e-6), inv = 1 / h;
-        const int64_t bin = floor_div(s->t_us + (e->t_us - s->t_us) / 2, BIN);
         ta_real d[3][3], ch[TA_COARSE_CH];
         for (i = 0; i < 3; ++i) {
             for (k = 0; k < 3; ++k) {
@@ -150,25 +179,27 @@ int ta_coarse_push(ta_coarse *c, int ins, const ta_timed_sample *e)
         ch[0] = (d[2][1] - d[1][2]) * TA_R(0.5) * inv;   /* w_nb^n from C C_prev^T */
         ch[1] = (d[0][2] - d[2][0]) * TA_R(0.5) * inv;
         ch[2] = (d[1][0] - d[0][1]) * TA_R(0.5) * inv;
-        if (!s->have_bin) {
-            s->have_bin = 1;
-            s->bin = bin;
-            s->done = bin - 1;
-        } else if (bin > s->bin) {
-            close_bin(s);
-            s->bin = bin;
-        }
-        if (bin == s->bin) {
-            for (i = 0; i < TA_COARSE_CH; ++i) {
-                s->sum[i] += ch[i];
-            }
-            s->n++;
-        }
+        bin_sample(c, ins, s->t_us + (e->t_us - s->t_us) / 2, ch);
     }
     s->have = 1;
     s->t_us = e->t_us;
     memcpy(s->c, cm.m, sizeof s->c);
     memcpy(s->v, e->s.vel, sizeof s->v);
+    return advance(c);
+}
+
+int ta_coarse_add(ta_coarse *c, int ins, int64_t t_us, const ta_real ch[TA_COARSE_CH])
+{
+    if (c->state != TA_COARSE_SEARCHING) {
+        return c->state;
+    }
+    bin_sample(c, ins, t_us, ch);
+    return advance(c);
+}
+
+/* Compare what both streams' closed bins allow; decide every DECIDE_EVERY of them. */
+static int advance(ta_coarse *c)
+{
     if (!c->s[0].have_bin || !c->s[1].have_bin) {
         return c->state;
     }
@@ -194,7 +225,7 @@ int ta_coarse_push(ta_coarse *c, int ins, const ta_timed_sample *e)
                 const ta_real den = m[b - 1] - 2 * m[b] + m[b + 1];
                 ta_real frac = den > 0 ? TA_R(0.5) * (m[b - 1] - m[b + 1]) / den : 0;
                 frac = frac > TA_R(0.5) ? TA_R(0.5) : (frac < TA_R(-0.5) ? TA_R(-0.5) : frac);
-                c->offset_us = ta_span_us(((ta_real)(b - LAGS) + frac) * (ta_real)BIN);
+                c->offset_us = ta_span_us(((ta_real)(b - LAGS) + frac) * (ta_real)c->bin_us);
                 c->state = TA_COARSE_FOUND;
                 return c->state;
             }

@@ -3,6 +3,7 @@
 #include <string.h>
 
 #include "math/numeric.h"
+#include "math/nis.h"
 #include "math/rotation.h"
 #include "transfer/transfer_internal.h"
 
@@ -37,7 +38,7 @@ int ta_tx_estimate(const ta_tx *f, ta_estimate *out)
 {
     ta_mat3 cm;
     ta_real psi, theta, gamma, conv;
-    int i;
+    int i, trusted;
     if (f == NULL || out == NULL) {
         return TA_ERR_ARG;
     }
@@ -53,6 +54,16 @@ int ta_tx_estimate(const ta_tx *f, ta_estimate *out)
         return TA_OK;
     }
     out->flags |= TA_FLAG_HEALTHY;
+    for (i = 0; i < 2; ++i) {
+        out->nis[i] = f->nis[i].mean;
+        out->gated_frac[i] = f->nis[i].gated_frac;
+        out->noise[i] = ta_sqrt(ta_nis_noise(&f->nis[i], i == 0 ? ta_tx_sq(f->cfg.vel_noise_mps)
+                                                          : ta_tx_sq(f->cfg.att_noise_arcsec * TA_ARCSEC),
+                                             f->cfg.noise_learn_max));
+        out->flags |= (f->nis[i].verdict & TA_NIS_OUT) ? (uint32_t)TA_FLAG_INCONSISTENT : 0u;
+        out->flags |= (f->nis[i].verdict & TA_NIS_GATED) ? (uint32_t)TA_FLAG_GATED : 0u;
+    }
+    trusted = !(out->flags & TA_FLAG_INCONSISTENT);
     ta_quat_to_dcm(f->q_mis, &cm);
     ta_dcm_to_euler(&cm, &psi, &theta, &gamma);
     out->angle[0] = theta;
@@ -65,10 +76,24 @@ int ta_tx_estimate(const ta_tx *f, ta_estimate *out)
         out->lever[i] = f->lever[i];
         out->sigma_lever[i] = f->cfg.lever_sigma_m > 0 ? ta_sqrt(pl > 0 ? pl : 0) : 0;
     }
-    out->time_offset = f->dt;
+    out->time_offset = f->dt + (ta_real)f->shift_us * TA_R(1e-6);
     {
         const ta_real pt = ta_tx_var(f, TA_TX_DT);
         out->sigma_time_offset = f->cfg.time_offset_sigma_ms > 0 ? ta_sqrt(pt > 0 ? pt : 0) : 0;
+    }
+    {   /* the clocks not found (the coarse search undecided, or dt not converged) this long:
+           the streams could not be aligned, and nothing can be trusted */
+        const int estimated = f->cfg.time_offset_sigma_ms > 0;
+        const int conv_time = out->sigma_time_offset < f->cfg.converged_time_offset_ms * TA_R(1e-3);
+        if (estimated && (f->coarse.state != TA_COARSE_FOUND || !conv_time) && f->have_first &&
+            (ta_real)(f->t_fused_us - f->t_first_us) * TA_R(1e-6) > f->cfg.unaligned_after_s) {
+            out->flags |= TA_FLAG_TIME_UNALIGNED;
+            trusted = 0;
+        }
+    }
+    if (!trusted) {  /* the data disagree with the sigmas the flags would be read from */
+        out->flags |= f->count.fused > 0 ? (uint32_t)TA_FLAG_INITIALISED : 0u;
+        return TA_OK;
     }
     if (f->count.fused > 0) {
         out->flags |= TA_FLAG_INITIALISED;
@@ -89,6 +114,11 @@ int ta_tx_estimate(const ta_tx *f, ta_estimate *out)
         out->flags |= TA_FLAG_CONV_LEVER;
     }
     return TA_OK;
+}
+
+int64_t ta_tx_time_shift(const ta_tx *f)
+{
+    return f == NULL ? 0 : f->shift_us;
 }
 
 int ta_tx_biases(const ta_tx *f, ta_real bg[3], ta_real sigma_bg[3], ta_real ba[3],

@@ -3,6 +3,8 @@
 #include <string.h>
 
 #include "filter/filter_internal.h"
+#include "math/nis.h"
+#include "math/numeric.h"
 #include "math/rotation.h"
 #include "math/ud.h"
 #include "transfer/strapdown.h"
@@ -33,6 +35,8 @@ void ta_tx_start_slave(ta_tx *f, const ta_ins_sample *m, const ta_real dang[3])
     memset(f->dvel_prev, 0, sizeof f->dvel_prev);
     memset(f->x, 0, sizeof f->x);
     ta_tx_open_slave(f, &c1);
+    ta_nis_chain_break(&f->nis[0]);   /* a new slave: no difference across its start */
+    ta_nis_chain_break(&f->nis[1]);
     f->started = 1;
     f->hist_n = 0;
     memset(&p, 0, sizeof p);
@@ -44,8 +48,9 @@ void ta_tx_start_slave(ta_tx *f, const ta_ins_sample *m, const ta_real dang[3])
 }
 
 /* One scalar z = h x + v, var r, h dense over the states (its nonzeros taken, held states
- * left out): the gate, then Bierman's update and x <- x + k nu. Returns 1 if gated. */
-static int scalar(ta_tx *f, const ta_real h[NX], ta_real z, ta_real r)
+ * left out): the gate, then Bierman's update and x <- x + k nu; *post the residual it leaves
+ * (nu r / s; nu if gated). Returns 1 if gated. */
+static int scalar(ta_tx *f, int group, const ta_real h[NX], ta_real z, ta_real r, ta_real *post)
 {
     int *idx = f->hidx, m = 0, i;
     ta_real *val = f->hval, nu = z, s;
@@ -57,6 +62,7 @@ static int scalar(ta_tx *f, const ta_real h[NX], ta_real z, ta_real r)
             nu -= h[i] * f->x[i];
         }
     }
+    *post = nu;
     if (m == 0) {
         return 1;
     }
@@ -64,15 +70,43 @@ static int scalar(ta_tx *f, const ta_real h[NX], ta_real z, ta_real r)
     if (!(s > 0)) {
         return 1;
     }
+    f->count.updates++;
     if (f->cfg.gate_sigma > 0 && nu * nu > ta_tx_sq(f->cfg.gate_sigma) * s) {
         f->count.gated++;
+        ta_nis_add(&f->nis[group], nu, s, 1);
         return 1;
     }
+    ta_nis_add(&f->nis[group], nu, s, 0);
+    *post = nu * r / s;
     ta_ud_update(&f->cov, &f->work.z, f->work.kg);
     for (i = 0; i < NX; ++i) {
         f->x[i] += f->work.kg[i] * nu;
     }
     return 0;
+}
+
+/* Each group's consistency window (nis.c), at a fusion of INS1's record tagged t1. A window
+ * that closes with most of its updates gated is a lock-out (the slave drifted off beyond its
+ * sigmas while the noise was set too low, or INS1's solution jumped): the slave restarts from
+ * the next INS1 record, as after an IMU gap (its attitude and velocity anew; biases, mounting,
+ * time offset and lever arm kept), so that the estimate follows the data again; if they still
+ * disagree, the next window says so (TA_FLAG_INCONSISTENT). */
+static void monitor(ta_tx *f, int64_t t1)
+{
+    const int64_t window_us = ta_span_us(f->cfg.consistency_window_s * TA_R(1e6));
+    int g;
+    for (g = 0; g < 2; ++g) {
+        if (!ta_nis_tick(&f->nis[g], t1, window_us)) {
+            continue;
+        }
+        if (f->nis[g].verdict & TA_NIS_OUT) {
+            f->count.inconsistent++;
+        }
+        if (f->nis[g].gated_frac > TA_R(0.5) && !f->restart_slave) {
+            f->restart_slave = 1;   /* at the next IMU sample: not inside this record's serving */
+            f->count.reopened++;
+        }
+    }
 }
 
 static void feedback(ta_tx *f)
@@ -114,8 +148,10 @@ void ta_tx_fuse(ta_tx *f, int64_t t1, const ta_ins_sample *m, const ta_tx_point 
                ta_real back)
 {
     ta_mat3 c1, cs, ma, mb;
-    ta_real res[3], r_n[3], lev_v[3], *h = f->h;
-    const ta_real ra = ta_tx_sq(f->cfg.att_noise_arcsec * TA_ARCSEC), rv = ta_tx_sq(f->cfg.vel_noise_mps);
+    ta_real res[3], r_n[3], lev_v[3], zv[3], post_a[3], post_v[3], *h = f->h;
+    const ta_real ra = ta_nis_noise(&f->nis[1], ta_tx_sq(f->cfg.att_noise_arcsec * TA_ARCSEC),
+                                    f->cfg.noise_learn_max);
+    const ta_real rv = ta_nis_noise(&f->nis[0], ta_tx_sq(f->cfg.vel_noise_mps), f->cfg.noise_learn_max);
     int i, k;
     ta_tx_add_pending_noise(f);
     ta_attitude_dcm(m, &c1);
@@ -133,7 +169,7 @@ void ta_tx_fuse(ta_tx *f, int64_t t1, const ta_ins_sample *m, const ta_tx_point 
             h[TA_TX_MU + k] = c1.m[i][k];
         }
         h[TA_TX_DT] = -sp->w_n[i];
-        scalar(f, h, res[i], ra);
+        scalar(f, 1, h, res[i], ra, &post_a[i]);
     }
     /* z_v = v_hat(t_s) - v1 - w x C1 r = dv(t_s) - a dt_err + [w x] C1 dr,
      * dv(t_s) = dv - ([f x] phi + C dba) back */
@@ -145,7 +181,7 @@ void ta_tx_fuse(ta_tx *f, int64_t t1, const ta_ins_sample *m, const ta_tx_point 
     lev_v[2] = sp->w_n[0] * r_n[1] - sp->w_n[1] * r_n[0];
     for (i = 0; i < 3; ++i) {
         const ta_real *w = sp->w_n, *fn = sp->f_n;
-        const ta_real zv = sp->v[i] - m->vel[i] - lev_v[i];
+        zv[i] = sp->v[i] - m->vel[i] - lev_v[i];
         /* rows of [w x] and [f x] */
         const ta_real wx[3][3] = {{0, -w[2], w[1]}, {w[2], 0, -w[0]}, {-w[1], w[0], 0}};
         const ta_real fx[3][3] = {{0, -fn[2], fn[1]}, {fn[2], 0, -fn[0]}, {-fn[1], fn[0], 0}};
@@ -157,9 +193,16 @@ void ta_tx_fuse(ta_tx *f, int64_t t1, const ta_ins_sample *m, const ta_tx_point 
             h[TA_TX_LEV + k] = wx[i][0] * c1.m[0][k] + wx[i][1] * c1.m[1][k] + wx[i][2] * c1.m[2][k];
         }
         h[TA_TX_DT] = -sp->a_n[i];
-        scalar(f, h, zv, rv);
+        scalar(f, 0, h, zv[i], rv, &post_v[i]);
     }
+    ta_nis_diff2(&f->nis[1], res, post_a, 3);   /* INS1's white noise, learnt (nis.h) */
+    ta_nis_diff2(&f->nis[0], zv, post_v, 3);
     feedback(f);
+    monitor(f, t1);
+    if (!f->have_first) {
+        f->t_first_us = t1;
+        f->have_first = 1;
+    }
     ta_tx_bound(f);
     f->count.fused++;
     f->t_fused_us = t1;

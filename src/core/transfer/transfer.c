@@ -9,12 +9,23 @@
 #include <string.h>
 
 #include "filter/filter_internal.h"
+#include "math/earth.h"
+#include "math/nis.h"
+#include "time/coarse.h"
 #include "settings/settings.h"
 #include "transfer/strapdown.h"
 #include "transfer/transfer_internal.h"
 #include "twinalign/keys.h"
 
 #define HIST_SPACING_US 5000          /* a history entry at most every 5 ms */
+/* The coarse search's bin: TA_COARSE_LAGS of them either side reach +-1 s (the default build;
+ * +-0.2 s with the ECU presets' narrow TA_TIME_SHIFT), and an aiding INS at 10 Hz fills every
+ * other one or so. */
+#define TX_COARSE_BIN_US 40000
+/* An offset found further than this from the time base in use moves it (the calibration then
+ * restarts on the new one); nearer ones are the dt state's (its prior: tx.time_offset_sigma_ms) */
+#define TX_COARSE_APPLY_US 50000
+#define TX_RATE_MAX_STEP_US 500000    /* no rate across a longer step */
 
 typedef char ta_tx_dynamic_first[(TA_TX_VEL + 3 <= TA_NY && TA_TX_NX == TA_NX) ? 1 : -1];
 typedef char ta_tx_cfg_first[offsetof(ta_tx, cfg) == 0 ? 1 : -1];
@@ -25,6 +36,26 @@ void ta_tx_config_default(ta_tx_config *cfg)
         memset(cfg, 0, sizeof *cfg);
         ta_keys_default(&ta_tx_keys, cfg);
     }
+}
+
+int ta_tx_config_grade(ta_tx_config *cfg, ta_tx_grade grade)
+{
+    /* gyro bias [deg/h], accel bias [mg], ARW, VRW, gyro and accel bias walks */
+    static const ta_real g[4][6] = {
+        {TA_R(7200), TA_R(50), TA_R(0.5), TA_R(300), TA_R(100), TA_R(100)},
+        {TA_R(1000), TA_R(10), TA_R(0.3), TA_R(100), TA_R(20), TA_R(20)},
+        {TA_R(10), TA_R(1), TA_R(0.1), TA_R(50), TA_R(1), TA_R(5)},
+        {TA_R(0.01), TA_R(0.05), TA_R(0.002), TA_R(5), TA_R(0.001), TA_R(0.1)}};
+    if (cfg == NULL || (unsigned)grade > 3u) {
+        return TA_ERR_ARG;
+    }
+    cfg->gyro_bias_dph = g[grade][0];
+    cfg->accel_bias_mg = g[grade][1];
+    cfg->gyro_arw_dpsh = g[grade][2];
+    cfg->accel_vrw_ugpshz = g[grade][3];
+    cfg->gyro_bias_rw_dph_sqrth = g[grade][4];
+    cfg->accel_bias_rw_ug_sqrts = g[grade][5];
+    return TA_OK;
 }
 
 static int sample_ok(const ta_ins_sample *s, ta_real vmax)
@@ -55,6 +86,10 @@ int ta_tx_init(ta_tx *f, const ta_tx_config *cfg)
     }
     memset(f, 0, sizeof *f);
     f->cfg = *cfg;
+    f->shift_us = ta_span_us(cfg->time_offset_ms * TA_R(1e3));   /* the prior's mean */
+    if (cfg->time_offset_sigma_ms > 0) {
+        ta_coarse_start_bins(&f->coarse, TX_COARSE_BIN_US);
+    }
     start_filter(f);
     return TA_OK;
 }
@@ -67,7 +102,9 @@ static void start_filter(ta_tx *f)
     int i;
     memset((char *)f + offsetof(ta_tx, x), 0, sizeof *f - offsetof(ta_tx, x));
     f->q[0] = f->q_mis[0] = 1;
-    f->dt = c->time_offset_ms * TA_R(1e-3);
+    f->dt = 0;                    /* what remains of the time offset beyond shift_us */
+    ta_nis_reset(&f->nis[0]);
+    ta_nis_reset(&f->nis[1]);
     for (i = 0; i < NX; ++i) {
         f->cov.ut[i][i] = 1;
         f->cov.d[i] = 1;          /* the slave's rows are set at its start; the spare stays */
@@ -138,6 +175,76 @@ static void restart_if_broken(ta_tx *f, uint32_t fused_before)
     }
 }
 
+/* The coarse search found the IMU's clock: if it is not the time base in use, the calibration
+ * restarts on it (what was learnt against the wrong one would mislead: a lever arm and a
+ * misalignment fitted to 650 ms of lag), the counters and the streams' places kept. */
+static void realign(ta_tx *f)
+{
+    const int64_t found = -f->coarse.offset_us;   /* INS1's signal at t is the IMU's at t + dt */
+    const int64_t now = f->shift_us + ta_span_us(f->dt * TA_R(1e6));
+    const ta_tx_counters c = f->count;
+    const int64_t t_imu = f->t_imu_us + f->shift_us, t_master = f->t_master_us;
+    const int have_imu = f->have_imu, have_master = f->have_master;
+    if (found - now <= TX_COARSE_APPLY_US && now - found <= TX_COARSE_APPLY_US) {
+        return;
+    }
+    start_filter(f);
+    f->count = c;
+    f->count.realigned++;
+    f->shift_us = found;
+    f->have_first = 0;
+    f->t_imu_us = t_imu - found;    /* the last sample's tag on the new time base */
+    f->have_imu = have_imu;
+    f->t_master_us = t_master;
+    f->have_master = have_master;
+}
+
+/* INS1's rotation rate, its magnitude (whatever the mounting), from this record and the last,
+ * into the coarse search as its stream 1. The rate alone: an aided INS's velocity noise (5 cm/s
+ * at 10 Hz: 0.7 m/s^2 in a rate) raised every lag's sum as much as the drone's motion did, and
+ * the search never decided. */
+static void coarse_master(ta_tx *f, int64_t t_us, const ta_ins_sample *m)
+{
+    ta_mat3 c;
+    int i, k;
+    ta_attitude_dcm(m, &c);
+    if (f->have1_prev && t_us - f->t1_prev_us <= TX_RATE_MAX_STEP_US) {
+        const ta_real inv = TA_R(1e6) / (ta_real)(t_us - f->t1_prev_us);
+        ta_real d[3][3], w[3], ch[TA_COARSE_CH];
+        for (i = 0; i < 3; ++i) {
+            for (k = 0; k < 3; ++k) {
+                d[i][k] = c.m[i][0] * f->c1_prev[k][0] + c.m[i][1] * f->c1_prev[k][1] +
+                          c.m[i][2] * f->c1_prev[k][2];
+            }
+        }
+        w[0] = (d[2][1] - d[1][2]) * TA_R(0.5) * inv;
+        w[1] = (d[0][2] - d[2][0]) * TA_R(0.5) * inv;
+        w[2] = (d[1][0] - d[0][1]) * TA_R(0.5) * inv;
+        memset(ch, 0, sizeof ch);
+        ch[0] = ta_sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+        if (ta_coarse_add(&f->coarse, 1, f->t1_prev_us + (t_us - f->t1_prev_us) / 2, ch) ==
+            TA_COARSE_FOUND) {
+            realign(f);
+        }
+    }
+    memcpy(f->c1_prev, c.m, sizeof f->c1_prev);
+    memcpy(f->v1_prev, m->vel, sizeof f->v1_prev);
+    f->t1_prev_us = t_us;
+    f->have1_prev = 1;
+}
+
+/* The IMU's, of the sample over (t_us - T, t_us] (raw tags), as stream 0. */
+static void coarse_imu(ta_tx *f, const ta_imu_sample *s, int64_t step_us)
+{
+    const ta_real inv = TA_R(1e6) / (ta_real)step_us;
+    ta_real ch[TA_COARSE_CH];
+    memset(ch, 0, sizeof ch);
+    ch[0] = ta_sqrt(s->dang[0] * s->dang[0] + s->dang[1] * s->dang[1] + s->dang[2] * s->dang[2]) * inv;
+    if (ta_coarse_add(&f->coarse, 0, s->t_us - step_us / 2, ch) == TA_COARSE_FOUND) {
+        realign(f);
+    }
+}
+
 /* Fuse (or drop) the waiting records the slave has reached. */
 static void serve_pending(ta_tx *f)
 {
@@ -174,6 +281,9 @@ int ta_tx_master(ta_tx *f, int64_t t_us, const ta_ins_sample *m)
         f->count.rejected++;
         return TA_ERR_TIME_ORDER;
     }
+    if (f->coarse.state == TA_COARSE_SEARCHING) {
+        coarse_master(f, t_us, m);
+    }
     f->have_master = 1;
     f->t_master_us = t_us;
     f->count.master++;
@@ -192,15 +302,18 @@ int ta_tx_master(ta_tx *f, int64_t t_us, const ta_ins_sample *m)
     return TA_OK;
 }
 
-int ta_tx_imu(ta_tx *f, const ta_imu_sample *s)
+int ta_tx_imu(ta_tx *f, const ta_imu_sample *raw)
 {
+    ta_imu_sample shifted;           /* the sample on the time base (its tag less shift_us) */
+    const ta_imu_sample *s = &shifted;
     ta_real dang[3], dvel[3], v0[3], T;
     ta_sd_motion mo;
     ta_tx_point *p;
     int i;
-    if (f == NULL || s == NULL) {
+    if (f == NULL || raw == NULL) {
         return TA_ERR_ARG;
     }
+    shifted = *raw;
     for (i = 0; i < 3; ++i) {
         if (!ta_finite(s->dang[i]) || !ta_finite(s->dvel[i])) {
             f->count.rejected++;
@@ -211,10 +324,11 @@ int ta_tx_imu(ta_tx *f, const ta_imu_sample *s)
             return TA_ERR_RANGE;
         }
     }
-    if (s->t_us > TA_T_MAX_US || s->t_us < -TA_T_MAX_US) {
+    if (raw->t_us > TA_T_MAX_US || raw->t_us < -TA_T_MAX_US) {
         f->count.rejected++;
         return TA_ERR_RANGE;
     }
+    shifted.t_us = raw->t_us - f->shift_us;
     if (f->have_imu && s->t_us <= f->t_imu_us) {
         f->count.rejected++;
         return TA_ERR_TIME_ORDER;
@@ -224,7 +338,16 @@ int ta_tx_imu(ta_tx *f, const ta_imu_sample *s)
         f->count.rejected++;
         return TA_ERR_TIME_STEP;
     }
+    if (f->have_imu && f->coarse.state == TA_COARSE_SEARCHING &&
+        s->t_us - f->t_imu_us <= TX_RATE_MAX_STEP_US) {
+        coarse_imu(f, raw, s->t_us - f->t_imu_us);   /* may move shift_us and t_imu_us alike */
+        shifted.t_us = raw->t_us - f->shift_us;
+    }
     f->count.imu++;
+    if (f->restart_slave) {   /* a lock-out (fusion.c): the slave starts again from INS1 */
+        f->restart_slave = 0;
+        f->started = 0;
+    }
     if (f->have_imu && T > f->cfg.max_gap_s) {   /* the slave cannot bridge it: restart */
         f->count.gaps++;
         f->started = 0;

@@ -23,15 +23,16 @@
 #include "math/rotation.h"
 #include "twinalign/transfer.h"
 
-#define TX_BLOB_VERSION 1u
+#define TX_BLOB_VERSION 2u
 #define HEADER TA_BLOB_HEADER
 #define FIRST TA_TX_BG                 /* the kept block of the factors: states FIRST .. NX-1 */
 #define NX TA_TX_NX
-#define N_CFG 26                       /* the configuration's reals (walk_config) */
+#define N_CFG 29                       /* the configuration's reals (walk_config) */
 #define N_REALS (N_CFG + 4 + 1 + 3 + 3 + 3 + (NX - FIRST) + (NX - FIRST) * (NX - FIRST - 1) / 2)
-#define N_WORDS (11 + 2)               /* the counters, the tag */
+#define N_WORDS (15 + 2 + 2)           /* the counters, the tag, the time shift */
 #define D_MAX TA_R(1e6)                /* beyond every state's var_max (transfer.c) */
 #define U_MAX TA_R(1e9)
+#define TX_SHIFT_MAX_US INT64_C(2000000) /* beyond the coarse search and the prior's range */
 
 /* every field of ta_tx_config is a real and in walk_config's list: a new field fails here */
 typedef char ta_tx_config_fields_listed[sizeof(ta_tx_config) == N_CFG * sizeof(ta_real) ? 1 : -1];
@@ -45,7 +46,8 @@ static const size_t CFG_AT[N_CFG] = {
     CFG(init_mis_sigma_deg), CFG(time_offset_ms), CFG(time_offset_sigma_ms), CFG(lever_m[0]),
     CFG(lever_m[1]), CFG(lever_m[2]), CFG(lever_sigma_m), CFG(converged_sigma_arcsec),
     CFG(converged_time_offset_ms), CFG(converged_lever_m), CFG(gate_sigma), CFG(max_gap_s),
-    CFG(max_speed_mps)};
+    CFG(max_speed_mps), CFG(consistency_window_s),
+    CFG(noise_learn_max), CFG(unaligned_after_s)};
 
 static ta_real *cfg_field(ta_tx_config *c, int i)
 {
@@ -84,10 +86,11 @@ static void io_bounded(io_t *io, ta_real *v, int n, ta_real lim)
 /* The learnt part of f; cfg is walked into *cfg (its own copy in check mode). */
 static void walk(io_t *io, ta_tx *f, ta_tx_config *cfg)
 {
-    uint32_t *const w[11] = {&f->count.imu, &f->count.imu_used, &f->count.master,
+    uint32_t *const w[15] = {&f->count.imu, &f->count.imu_used, &f->count.master,
                              &f->count.fused, &f->count.too_old, &f->count.overflow,
                              &f->count.rejected, &f->count.gaps, &f->count.gated,
-                             &f->count.bounded, &f->count.restarts};
+                             &f->count.bounded, &f->count.restarts, &f->count.updates,
+                             &f->count.inconsistent, &f->count.reopened, &f->count.realigned};
     ta_real norm = 0;
     int i, j;
     walk_config(io, cfg);
@@ -113,12 +116,18 @@ static void walk(io_t *io, ta_tx *f, ta_tx_config *cfg)
             io_bounded(io, &f->cov.ut[j][i], 1, U_MAX);
         }
     }
-    for (i = 0; i < 11; ++i) {
+    for (i = 0; i < (int)(sizeof w / sizeof w[0]); ++i) {
         (void)ta_io_u32(io, w[i], 0xFFFFFFFFu);
     }
     {
         const int64_t t = ta_io_i64(io, &f->t_fused_us);
         if (io->mode == IO_CHECK && (t > TA_T_MAX_US || t < -TA_T_MAX_US)) {
+            io->bad = 1;
+        }
+    }
+    {   /* version 2: the time base (the shift the coarse search found, or the prior's) */
+        const int64_t s = ta_io_i64(io, &f->shift_us);
+        if (io->mode == IO_CHECK && (s > TX_SHIFT_MAX_US || s < -TX_SHIFT_MAX_US)) {
             io->bad = 1;
         }
     }

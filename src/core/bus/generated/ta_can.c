@@ -2333,6 +2333,8 @@ int ta_can_ta_status_pack(
     dst_p[7] |= pack_left_shift_u8(src_p->resumed, 2u, 0x04u);
     dst_p[7] |= pack_left_shift_u8(src_p->tx_lost, 3u, 0x08u);
     dst_p[7] |= pack_left_shift_u8(src_p->unpaired, 4u, 0x10u);
+    dst_p[7] |= pack_left_shift_u8(src_p->inconsistent, 5u, 0x20u);
+    dst_p[7] |= pack_left_shift_u8(src_p->gated, 6u, 0x40u);
 
     return (8);
 }
@@ -2362,6 +2364,8 @@ int ta_can_ta_status_unpack(
     dst_p->resumed = unpack_right_shift_u8(src_p[7], 2u, 0x04u);
     dst_p->tx_lost = unpack_right_shift_u8(src_p[7], 3u, 0x08u);
     dst_p->unpaired = unpack_right_shift_u8(src_p[7], 4u, 0x10u);
+    dst_p->inconsistent = unpack_right_shift_u8(src_p[7], 5u, 0x20u);
+    dst_p->gated = unpack_right_shift_u8(src_p[7], 6u, 0x40u);
 
     return (0);
 }
@@ -2570,6 +2574,36 @@ double ta_can_ta_status_unpaired_decode(uint8_t value)
 }
 
 bool ta_can_ta_status_unpaired_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+uint8_t ta_can_ta_status_inconsistent_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_status_inconsistent_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_status_inconsistent_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+uint8_t ta_can_ta_status_gated_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_status_gated_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_status_gated_is_in_range(uint8_t value)
 {
     return (value <= 1u);
 }

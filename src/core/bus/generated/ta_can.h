@@ -248,6 +248,8 @@ extern "C" {
 #define TA_CAN_TA_STATUS_RESUMED_NAME "Resumed"
 #define TA_CAN_TA_STATUS_TX_LOST_NAME "Tx_Lost"
 #define TA_CAN_TA_STATUS_UNPAIRED_NAME "Unpaired"
+#define TA_CAN_TA_STATUS_INCONSISTENT_NAME "Inconsistent"
+#define TA_CAN_TA_STATUS_GATED_NAME "Gated"
 #define TA_CAN_TA_COMP_ATTITUDE_ROLLING_COUNTER_NAME "Rolling_Counter"
 #define TA_CAN_TA_COMP_ATTITUDE_HEADING_NAME "Heading"
 #define TA_CAN_TA_COMP_ATTITUDE_PITCH_NAME "Pitch"
@@ -990,6 +992,24 @@ struct ta_can_ta_status_t {
      * Offset: 0
      */
     uint8_t unpaired;
+
+    /**
+     * the last consistency window's innovations (velocity or attitude) were larger than the filter's own uncertainty allows: the data do not support the estimate's sigmas; no Conv_ bit is set while it holds
+     *
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t inconsistent;
+
+    /**
+     * more than 10 % of the last consistency window's updates were rejected by the innovation gate
+     *
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t gated;
 };
 
 /**
@@ -3907,6 +3927,60 @@ double ta_can_ta_status_unpaired_decode(uint8_t value);
  * @return true if in range, false otherwise.
  */
 bool ta_can_ta_status_unpaired_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_status_inconsistent_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_status_inconsistent_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_status_inconsistent_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_status_gated_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_status_gated_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_status_gated_is_in_range(uint8_t value);
 
 /**
  * Pack message TA_CompAttitude.
