@@ -66,7 +66,8 @@ enum {
     TA_TX_MU = 12,  /**< mu_theta, mu_gamma, mu_psi (b1: right, forward, up) */
     TA_TX_DT = 15,  /**< time offset */
     TA_TX_LEV = 16, /**< lever arm x, y, z (b1) */
-    TA_TX_SPARE = 19 /**< unused: unit variance, never observed */
+    TA_TX_EPS_U = 19 /**< INS1's own heading error, about up in n [rad]: an aided solution's
+                          heading wanders (tx.master_heading_sigma_deg; 0: held at 0) */
 };
 
 #define TA_TX_HIST 64   /**< slave history entries (ring) */
@@ -115,6 +116,13 @@ typedef struct {
     ta_real unaligned_after_s;    /**< TA_FLAG_TIME_UNALIGNED after this long [s] of fused records
                                        with the coarse search undecided or dt not converged;
                                        [1, 1e6]; default 60 */
+    ta_real master_heading_sigma_deg; /**< INS1's heading error, 1 sigma [deg], [0, 10]: an aided
+                                       solution's (a flight controller's, a GNSS-aided INS's)
+                                       wanders by this over master_heading_tau_s, and what the
+                                       drive cannot tell from the mounting's dpsi stays in dpsi's
+                                       sigma; 0 = INS1's heading taken as exact (a navigation
+                                       INS; the paper's free-inertial master); default 0 */
+    ta_real master_heading_tau_s; /**< its correlation time [s], [1, 1e5]; default 60 */
 } ta_tx_config;
 
 /** One IMU sample: increments over (t_prev, t_us], INS2's body axes (right, forward, up). */
@@ -183,6 +191,7 @@ typedef struct ta_tx_s {
     ta_real bg[3], ba[3];   /* bias estimates [rad/s], [m/s^2] (b2) */
     ta_real q_mis[4];       /* C_hat_b2^b1 */
     ta_real dt;             /* time offset estimate [s] */
+    ta_real eps_u;          /* INS1's heading error estimate [rad] (TA_TX_EPS_U) */
     ta_real lever[3];       /* lever arm estimate [m] (b1) */
     ta_real dang_prev[3], dvel_prev[3]; /* previous compensated increments (coning, sculling) */
     ta_real lat, alt;       /* INS1's latest position (gravity, earth and transport rate) */

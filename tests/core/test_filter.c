@@ -236,13 +236,6 @@ static void test_gate_and_reset(void **state)
     assert_close((double)b.angle[2], MIS[2], (double)b.sigma[2]);
 }
 
-/* Deterministic noise in [-1, 1) (an LCG). */
-static double wobble(uint32_t *s)
-{
-    *s = *s * 1664525u + 1013904223u;
-    return (double)(*s >> 8) / 8388608.0 - 1.0;
-}
-
 /* The drive of make_epoch for 60 s with INS2's attitude 30 arcsec and its velocity 2 cm/s
  * noisier (uniform, rms) than the configured 1 arcsec and 1 mm/s. */
 static void noisy_drive(ta_filter *f, const ta_config *c, ta_estimate *out)
@@ -253,11 +246,11 @@ static void noisy_drive(ta_filter *f, const ta_config *c, ta_estimate *out)
     assert_int_equal(ta_init(f, c), TA_OK);
     for (k = 0; k < 12000; ++k) {
         make_epoch(k, &e);
-        e.ins2.roll += (ta_real)(wobble(&seed) * 52 * 4.848e-6);
-        e.ins2.pitch += (ta_real)(wobble(&seed) * 52 * 4.848e-6);
-        e.ins2.heading += (ta_real)(wobble(&seed) * 52 * 4.848e-6);
+        e.ins2.roll += (ta_real)(ta_test_wobble(&seed) * 52 * 4.848e-6);
+        e.ins2.pitch += (ta_real)(ta_test_wobble(&seed) * 52 * 4.848e-6);
+        e.ins2.heading += (ta_real)(ta_test_wobble(&seed) * 52 * 4.848e-6);
         for (i = 0; i < 2; ++i) {
-            e.ins2.vel[i] += (ta_real)(wobble(&seed) * 0.035);
+            e.ins2.vel[i] += (ta_real)(ta_test_wobble(&seed) * 0.035);
         }
         assert_true(ta_step(f, &e) >= 0);
     }

@@ -458,13 +458,6 @@ static int64_t run_at_rest(ta_tx *f, int64_t t0, int records)
     return t;
 }
 
-/* Deterministic noise in [-1, 1) (an LCG), for data that do not fit the configured model. */
-static double wobble(uint32_t *s)
-{
-    *s = *s * 1664525u + 1013904223u;
-    return (double)(*s >> 8) / 8388608.0 - 1.0;
-}
-
 /* 60 s at rest, INS1's attitude 300 arcsec and its velocity 5 cm/s noisier (uniform, rms)
  * than its configured 5 arcsec and 5 mm/s (a flight controller's solution taken for a
  * navigation INS's). */
@@ -482,11 +475,11 @@ static void noisy_master(ta_tx *f, const ta_tx_config *c, ta_estimate *e)
             assert_int_equal(ta_tx_imu(f, &s), TA_OK);
         }
         m = master();
-        m.roll += (ta_real)(wobble(&seed) * 520 * 4.848e-6);
-        m.pitch += (ta_real)(wobble(&seed) * 520 * 4.848e-6);
-        m.heading += (ta_real)(wobble(&seed) * 520 * 4.848e-6);
+        m.roll += (ta_real)(ta_test_wobble(&seed) * 520 * 4.848e-6);
+        m.pitch += (ta_real)(ta_test_wobble(&seed) * 520 * 4.848e-6);
+        m.heading += (ta_real)(ta_test_wobble(&seed) * 520 * 4.848e-6);
         for (i = 0; i < 3; ++i) {
-            m.vel[i] = (ta_real)(wobble(&seed) * 0.087);
+            m.vel[i] = (ta_real)(ta_test_wobble(&seed) * 0.087);
         }
         assert_int_equal(ta_tx_master(f, (int64_t)k * 100000, &m), TA_OK);
     }
@@ -593,7 +586,10 @@ static void test_calibration_blob(void **state)
     assert_int_equal(ta_tx_restore(&g, bad, n), TA_ERR_BLOB_CRC);
     {   /* valid bytes out of range, the CRC made right: the misalignment quaternion's scalar
          * part zeroed (off unit norm), then a time offset of 2 s */
-        const size_t q0 = 8 + 26 * sizeof(ta_real), dt = q0 + 4 * sizeof(ta_real);
+        const size_t q0 = 8 + 31 * sizeof(ta_real), dt = q0 + 4 * sizeof(ta_real); /* 31 keys */
+        ta_real q;
+        memcpy(&q, blob + q0, sizeof q);
+        assert_true(q == f.q_mis[0]);   /* the place is the quaternion's (a key more moves it) */
         const ta_real two = 2;
         uint32_t crc;
         memcpy(bad, blob, n);

@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stdarg.h>
 #include <stddef.h>
+#include <stdint.h>
 #include <setjmp.h>
 #include <stdio.h>
 #include <cmocka.h>
@@ -23,5 +24,13 @@
             fail();                                                                         \
         }                                                                                   \
     } while (0)
+
+/* Deterministic noise in [-1, 1) (an LCG): data that do not fit the filter's model, the same
+ * on every run. */
+static inline double ta_test_wobble(uint32_t *s)
+{
+    *s = *s * 1664525u + 1013904223u;
+    return (double)(*s >> 8) / 8388608.0 - 1.0;
+}
 
 #endif

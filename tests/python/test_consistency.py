@@ -110,3 +110,54 @@ def test_noisier_than_configured(drives, tmp_path, mode, scalar):
             assert last["conv_time"] == 0 and last["conv_lever"] == 0
             assert max(last["nis_vel"], last["nis_att"]) > 1.5
             assert "INCONSISTENT" in r.stdout
+
+
+def test_drone_flight_controller_master(tmp_path):
+    """The drone preset (a flight controller's solution as the master: 0.1 deg attitude noise,
+    a heading wandering 0.5 deg, 5 cm/s; a consumer IMU whose clock is 0.68 s off), default
+    settings but the slave's grade: the clock found within 5 ms, the noise learnt, no row
+    converged with an axis 5 sigma off; with INS1's heading error as a state
+    (tx.master_heading_sigma_deg = 0.5) every axis ends within 3.5 sigma. The bars over ten seeds
+    are bench figures (twinalign-transfer-accuracy --scenario drone, docs/results.md)."""
+    from twinalign import scenario, transfer_sim
+    res = transfer_sim.simulate(scenario.load("drone"), seed=2)
+    transfer_sim.write_outputs(res, tmp_path)
+    truth = json.loads((tmp_path / "truth.json").read_text())
+    mis = truth["misalignment_arcsec"]
+    exe = ROOT / "build" / "twinalign-double"
+    for extra in ([], ["--set", "tx.master_heading_sigma_deg=0.5"]):
+        out = tmp_path / f"e{len(extra)}.csv"
+        r = subprocess.run([exe, "--ins1", tmp_path / "ins1.csv", "--imu2", tmp_path / "imu2.csv",
+                            "--out", out, "--set", "tx.slave_grade=consumer", *extra],
+                           capture_output=True, text=True)
+        assert r.returncode == 0, r.stderr
+        est = estimate(out)
+        last = est[-1]
+        z = [abs(last[a + "_arcsec"] - mis[a]) / last["sigma_" + a + "_arcsec"] for a in AXES]
+        print(f"\ndrone {extra}: time offset {last['time_offset_ms']:.2f} ms (truth "
+              f"{truth['time_offset_s'] * 1e3:.2f}), noise {last['noise_vel_mps']:.3f} m/s "
+              f"{last['noise_att_arcsec']:.0f}\", z " + " ".join(f"{v:.2f}" for v in z))
+        assert abs(last["time_offset_ms"] - truth["time_offset_s"] * 1e3) < 5.0
+        assert abs(last["noise_att_arcsec"] / 360.0 - 1) < 0.3
+        assert confident_and_wrong(est, mis) == 0
+        if extra:
+            assert max(z) <= 3.5
+
+
+def test_aided_inss_are_said_inconsistent(tmp_path):
+    """Two GNSS-aided INSs (the aided preset: output attitude errors of 20 arcsec wandering and
+    stepping at each 1 Hz correction), which the filter's free-inertial error model does not
+    hold: its sigmas are far too small (docs/results.md), and the status says so: inconsistent at
+    the end, no row reading an axis converged."""
+    subprocess.run([SIM, "--scenario", "aided", "--seed", "1", "--no-plots", "-q", "--out", tmp_path],
+                   check=True)
+    truth = json.loads((tmp_path / "truth.json").read_text())["misalignment_arcsec"]
+    out = tmp_path / "e.csv"
+    r = subprocess.run([ROOT / "build" / "twinalign", "--ins1", tmp_path / "ins1.csv", "--ins2",
+                        tmp_path / "ins2.csv", "--out", out], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    est = estimate(out)
+    print("\naided: " + next(s for s in r.stdout.splitlines() if s.startswith("consistency:")))
+    assert est["inconsistent"][-1] == 1 and "INCONSISTENT" in r.stdout
+    assert np.all(est["converged"] == 0)
+    assert confident_and_wrong(est, truth) == 0

@@ -160,9 +160,9 @@ def test_from_a_capture_through_the_bus_layer(tmp_path):
                         tmp_path / "s.state", "-q"], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     blob = (tmp_path / "s.state").read_bytes()
-    # header, 148 reals (29 settings, q, dt, r, two biases, 14 variances, 91 factor entries),
+    # header, 150 reals (31 settings, q, dt, r, two biases, 14 variances, 91 factor entries),
     # 15 counters, the tag and the time shift, CRC
-    assert blob[:4] == b"TATX" and len(blob) == 8 + 148 * blob[6] + 4 * 19 + 4
+    assert blob[:4] == b"TATX" and len(blob) == 8 + 150 * blob[6] + 4 * 19 + 4
     r = subprocess.run([exe, "--ins1", tmp_path / "ins1.csv", "--imu2", tmp_path / "imu2.csv",
                         "--out", tmp_path / "c2.csv", "--state-out", tmp_path / "c.state", "-q"],
                        capture_output=True, text=True)

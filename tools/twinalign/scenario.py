@@ -15,7 +15,7 @@ from .imu import ImuErrors
 from .trajectory import Initial, Profile, Segment
 
 PRESETS = ("paper", "straight", "level", "static", "figure8", "installed", "car_swing",
-           "car_straight", "aircraft", "drone")
+           "car_straight", "aircraft", "drone", "aided")
 DEG = math.pi / 180.0
 
 
@@ -28,9 +28,21 @@ class ScenarioError(ValueError):
 
 
 @dataclass
+class Aided:
+    """A GNSS-aided INS's output errors (a vendor unit's solution): its attitude error per axis
+    a first-order Gauss-Markov process, its velocity error white, both stepping at each GNSS
+    correction (held between), the position true."""
+    att_sigma_arcsec: float
+    att_tau_s: float
+    vel_sigma_mps: float
+    correction_every_s: float
+
+
+@dataclass
 class InsConfig:
     imu: ImuErrors
     initial_attitude_error_arcsec: tuple = (0.0, 0.0, 0.0)   # (E, N, U) platform angles
+    aided: object = None                                      # Aided, or None: free-inertial
 
 
 @dataclass(frozen=True)
@@ -152,10 +164,20 @@ def _imu(doc, where):
 
 def _ins(doc, key):
     sec = _mapping(doc, key, "", required=False)
-    _no_unknown(sec, {"imu", "initial_attitude_error_arcsec"}, key)
+    _no_unknown(sec, {"imu", "initial_attitude_error_arcsec", "aided"}, key)
     imu = _imu(_mapping(sec, "imu", key, required=False), f"{key}.imu")
     err = _vector(sec, "initial_attitude_error_arcsec", key, (0.0, 0.0, 0.0))
-    return InsConfig(imu=imu, initial_attitude_error_arcsec=err)
+    aided = None
+    if "aided" in sec:
+        a = _mapping(sec, "aided", key)
+        w = f"{key}.aided"
+        _no_unknown(a, {"att_sigma_arcsec", "att_tau_s", "vel_sigma_mps", "correction_every_s"}, w)
+        aided = Aided(att_sigma_arcsec=_number(a, "att_sigma_arcsec", w, default=20.0, minimum=0.0),
+                      att_tau_s=_number(a, "att_tau_s", w, default=120.0, positive=True),
+                      vel_sigma_mps=_number(a, "vel_sigma_mps", w, default=0.02, minimum=0.0),
+                      correction_every_s=_number(a, "correction_every_s", w, default=1.0,
+                                                 positive=True))
+    return InsConfig(imu=imu, initial_attitude_error_arcsec=err, aided=aided)
 
 
 _SEGMENT_KEYS = {

@@ -88,9 +88,34 @@ def simulate(sc, seed=0, ideal=False):
     out2, real2, tr2 = _run_ins(lat2, lon2, alt2, v2, c_b2n, dth2, dv2, sc, sc.ins[1],
                                 rng2, ideal)
     t_true = truth.t[:k + 1:ratio]
+    rng_aid = [np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(4)[2:]]
+    out1 = aided_output(out1, tr1, sc.ins[0].aided, t_true, rng_aid[0])
+    out2 = aided_output(out2, tr2, sc.ins[1].aided, t_true, rng_aid[1])
     ins1 = InsRun(t_true.copy(), out1, *tr1, realised=real1)
     ins2 = InsRun(t_true + sc.time_offset_s, out2, *tr2, realised=real2)
     return Result(scenario=sc, seed=seed, ins1=ins1, ins2=ins2, t_true=t_true)
+
+
+def aided_output(out, true, aided, t, rng):
+    """An aided INS's output (ins.aided): the true state with its output errors, in place of the
+    free-inertial solution; out unchanged for a free-inertial INS (aided None)."""
+    if aided is None:
+        return out
+    lat, lon, alt, v_n, c_bn = true
+    n = len(t)
+    steps = np.floor((t - t[0]) / aided.correction_every_s).astype(int)
+    m = int(steps[-1]) + 1
+    a = np.exp(-aided.correction_every_s / aided.att_tau_s)
+    s = aided.att_sigma_arcsec * ARCSEC
+    eps = np.empty((m, 3))
+    eps[0] = rng.normal(0.0, s, 3)
+    q = rng.normal(0.0, s * np.sqrt(1 - a * a), (m, 3))
+    for i in range(1, m):
+        eps[i] = a * eps[i - 1] + q[i]
+    dv = rng.normal(0.0, aided.vel_sigma_mps, (m, 3))
+    e, d = eps[steps], dv[steps]
+    c = np.stack([rotvec_to_dcm(-p) for p in e]) @ c_bn
+    return type(out)(lat=lat.copy(), lon=lon.copy(), alt=alt.copy(), v_n=v_n + d, C_bn=c)
 
 
 def write_ins_csv(path, run):

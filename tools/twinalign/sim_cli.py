@@ -9,7 +9,7 @@ from . import scenario, sim
 
 EPILOG = """\
 scenarios:
-  presets: paper (default), straight, level, static, figure8, installed; with INS2 a raw
+  presets: paper (default), straight, level, static, figure8, installed, aided; with INS2 a raw
   IMU (transfer alignment): car_swing, car_straight, aircraft, drone
   --show NAME prints a preset as JSON: copy it, edit it, pass the file to --scenario.
   Fields are documented in docs/scenarios.md.

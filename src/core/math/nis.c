@@ -67,6 +67,9 @@ void ta_nis_chain_break(ta_nis *m)
 /* One more sample v (a difference squared, over its variance factor) into the running mean. */
 static void learn(ta_nis *m, ta_real v)
 {
+    if (!ta_finite(v)) {
+        return;   /* no evidence: the inputs' checks and the state's health say the rest */
+    }
     if (m->white_n < TA_NIS_WHITE_N) {
         m->white_n++;
     }
@@ -111,5 +114,5 @@ ta_real ta_nis_noise(const ta_nis *m, ta_real r, ta_real learn_max)
         return hi;   /* not learnt yet: the worst it may be, so that no early update counts
                         for hundreds of later ones */
     }
-    return m->white < r ? r : (m->white > hi ? hi : m->white);
+    return m->white > r ? (m->white < hi ? m->white : hi) : r;   /* a NaN: r */
 }

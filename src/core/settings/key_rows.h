@@ -160,6 +160,10 @@
          "INS1 noise learnt from the data up to this many times the configured (1 = off)")
     TXKEY("unaligned_after_s", unaligned_after_s, "s", 60, 1, 1e6,
          "time offset not found this long: streams flagged unaligned [s]")
+    TXKEY("master_heading_sigma_deg", master_heading_sigma_deg, "deg", 0, 0, 10,
+         "INS1's own heading error, 1 sigma [deg], 0 = exact (an aided master's: 0.5)")
+    TXKEY("master_heading_tau_s", master_heading_tau_s, "s", 60, 1, 1e5,
+         "its correlation time [s]")
 
 #undef REAL
 #undef TXKEY

@@ -57,6 +57,7 @@ void ta_tx_reopen_biases(ta_tx *f)
         decouple(f, TA_TX_BG + i, ta_tx_sq(f->cfg.gyro_bias_dph * DPH));
         decouple(f, TA_TX_BA + i, ta_tx_sq(f->cfg.accel_bias_mg * 1000 * UG));
     }
+    decouple(f, TA_TX_EPS_U, f->var_max[TA_TX_EPS_U]);   /* INS1's heading error: anew */
 }
 
 void ta_tx_add_pending_noise(ta_tx *f)
@@ -114,6 +115,10 @@ void ta_tx_propagate(ta_tx *f, const ta_mat3 *c, const ta_real f_n[3], const ta_
     f->q_pending[TA_TX_BG + 2] += q_bg * T;
     for (i = 0; i < 3; ++i) {
         f->q_pending[TA_TX_BA + i] += q_ba * T;
+    }
+    if (cf->master_heading_sigma_deg > 0) {   /* 2 sigma^2 / tau, a Gauss-Markov's drive */
+        f->q_pending[TA_TX_EPS_U] += 2 * ta_tx_sq(cf->master_heading_sigma_deg * DEG) /
+                                     cf->master_heading_tau_s * T;
     }
     if (++f->since_noise >= NOISE_EVERY) {
         ta_tx_add_pending_noise(f);

@@ -56,6 +56,7 @@ static int scalar(ta_tx *f, int group, const ta_real h[NX], ta_real z, ta_real r
     ta_real *val = f->hval, nu = z, s;
     for (i = 0; i < NX; ++i) {
         if (h[i] != 0 && !(i == TA_TX_DT && f->cfg.time_offset_sigma_ms == 0) &&
+            !(i == TA_TX_EPS_U && f->cfg.master_heading_sigma_deg == 0) &&
             !(i >= TA_TX_LEV && i < TA_TX_LEV + 3 && f->cfg.lever_sigma_m == 0)) {
             idx[m] = i;
             val[m++] = h[i];
@@ -126,6 +127,8 @@ static void feedback(ta_tx *f)
     ta_quat_rotate_left(f->q, phi);        /* C = (I + [phi x]) C_hat */
     ta_quat_rotate_left(f->q_mis, mu);     /* C_b2^b1 = exp([mu x]) C_hat */
     f->dt += f->x[TA_TX_DT];
+    f->eps_u += f->x[TA_TX_EPS_U];
+    f->eps_u = f->eps_u > TA_R(0.2) ? TA_R(0.2) : (f->eps_u < TA_R(-0.2) ? TA_R(-0.2) : f->eps_u);
     /* hostile records can push the whole values anywhere: they stay where time arithmetic and
      * a restart can handle them (the variances are bounded; these are the values) */
     f->dt = f->dt > 1 ? 1 : (f->dt < -1 ? -1 : f->dt);
@@ -154,6 +157,10 @@ void ta_tx_fuse(ta_tx *f, int64_t t1, const ta_ins_sample *m, const ta_tx_point 
     const ta_real rv = ta_nis_noise(&f->nis[0], ta_tx_sq(f->cfg.vel_noise_mps), f->cfg.noise_learn_max);
     int i, k;
     ta_tx_add_pending_noise(f);
+    if (f->count.fused > 0 && t1 > f->t_fused_us) {   /* a Gauss-Markov's mean decays */
+        const ta_real a = (ta_real)(t1 - f->t_fused_us) * TA_R(1e-6) / f->cfg.master_heading_tau_s;
+        f->eps_u *= a < 1 ? 1 - a : 0;
+    }
     ta_attitude_dcm(m, &c1);
     ta_quat_to_dcm(f->q_mis, &ma);
     ta_mat3_mul(&c1, &ma, &mb);            /* C_b1^n C_hat */
@@ -169,6 +176,10 @@ void ta_tx_fuse(ta_tx *f, int64_t t1, const ta_ins_sample *m, const ta_tx_point 
             h[TA_TX_MU + k] = c1.m[i][k];
         }
         h[TA_TX_DT] = -sp->w_n[i];
+        if (i == 2) {     /* INS1's heading error turns the residual about up */
+            h[TA_TX_EPS_U] = 1;
+            res[2] -= f->eps_u;
+        }
         scalar(f, 1, h, res[i], ra, &post_a[i]);
     }
     /* z_v = v_hat(t_s) - v1 - w x C1 r = dv(t_s) - a dt_err + [w x] C1 dr,

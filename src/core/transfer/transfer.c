@@ -134,6 +134,12 @@ static void start_filter(ta_tx *f)
     }
     f->var_min[TA_TX_DT] = ta_tx_sq(TA_R(1e-7));
     f->var_max[TA_TX_DT] = ta_tx_sq(TA_R(1));
+    /* INS1's heading error: a Gauss-Markov process held as a random walk bounded at its sigma
+     * (the static states have no dynamics here; over a flight the two differ little) */
+    f->cov.d[TA_TX_EPS_U] = c->master_heading_sigma_deg > 0 ? ta_tx_sq(c->master_heading_sigma_deg * DEG)
+                                                          : ta_tx_sq(TA_R(1e-6) * DEG);
+    f->var_min[TA_TX_EPS_U] = ta_tx_sq(TA_R(1e-6) * DEG);
+    f->var_max[TA_TX_EPS_U] = f->cov.d[TA_TX_EPS_U];
     {   /* at most every 5 ms, and at every sample of a slower IMU */
         const int64_t period = ta_span_us(TA_R(1e6) / c->imu_rate_hz);
         f->hist_every_us = period >= HIST_SPACING_US ? 0 : HIST_SPACING_US;

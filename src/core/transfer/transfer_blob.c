@@ -27,7 +27,7 @@
 #define HEADER TA_BLOB_HEADER
 #define FIRST TA_TX_BG                 /* the kept block of the factors: states FIRST .. NX-1 */
 #define NX TA_TX_NX
-#define N_CFG 29                       /* the configuration's reals (walk_config) */
+#define N_CFG 31                       /* the configuration's reals (walk_config) */
 #define N_REALS (N_CFG + 4 + 1 + 3 + 3 + 3 + (NX - FIRST) + (NX - FIRST) * (NX - FIRST - 1) / 2)
 #define N_WORDS (15 + 2 + 2)           /* the counters, the tag, the time shift */
 #define D_MAX TA_R(1e6)                /* beyond every state's var_max (transfer.c) */
@@ -47,7 +47,8 @@ static const size_t CFG_AT[N_CFG] = {
     CFG(lever_m[1]), CFG(lever_m[2]), CFG(lever_sigma_m), CFG(converged_sigma_arcsec),
     CFG(converged_time_offset_ms), CFG(converged_lever_m), CFG(gate_sigma), CFG(max_gap_s),
     CFG(max_speed_mps), CFG(consistency_window_s),
-    CFG(noise_learn_max), CFG(unaligned_after_s)};
+    CFG(noise_learn_max), CFG(unaligned_after_s), CFG(master_heading_sigma_deg),
+    CFG(master_heading_tau_s)};
 
 static ta_real *cfg_field(ta_tx_config *c, int i)
 {
