@@ -20,7 +20,7 @@ volatile uint32_t ta_fw_filters[TA_BUS_MAX_RX_IDS];
 volatile ta_real ta_fw_estimate[3];
 
 static ta_bus bus;
-static uint8_t flash_page[4096];
+static uint8_t flash_page[8192];
 #if defined(TA_FW_TRANSFER)
 static ta_tx tx;
 #endif

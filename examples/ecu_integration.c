@@ -16,7 +16,7 @@
 #include "twinalign/bus.h"
 
 static ta_bus bus;                   /* the firmware owns it: no heap */
-static uint8_t flash_page[4096];     /* a flash sector set aside for the state blob */
+static uint8_t flash_page[8192];     /* flash set aside for the state blob (4.3 KB in double) */
 static long transmitted;
 
 /* Board-specific stand-in for the CAN receive FIFO: the frames of epoch k of INS ins. */

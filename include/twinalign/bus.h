@@ -233,7 +233,8 @@ typedef void (*ta_bus_step_hook)(void *user, const ta_filter *f, const ta_epoch 
 
 /**
  * The whole service: treat as opaque except for `filter` (read its estimate with
- * ta_get_estimate) and `count`. 18,032 bytes in float, 29,808 in double plus the filter (x86-64).
+ * ta_get_estimate) and `count`. 18,184 bytes in float, 29,984 in double plus the filter (x86-64,
+ * TA_TIME_SHIFT wide).
  */
 typedef struct {
     ta_bus_config cfg;

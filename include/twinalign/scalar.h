@@ -15,8 +15,6 @@ typedef float ta_real;
 #define TA_R(x) ((float)(x))
 #define ta_sin sinf
 #define ta_cos cosf
-#define ta_tan tanf
-#define ta_asin asinf
 #define ta_atan2 atan2f
 #define ta_sqrt sqrtf
 #define ta_fabs fabsf
@@ -27,8 +25,6 @@ typedef double ta_real;
 #define TA_R(x) ((double)(x))
 #define ta_sin sin
 #define ta_cos cos
-#define ta_tan tan
-#define ta_asin asin
 #define ta_atan2 atan2
 #define ta_sqrt sqrt
 #define ta_fabs fabs

@@ -150,6 +150,8 @@ typedef struct {
     uint32_t reopened;   /**< the slave restarted from INS1 (as after a gap): a consistency
                               window with most of its updates gated */
     uint32_t realigned;  /**< the calibration restarted on the time base the coarse search found */
+    uint32_t mount_changes; /**< changes of the slave's mounting or lever arm found (change.c) */
+    uint32_t ins_jumps;  /**< jumps in the data absorbed, the mounting kept (INS1's solution) */
 } ta_tx_counters;
 
 /** A point of the slave's history. */
@@ -168,7 +170,7 @@ typedef struct ta_tx_s {
     /* the time base, kept when the filter restarts (before x) */
     ta_coarse coarse;             /* the coarse search: the IMU's rates against INS1's */
     int64_t shift_us;             /* the IMU's sample tagged t counts as of t - shift */
-    ta_real c1_prev[3][3], v1_prev[3]; /* INS1's last record, for its rates */
+    ta_real c1_prev[3][3];        /* INS1's last record while the coarse search runs, for its rate */
     int64_t t1_prev_us;
     int have1_prev;
     int64_t t_first_us;           /* the first record fused on this time base (UNALIGNED) */
@@ -210,6 +212,8 @@ typedef struct ta_tx_s {
     int64_t t_master_us;    /* the last INS1 record's tag */
     ta_nis nis[2];          /* consistency of the velocity / attitude updates (nis.c) */
     int restart_slave;      /* a lock-out seen: the slave restarts at the next IMU sample */
+    ta_change_watch chg;    /* a jump in the data being told apart (transfer/change.c) */
+    int resumed;            /* restored: the slave's next start tests the mounting (quietly) */
 } ta_tx;
 
 /** The defaults of every "tx." key. */
@@ -270,9 +274,19 @@ int ta_tx_master(ta_tx *f, int64_t t_us, const ta_ins_sample *m);
  * gated_frac[] of its last window: index 0 velocity, 1 attitude, as in the dual filter). A state that is no longer
  * finite never reads as an estimate: angles 0, sigmas pi, not healthy, nothing converged; the
  * next sample or record restarts the filter (priors, the slave stopped; counted restarts).
- * Counters are left zero (ta_tx_counters hold them). O(TA_TX_NX^2).
+ * TA_FLAG_CHANGE_PENDING and TA_FLAG_MOUNT_CHANGED of the change test (ta_tx_get_changes).
+ * The counters the dual filter's mean the same are filled from ta_tx_counters (used = fused,
+ * gated, updates, inconsistent, resets = reopened, rejected_input = rejected, mount_changes,
+ * ins_jumps); the others are zero. O(TA_TX_NX^2).
  */
 int ta_tx_estimate(const ta_tx *f, ta_estimate *out);
+
+/** The changes of the slave's mounting the filter found, most recent first (as ta_get_changes;
+ * a lock-out of a calibrated filter is tested as in the dual-INS filter: the mounting and lever
+ * arm re-opened with the slave's restart, TA_FLAG_CHANGE_PENDING until the data tell a moved
+ * slave from a jump of INS1's solution). Returns how many were written; 0 for NULL arguments or
+ * max <= 0. O(TA_CHANGES_KEPT). */
+int ta_tx_get_changes(const ta_tx *f, ta_change *out, int max);
 
 /** The time base: the IMU's sample tagged t counts as of t - shift [us] (the prior's mean,
  * then what the coarse search found); the time offset of ta_tx_estimate is this plus the dt

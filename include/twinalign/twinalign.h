@@ -134,6 +134,14 @@ enum {
                                        and nothing reads converged while this holds */
     TA_FLAG_GATED = 1u << 9,      /**< more than 10 % of the last window's updates (velocity or
                                        attitude) were rejected by the gate */
+    TA_FLAG_CHANGE_PENDING = 1u << 10, /**< a calibrated filter's data jumped (a group gated
+                                       until re-opened): the mounting, the lever arm and the INS
+                                       error states are being estimated anew until the data tell
+                                       a change of INS2's mounting from a jump of an INS's own
+                                       solution (ta_get_changes); INCONSISTENT is set meanwhile */
+    TA_FLAG_MOUNT_CHANGED = 1u << 11, /**< INS2's mounting (or the lever arm) was found changed
+                                       (ta_counters.mount_changes) and its new value has not
+                                       re-converged yet: nothing reads converged meanwhile */
     TA_FLAG_TIME_UNALIGNED = 1u << 7 /**< the time offset is estimated and not converged after
                                        unaligned_after_s of epochs: the two streams could not be
                                        aligned in time (too little motion, or an offset beyond
@@ -237,7 +245,33 @@ typedef struct {
     uint32_t resets;          /**< velocity or platform-angle states re-opened after a jump */
     uint32_t updates;         /**< scalar updates offered (gated ones included) */
     uint32_t inconsistent;    /**< consistency windows that closed out of their band */
+    uint32_t mount_changes;   /**< changes of INS2's mounting or lever arm detected (change.c) */
+    uint32_t ins_jumps;       /**< jumps of an INS's own solution absorbed, the mounting kept */
 } ta_counters;
+
+/** Changes of the mounting a filter keeps (the last ones; in its state blob). */
+#define TA_CHANGES_KEPT 4
+
+/** A change of INS2's mounting or lever arm noticed in service (ta_get_changes). */
+typedef struct {
+    int64_t t_us;            /**< the epoch the data jumped at (the group was re-opened) */
+    int64_t t_found_us;      /**< the epoch the change was told from a solution jump */
+    ta_real before[3];       /**< dtheta, dgamma, dpsi [rad] calibrated before it */
+    ta_real after[3];        /**< the same, re-estimated: final once reconverged */
+    ta_real lever_before[3]; /**< the lever arm [m] before */
+    ta_real lever_after[3];  /**< and after */
+    uint32_t reconverged;    /**< 1 once the new mounting's sigmas are below the converged ones */
+} ta_change;
+
+/* A filter's test of a jump in its data (math/change.h): part of ta_filter and ta_tx. */
+typedef struct {
+    uint32_t state;           /* 0 none, 1 telling apart, 2 mounting changed (re-converging) */
+    uint32_t quiet;           /* 1: opened by a new time line, no jump to count */
+    int64_t t_us;             /* when the data jumped */
+    ta_real angle[3], sigma[3], lever[3], sigma_lever[3]; /* the calibration before it */
+    uint32_t n;               /* changes found (the last TA_CHANGES_KEPT in kept) */
+    ta_change kept[TA_CHANGES_KEPT];
+} ta_change_watch;
 
 /** The calibration result. */
 typedef struct {
@@ -321,7 +355,7 @@ typedef struct {
 
 /**
  * The filter. Treat as opaque: its layout may change between versions; persist it only
- * through ta_save / ta_restore. 11,768 bytes in double, 6,184 in float (x86-64).
+ * through ta_save / ta_restore. 12,384 bytes in double, 6,560 in float (x86-64).
  */
 typedef struct {
     ta_config cfg;
@@ -348,6 +382,7 @@ typedef struct {
     ta_real acc_lat, acc_alt; /* INS1's latitude and height */
     uint32_t n_vel, n_att, n_f; /* epochs in those sums (n_vel: all of them) */
     ta_real acc_w[5];         /* the residuals' weights summed (1 per epoch unless quantised) */
+    ta_real acc_dvu;          /* INS2's vertical velocity difference summed (vertical_forcing) */
     ta_real qz_prev[2][5];    /* each INS's pitch, roll, heading, v_E, v_N at the last epoch, */
     ta_real qz_nu[2][5];      /* their mean signed change per epoch [LSB], its variance, */
     ta_real qz_var[2][5];
@@ -365,6 +400,7 @@ typedef struct {
     int64_t t_start_us;       /* first epoch of the current calibration (TIME_UNALIGNED) */
     int64_t shift_us;         /* the pairing's time shift the state's dt is relative to */
     ta_nis nis[2];            /* consistency of the velocity / attitude updates (nis.c) */
+    ta_change_watch chg;      /* a jump in the data being told apart (filter/change.c) */
     int initialised;
     int rebase;               /* ta_rebase called: the next epoch re-anchors the time */
     ta_counters count;
@@ -423,6 +459,14 @@ const ta_config *ta_filter_config(const ta_filter *f);
  * Never NaN or Inf: a state that is not finite reads as angles 0, sigma pi, flags
  * INITIALISED only (not healthy, not converged); the next fusion restarts the calibration. */
 void ta_get_estimate(const ta_filter *f, ta_estimate *out);
+
+/** The changes of INS2's mounting the filter found, most recent first: up to max of the last
+ * TA_CHANGES_KEPT into out. Returns how many were written (0 for NULL arguments or max <= 0).
+ * The one being re-estimated (TA_FLAG_MOUNT_CHANGED) has reconverged 0 and its after the
+ * estimate so far. They belong to the calibration: kept in its state blob, forgotten by a
+ * restart after a state that was no longer finite (ta_counters.mount_changes counts on).
+ * O(TA_CHANGES_KEPT). */
+int ta_get_changes(const ta_filter *f, ta_change *out, int max);
 
 /**
  * Compensate INS2's attitude into INS1's body frame with the current estimate:

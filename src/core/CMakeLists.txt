@@ -4,8 +4,8 @@
 # order and never back: math, vendor, settings, filter, time, state, transfer, bus.
 set(TA_CORE_SOURCES
   # math: rotations, the earth model, UD factors, INS samples interpolated, finiteness, the
-  # consistency monitor's NIS test
-  math/numeric.c math/rotation.c math/earth.c math/ud.c math/interp.c math/nis.c
+  # consistency monitor's NIS test, the test of a jump in the data (change.c)
+  math/numeric.c math/rotation.c math/earth.c math/ud.c math/interp.c math/nis.c math/change.c
   # vendor: what the vendor profiles share (their IDs, resolutions, angle and time helpers)
   vendor/common.c
   # settings: the key table (key_rows.h): each group's numbers and rules (filter_keys.c, bus_keys.c,
@@ -14,7 +14,7 @@ set(TA_CORE_SOURCES
   settings/key_text.c settings/config.c
   # filter: the dual-INS filter (step, noise model, measurements, models, estimate, rounding weights)
   filter/filter.c filter/noise.c filter/measurement.c filter/model.c filter/estimate.c
-  filter/quantisation.c
+  filter/quantisation.c filter/change.c
   # time: INS2 paired to INS1's time tags, the coarse time search
   time/pair.c time/coarse.c
   # state: the blob walk and the dual-INS filter's state blob
@@ -22,7 +22,7 @@ set(TA_CORE_SOURCES
   # transfer: transfer alignment (INS2 a raw IMU): samples and records, covariance, the slave's
   # history, fusion, estimate, the slave's strapdown, its blob
   transfer/transfer.c transfer/covariance.c transfer/history.c transfer/fusion.c
-  transfer/estimate.c transfer/strapdown.c transfer/transfer_blob.c
+  transfer/estimate.c transfer/strapdown.c transfer/transfer_blob.c transfer/change.c
   # bus: CAN frames in and out: routing and liveness (bus.c), the contract's assembly, vendor
   # groups, an epoch paired and stepped, the outputs, the receive IDs, the attach calls of the
   # optional parts (transfer filter, vendor profiles); the twinalign contract's codec

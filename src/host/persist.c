@@ -182,3 +182,29 @@ int ta_tx_state_load(const char *path, const ta_tx_config *cfg, ta_tx *f, char *
     *f = trial;
     return 1;
 }
+
+int ta_state_read_any(const char *path, ta_filter *f, ta_tx *tx, char *why, size_t len)
+{
+    static uint8_t blob[BLOB_MAX + 1];
+    size_t n = 0;
+    const int got = read_blob(path, blob, sizeof blob, &n, why, len);
+    ta_status st;
+    if (got <= 0) {
+        if (got == 0) {
+            snprintf(why, len, "no such file");
+        }
+        return -1;
+    }
+    if (n >= 4 && memcmp(blob, "TATX", 4) == 0) {
+        if (too_long(n, ta_tx_blob_size(), why, len) ||
+            refused((ta_status)ta_tx_restore(tx, blob, n), n, ta_tx_blob_size(), why, len) != 0) {
+            return -1;
+        }
+        return 2;
+    }
+    st = ta_restore(f, blob, n);
+    if (too_long(n, ta_blob_size(), why, len) || refused(st, n, ta_blob_size(), why, len) != 0) {
+        return -1;
+    }
+    return 1;
+}

@@ -30,4 +30,8 @@ int ta_tx_state_save(const char *path, const ta_tx *f, char *err, size_t errlen)
  */
 int ta_tx_state_load(const char *path, const ta_tx_config *cfg, ta_tx *f, char *why, size_t len);
 
+/** Read path, a dual-INS state (ta_save: into f, returns 1) or a transfer calibration
+ * (ta_tx_save: into tx, returns 2), whatever settings it was saved with; -1 with why set. */
+int ta_state_read_any(const char *path, ta_filter *f, ta_tx *tx, char *why, size_t len);
+
 #endif

@@ -16,7 +16,7 @@ extern const char *const prog;
 
 /* What the command line asked for. */
 typedef struct {
-    const char *in1, *in2, *imu2, *out, *model, *config, *log, *out_log, *state_out;
+    const char *in1, *in2, *imu2, *out, *model, *config, *log, *out_log, *state_out, *state_in, *show_state;
     const char *sets[64];
     int nsets, lenient, quiet, print_config, rate_set;
     double rate; /* estimate rows per second, CSV mode */
@@ -56,12 +56,17 @@ void write_row(FILE *fp, const ta_estimate *e);
 /* The summary's last lines: model, health, the three angles, time offset and lever arm. */
 void print_consistency(const ta_estimate *e);
 void print_estimate(const ta_settings *s, const ta_estimate *est);
+void print_changes(const ta_filter *f, const ta_estimate *e);
+void print_changes_transfer(const ta_tx *f, const ta_estimate *e);
+int show_state(const char *path);
 
 /* Nonzero, with a message, if the final estimate is not healthy (the run then exits 1). */
 int final_unhealthy(const ta_estimate *est);
 
 /* The dual-INS calibration to path (NULL: nothing). Returns 0, or 1 with a message. */
 int save_final(const ta_filter *f, const char *path);
+int resume_state(ta_filter *f, const char *path);
+int resume_state_transfer(ta_tx *f, const char *path);
 
 /* The common columns of an estimate row, without the line's end. */
 void write_fields(FILE *fp, const ta_estimate *e);
@@ -78,7 +83,7 @@ void print_transfer_estimate(const ta_tx *f, const ta_settings *s);
  * every fused record); the calibration saved to state_out (NULL: not) when the run succeeds.
  * Returns the exit status. */
 int run_transfer(const ta_settings *s, const char *ins1, const char *imu2, const char *out,
-                 const char *state_out, double rate, int quiet);
+                 const char *state_out, const char *state_in, double rate, int quiet);
 
 /* The transfer calibration to path (NULL: nothing). Returns 0, or 1 with a message. */
 int save_final_transfer(const ta_tx *f, const char *path);

@@ -81,6 +81,7 @@ static void print_csv_summary(const csv_run *r, const ta_settings *s, const ta_e
            (unsigned long)c->interpolated, (unsigned long)c->unpaired, r->rejected, r->gaps,
            (unsigned long)est->count.gated);
     print_estimate(s, est);
+    print_changes(&r->f, est);
 }
 
 /* Every INS1 row, with INS2 fed ahead of it, through the pairing and the filter. Returns 0, or
@@ -120,6 +121,12 @@ int run_csv(const ta_settings *s, const runner_opts *o)
         ta_pair_time_config(&r.pair, &s->filter) != TA_OK) {
         fprintf(stderr, "%s: invalid configuration\n", prog);
         return 2;
+    }
+    if (resume_state(&r.f, o->state_in) != 0) {
+        return 1;
+    }
+    if (o->state_in != NULL) {  /* the offset resumed is relative to the shift it was paired with */
+        (void)ta_pair_set_shift(&r.pair, ta_time_shift(&r.f));
     }
     if (ta_csv_open(&r.r1, o->in1) != 0) {
         fprintf(stderr, "%s: %s\n", prog, r.r1.err);

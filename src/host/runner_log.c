@@ -188,6 +188,9 @@ static void print_log_summary(const log_run *r, const ta_settings *s, const ta_e
            r->rows.steps, r->rows.step_errors, r->rows.gaps, (unsigned long)est->count.gated,
            (unsigned long)c->outputs);
     print_estimate(s, est);
+    if (r->rows.tx == NULL) {
+        print_changes(&r->bus.filter, est);
+    }
 }
 
 static int epochs_missing(const ta_bus *b)
@@ -267,6 +270,13 @@ int run_log(const ta_settings *s, const runner_opts *o)
             return 2;
         }
         r.rows.tx = &r.tx;
+    }
+    if (r.rows.tx != NULL ? resume_state_transfer(&r.tx, o->state_in) != 0
+                          : resume_state(&r.bus.filter, o->state_in) != 0) {
+        return 1;
+    }
+    if (o->state_in != NULL) {
+        ta_bus_report(&r.bus, TA_BUS_HOST_RESUMED, 0);
     }
     r.rows.every = s->bus.out_period_us == 0;
     ta_bus_set_hook(&r.bus, on_step, &r.rows);

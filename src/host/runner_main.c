@@ -35,6 +35,11 @@ static void usage(FILE *fp)
             "  --lenient          with --log: skip and count malformed lines instead of failing\n"
             "  --state-out FILE   save the final calibration state (twinalignd --state-file reads it;\n"
             "                     in transfer alignment the calibration of ta_tx_save)\n"
+            "  --state-in FILE    resume a saved calibration first, as twinalignd does (the same\n"
+            "                     settings; the mounting re-tested against the data: a changed\n"
+            "                     one is found, counted in mount_changes, and estimated anew)\n"
+            "  --show-state FILE  print what a state file holds (either filter's: estimate,\n"
+            "                     counters, the changes of the mounting it found) and exit\n"
             "  --model dcm|paper  attitude measurement model (default dcm)\n"
             "  --config FILE      filter configuration, 'key = value' lines\n"
             "  --set KEY=VALUE    one configuration key (repeatable; after --config)\n"
@@ -48,7 +53,8 @@ static void usage(FILE *fp)
             "sigma_dtheta_arcsec,sigma_dgamma_arcsec,sigma_dpsi_arcsec,converged,healthy,gated,rejected,\n"
             "time_offset_ms,sigma_time_offset_ms,lever_x_m,lever_y_m,lever_z_m,sigma_lever_x_m,\n"
             "sigma_lever_y_m,sigma_lever_z_m,conv_time,conv_lever,time_unaligned,inconsistent,\n"
-            "nis_vel,nis_att,gated_pct_vel,gated_pct_att,noise_vel_mps,noise_att_arcsec\n"
+            "nis_vel,nis_att,gated_pct_vel,gated_pct_att,noise_vel_mps,noise_att_arcsec,\n"
+            "mount_changes,ins_jumps\n"
             "(converged: bit 0 dtheta, 1 dgamma, 2 dpsi; a sigma of 0: held at its configured value). Outputs are written under NAME.tmp and\n"
             "renamed when the run succeeds: a failed run leaves none. Exit status: 0 ok; 1 input\n"
             "error, or no epoch paired or accepted; 2 usage or configuration error.\n"
@@ -70,6 +76,8 @@ static int parse_cli(int argc, char **argv, runner_opts *o)
         {"rate", required_argument, 0, 'r'}, {"print-config", no_argument, 0, 'p'},
         {"log", required_argument, 0, 'l'},  {"out-log", required_argument, 0, 'L'},
         {"lenient", no_argument, 0, 'n'},  {"state-out", required_argument, 0, 'S'},
+        {"state-in", required_argument, 0, 'R'},
+        {"show-state", required_argument, 0, 'W'},
         {"quiet", no_argument, 0, 'q'},      {"help", no_argument, 0, 'h'},
         {0, 0, 0, 0}};
     int c;
@@ -106,6 +114,8 @@ static int parse_cli(int argc, char **argv, runner_opts *o)
         case 'L': o->out_log = optarg; break;
         case 'n': o->lenient = 1; break;
         case 'S': o->state_out = optarg; break;
+        case 'R': o->state_in = optarg; break;
+        case 'W': o->show_state = optarg; break;
         case 'q': o->quiet = 1; break;
         case 'h': usage(stdout); return 0;
         default: usage(stderr); return 2;
@@ -170,6 +180,13 @@ int main(int argc, char **argv)
     if (rc >= 0) {
         return rc;
     }
+    if (o.show_state != NULL) {
+        if (o.in1 != NULL || o.in2 != NULL || o.imu2 != NULL || o.log != NULL) {
+            fprintf(stderr, "%s: --show-state FILE goes alone (it runs nothing)\n", prog);
+            return 2;
+        }
+        return show_state(o.show_state);
+    }
     if ((rc = load_settings(&o, &settings)) >= 0) {
         return rc;
     }
@@ -185,9 +202,14 @@ int main(int argc, char **argv)
         same_file(o.state_out, "--state-out", o.log, "--log")) {
         return 2;
     }
+    if (o.state_in != NULL && o.in1 == NULL && o.log == NULL) {
+        fprintf(stderr, "%s: --state-in resumes a run: give its inputs (--ins1 and --ins2 or "
+                "--imu2, or --log)\n", prog);
+        return 2;
+    }
     if (o.imu2 != NULL) {
         if (o.in2 != NULL || o.log != NULL || o.out_log != NULL || o.lenient) {
-            fprintf(stderr, "%s: --imu2 goes with --ins1, --out and --state-out only (no --ins2, "
+            fprintf(stderr, "%s: --imu2 goes with --ins1, --out, --state-out and --state-in only (no --ins2, "
                     "--log, --out-log, --lenient)\n", prog);
             return 2;
         }
@@ -199,7 +221,7 @@ int main(int argc, char **argv)
             same_file(o.state_out, "--state-out", o.imu2, "--imu2")) {
             return 2;
         }
-        return run_transfer(&settings, o.in1, o.imu2, o.out, o.state_out, o.rate, o.quiet);
+        return run_transfer(&settings, o.in1, o.imu2, o.out, o.state_out, o.state_in, o.rate, o.quiet);
     }
     if (o.log != NULL) {
         if (o.in1 != NULL || o.in2 != NULL) {

@@ -28,6 +28,7 @@ void write_fields(FILE *fp, const ta_estimate *e)
             (double)e->nis[0], (double)e->nis[1], 100.0 * (double)e->gated_frac[0],
             100.0 * (double)e->gated_frac[1], (double)e->noise[0],
             (double)e->noise[1] * ARCSEC_PER_RAD);
+    fprintf(fp, ",%lu,%lu", (unsigned long)e->count.mount_changes, (unsigned long)e->count.ins_jumps);
 }
 
 void write_row(FILE *fp, const ta_estimate *e)
@@ -41,6 +42,40 @@ int save_final(const ta_filter *f, const char *path)
     char err[512];
     if (path != NULL && ta_state_save(path, f, err, sizeof err) != 0) {
         fprintf(stderr, "%s: --state-out: %s\n", prog, err);
+        return 1;
+    }
+    return 0;
+}
+
+/* --state-in: a saved calibration resumed as twinalignd resumes it (a new time line: the INS
+ * error states, the mounting and the lever arm re-opened until the data confirm the mounting or
+ * find it changed, change.c). The filter must run with the settings it was saved with. */
+int resume_state(ta_filter *f, const char *path)
+{
+    char why[256];
+    int got;
+    if (path == NULL) {
+        return 0;
+    }
+    got = ta_state_load(path, ta_filter_config(f), f, why, sizeof why);
+    if (got <= 0) {
+        fprintf(stderr, "%s: --state-in %s: %s\n", prog, path, got == 0 ? "no such file" : why);
+        return 1;
+    }
+    (void)ta_rebase(f);
+    return 0;
+}
+
+int resume_state_transfer(ta_tx *f, const char *path)
+{
+    char why[256];
+    int got;
+    if (path == NULL) {
+        return 0;
+    }
+    got = ta_tx_state_load(path, &f->cfg, f, why, sizeof why);
+    if (got <= 0) {
+        fprintf(stderr, "%s: --state-in %s: %s\n", prog, path, got == 0 ? "no such file" : why);
         return 1;
     }
     return 0;
@@ -132,7 +167,7 @@ int same_file(const char *out, const char *what, const char *in, const char *in_
                    "time_offset_ms,sigma_time_offset_ms,lever_x_m,lever_y_m,lever_z_m," \
                    "sigma_lever_x_m,sigma_lever_y_m,sigma_lever_z_m,conv_time,conv_lever," \
                    "time_unaligned,inconsistent,nis_vel,nis_att,gated_pct_vel,gated_pct_att," \
-                   "noise_vel_mps,noise_att_arcsec"
+                   "noise_vel_mps,noise_att_arcsec,mount_changes,ins_jumps"
 
 /* The estimate CSV: stdout for "-"; NULL with a message if it cannot be written. */
 FILE *open_estimate_with(out_file *o, const char *out, const char *more_columns)
@@ -166,13 +201,97 @@ void print_consistency(const ta_estimate *e)
     printf("noise in use (learnt from the data, never below the configured): velocity %.4f m/s, "
            "attitude %.2f arcsec\n",
            (double)e->noise[0], (double)e->noise[1] * ARCSEC_PER_RAD);
-    if (flags & TA_FLAG_INCONSISTENT) {
+    if (flags & TA_FLAG_CHANGE_PENDING) {
+        printf("CHANGE PENDING: the data jumped; the mounting is being estimated anew until the "
+               "data tell a moved mounting from a jump of an INS's solution (a turn settles "
+               "it): no axis reads converged\n");
+    } else if (flags & TA_FLAG_INCONSISTENT) {
         printf("INCONSISTENT: the innovations are larger than the estimate's sigmas allow (INS "
                "noise set too low, or a model that does not fit the data): no axis reads "
                "converged\n");
     } else if (flags & TA_FLAG_GATED) {
         printf("GATED: more than 10 %% of the last window's updates were rejected by the gate\n");
     }
+}
+
+/* The changes in service a filter found (change.c), most recent last. */
+static void print_change_list(const ta_change *c, int n, const ta_estimate *e, const char *unit)
+{
+    int i;
+    printf("changes: %lu of %s mounting found, %lu jumps of an INS's solution absorbed%s\n",
+           (unsigned long)e->count.mount_changes, unit, (unsigned long)e->count.ins_jumps,
+           (e->flags & TA_FLAG_MOUNT_CHANGED) ? "; MOUNT CHANGED, the new one not re-converged" : "");
+    for (i = n - 1; i >= 0; --i) {
+        printf("  at %.1f s (found at %.1f s): %.2f %.2f %.2f -> %.2f %.2f %.2f arcsec, lever arm "
+               "%.3f %.3f %.3f -> %.3f %.3f %.3f m%s\n", (double)c[i].t_us * 1e-6,
+               (double)c[i].t_found_us * 1e-6, (double)c[i].before[0] * ARCSEC_PER_RAD,
+               (double)c[i].before[1] * ARCSEC_PER_RAD, (double)c[i].before[2] * ARCSEC_PER_RAD,
+               (double)c[i].after[0] * ARCSEC_PER_RAD, (double)c[i].after[1] * ARCSEC_PER_RAD,
+               (double)c[i].after[2] * ARCSEC_PER_RAD, (double)c[i].lever_before[0],
+               (double)c[i].lever_before[1], (double)c[i].lever_before[2],
+               (double)c[i].lever_after[0], (double)c[i].lever_after[1],
+               (double)c[i].lever_after[2], c[i].reconverged ? "" : " (re-estimating)");
+    }
+}
+
+void print_changes(const ta_filter *f, const ta_estimate *e)
+{
+    ta_change c[TA_CHANGES_KEPT];
+    print_change_list(c, ta_get_changes(f, c, TA_CHANGES_KEPT), e, "INS2's");
+}
+
+void print_changes_transfer(const ta_tx *f, const ta_estimate *e)
+{
+    ta_change c[TA_CHANGES_KEPT];
+    print_change_list(c, ta_tx_get_changes(f, c, TA_CHANGES_KEPT), e, "the slave's");
+}
+
+/* --show-state: what a state file holds (either filter's), its changes in service last. */
+int show_state(const char *path)
+{
+    static ta_filter f;
+    static ta_tx tx;
+    static const char *axis[3] = {"dtheta", "dgamma", "dpsi"};
+    char why[256];
+    ta_estimate e;
+    int i;
+    const int kind = ta_state_read_any(path, &f, &tx, why, sizeof why);
+    if (kind < 0) {
+        fprintf(stderr, "%s: --show-state %s: %s\n", prog, path, why);
+        return 1;
+    }
+    if (kind == 2) {
+        (void)ta_tx_estimate(&tx, &e);
+    } else {
+        ta_get_estimate(&f, &e);
+    }
+    printf("%s: %s, %s, %zu bytes; last %s at %.6f s\n", path,
+           kind == 2 ? "transfer-alignment calibration (ta_tx_save)" : "dual-INS state (ta_save)",
+           sizeof(ta_real) == sizeof(float) ? "float" : "double",
+           kind == 2 ? ta_tx_blob_size() : ta_blob_size(),
+           kind == 2 ? "fusion" : "epoch", (double)e.t_us * 1e-6);
+    for (i = 0; i < 3; ++i) {
+        printf("%-7s %12.4f arcsec  sigma %8.4f  %s\n", axis[i],
+               (double)e.angle[i] * ARCSEC_PER_RAD, (double)e.sigma[i] * ARCSEC_PER_RAD,
+               (e.flags & (TA_FLAG_CONV_THETA << i)) ? "converged" : "not converged");
+    }
+    printf("time offset %9.4f ms  sigma %8.4f; lever arm %.4f %.4f %.4f m  sigma %.4f %.4f %.4f\n",
+           (double)e.time_offset * 1e3, (double)e.sigma_time_offset * 1e3, (double)e.lever[0],
+           (double)e.lever[1], (double)e.lever[2], (double)e.sigma_lever[0],
+           (double)e.sigma_lever[1], (double)e.sigma_lever[2]);
+    printf("%s%s%s%s; %lu updates (%lu gated), %lu windows out of band, %lu re-opened\n",
+           (e.flags & TA_FLAG_HEALTHY) ? "healthy" : "NOT healthy",
+           (e.flags & TA_FLAG_CHANGE_PENDING) ? ", CHANGE PENDING" : "",
+           (e.flags & TA_FLAG_MOUNT_CHANGED) ? ", MOUNT CHANGED" : "",
+           (e.flags & TA_FLAG_INCONSISTENT) ? ", inconsistent" : "",
+           (unsigned long)e.count.updates, (unsigned long)e.count.gated,
+           (unsigned long)e.count.inconsistent, (unsigned long)e.count.resets);
+    if (kind == 2) {
+        print_changes_transfer(&tx, &e);
+    } else {
+        print_changes(&f, &e);
+    }
+    return 0;
 }
 
 /* The summary's last lines: model, health, consistency, the three angles. */

@@ -32,12 +32,6 @@ typedef struct {
 void transfer_estimate(const ta_tx *f, ta_estimate *e)
 {
     ta_tx_estimate(f, e);
-    e->count.gated = f->count.gated;
-    e->count.updates = f->count.updates;
-    e->count.inconsistent = f->count.inconsistent;
-    e->count.resets = f->count.reopened;
-    e->count.rejected_input = f->count.rejected;
-    e->count.used = f->count.fused;
 }
 
 void write_transfer_row(FILE *fo, const ta_tx *f)
@@ -197,7 +191,7 @@ static int feed(tx_run *r)
 }
 
 int run_transfer(const ta_settings *s, const char *ins1, const char *imu2, const char *out,
-                 const char *state_out, double rate, int quiet)
+                 const char *state_out, const char *state_in, double rate, int quiet)
 {
     static tx_run r;
     out_file est_out;
@@ -207,6 +201,9 @@ int run_transfer(const ta_settings *s, const char *ins1, const char *imu2, const
         fprintf(stderr, "%s: invalid transfer configuration: %s\n", prog,
                 ta_tx_config_problem(&s->tx));
         return 2;
+    }
+    if (resume_state_transfer(&r.f, state_in) != 0) {
+        return 1;
     }
     if (ta_csv_open(&r.r1, ins1) != 0) {
         fprintf(stderr, "%s: %s\n", prog, r.r1.err);

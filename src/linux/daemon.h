@@ -63,5 +63,6 @@ void daemon_resume_state(int reset);
 void daemon_check_state_dir(void);
 void daemon_on_step(void *user, const ta_filter *f, const ta_epoch *e, ta_status st);
 void daemon_log_status(const char *head);
+void daemon_log_changes(void);
 
 #endif

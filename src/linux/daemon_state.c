@@ -53,9 +53,9 @@ void daemon_resume_state(int reset)
     } else {   /* compared with the configuration in effect: the bus adds a vendor's resolution */
         const ta_config in_effect = *ta_filter_config(&D.bus.filter);
         got = ta_state_load(D.o.state_file, &in_effect, &D.bus.filter, why, sizeof why);
-        if (got > 0) {
-            (void)ta_rebase(&D.bus.filter);
+        if (got > 0) {   /* the calibration as saved; the new time line then re-tests it */
             ta_get_estimate(&D.bus.filter, &e);
+            (void)ta_rebase(&D.bus.filter);
         }
     }
     if (got > 0) {

@@ -1,6 +1,7 @@
 # Every core test is built and run once per scalar type.
 set(TA_CORE_TESTS
   test_rotation
+  test_numeric
   test_model
   test_ud
   test_nis

@@ -211,18 +211,21 @@ static void test_blob_layout_is_stable(void **state)
     ta_real r;
     const size_t reals = 21 + 9 + 4 + TA_NX + TA_NX * (TA_NX - 1) / 2 + TA_NX + 4 + 3 + (TA_NX - TA_NY) +
                          3 + 5 + 3 + 3 + 9 + 9 + 2 + 8 + 3 + 9 + 3 + 6 + 5 + 30 +
-                         2 + 2 * 10;  /* version 6: consistency_window_s, noise_learn_max, the
-                                         two monitors */
+                         2 + 2 * 10 +  /* version 6: consistency_window_s, noise_learn_max,
+                                          the two monitors */
+                         1 + 12 + 12 * TA_CHANGES_KEPT; /* version 7: the vertical difference, a
+                                                            change open, those found */
     (void)state;
     assert_int_equal(ta_blob_size(), 8 + reals * sizeof(ta_real) +
-                     4 * (2 + 10 + 9 + 9 + 1 + 10 * TA_QZ_PERIODS + 2 + 2 * (5 + 2)) + 4);
+                     4 * (2 + 10 + 9 + 9 + 1 + 10 * TA_QZ_PERIODS + 2 + 2 * (5 + 2) +
+                          2 + 2 + 2 + 1 + 5 * TA_CHANGES_KEPT) + 4);
     ta_config_default(&c);
     c.model = TA_MODEL_PAPER;
     c.fuse_every = 3;
     c.gyro_bias_dph[1] = TA_R(0.25);
     assert_int_equal(ta_init(&f, &c), TA_OK);
     assert_int_equal(ta_save(&f, buf, sizeof buf), ta_blob_size());
-    assert_memory_equal(buf, "TAFS\x06\x00", 6);            /* version 6 */
+    assert_memory_equal(buf, "TAFS\x07\x00", 6);            /* version 7 */
     memcpy(&r, buf + 8, sizeof r);
     assert_true(r == 200);                                  /* rate_hz first */
     memcpy(&r, buf + 8 + 3 * sizeof r, sizeof r);

@@ -93,9 +93,9 @@ static void test_round_trip(void **state)
             }
         }
         ta_dcm_to_euler(&c, &psi, &theta, &gamma);
-        /* near pitch 80 deg, asin loses digits: tolerance scales with 1/cos(theta) */
+        /* pitch from atan2 (not asin): full precision up to 80 deg, yaw and roll 1/cos(theta) */
+        assert_close(theta, cases[i][1] * DEG, 4 * TA_TEST_TOL);
         assert_close(psi, cases[i][0] * DEG, 40 * TA_TEST_TOL);
-        assert_close(theta, cases[i][1] * DEG, 40 * TA_TEST_TOL);
         assert_close(gamma, cases[i][2] * DEG, 40 * TA_TEST_TOL);
     }
 }

@@ -57,10 +57,18 @@ def test_accuracy_bar_dcm_double(paper_results, work):
     assert np.all(worst < 1.0)
 
 
+# dpsi's sigma rests on the attitude differences, whose configured noise (1 arcsec, 1 mm/s: the
+# filter never takes data to be better than configured) is far above the simulated outputs': its
+# NEES sits below the band since the vertical velocity difference is a known input (0.16 over
+# ten seeds; before, 0.44, the unmodelled coupling's error filling the gap). Pessimistic is
+# allowed there; overconfident nowhere.
+NEES_LOW = np.array([0.2, 0.2, 0.05])
+
+
 def test_sigma_is_consistent_with_the_errors(paper_results):
     for key in (("dcm", "double"), ("dcm", "float")):
         nees = np.array(paper_results[key]["nees_after_100s"])
-        assert np.all((nees > 0.2) & (nees < 3.0)), (key, nees)
+        assert np.all((nees > NEES_LOW) & (nees < 3.0)), (key, nees)
 
 
 def test_paper_model_converges_and_its_gap_is_small_here(paper_results):
@@ -99,7 +107,7 @@ def test_the_batched_fusion_keeps_every_epochs_information(paper_results, work, 
             gap = np.abs(estimate.at_time(tb, eb, t) - estimate.at_time(te, ee, t))
             assert np.all(gap < 0.015), (t, gap)
     nees = np.array(m_base["nees"][600.0])
-    assert np.all((nees > lo) & (nees < hi)), (nees, lo, hi)
+    assert np.all((nees > np.array([lo, lo, NEES_LOW[2]])) & (nees < hi)), (nees, lo, hi)
 
 
 def test_float_follows_double(work, paper_results):

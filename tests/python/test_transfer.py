@@ -161,8 +161,10 @@ def test_from_a_capture_through_the_bus_layer(tmp_path):
     assert r.returncode == 0, r.stderr
     blob = (tmp_path / "s.state").read_bytes()
     # header, 150 reals (31 settings, q, dt, r, two biases, 14 variances, 91 factor entries),
-    # 15 counters, the tag and the time shift, CRC
-    assert blob[:4] == b"TATX" and len(blob) == 8 + 150 * blob[6] + 4 * 19 + 4
+    # 17 counters, the tag and the time shift; the change watch (12 reals, 5 words, and 12 reals
+    # and 5 words for each of the 4 changes kept); CRC
+    assert blob[:4] == b"TATX" and blob[4] == 3
+    assert len(blob) == 8 + (150 + 12 + 12 * 4) * blob[6] + 4 * (21 + 5 + 5 * 4) + 4
     r = subprocess.run([exe, "--ins1", tmp_path / "ins1.csv", "--imu2", tmp_path / "imu2.csv",
                         "--out", tmp_path / "c2.csv", "--state-out", tmp_path / "c.state", "-q"],
                        capture_output=True, text=True)

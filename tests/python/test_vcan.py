@@ -342,9 +342,11 @@ def test_r8_transfer_alignment_live_equals_offline(runs):
 
 def test_r8b_transfer_calibration_resumed(runs):
     """The daemon in transfer mode restarted on the state file r8 left: it says it resumed, with
-    r8's final estimate; its first outputs already carry r8's uncertainty (a start from scratch
-    has a 3 deg prior), the status says Resumed, the slave starts anew on the new time line
-    (every INS1 record of the 20 s fused), and the estimate stays within 1 arcmin of the truth."""
+    r8's final estimate and uncertainty; the status says Resumed, the slave starts anew on the new
+    time line (every INS1 record of the 20 s fused), and the estimate stays within 1 arcmin of the
+    truth. Its first outputs carry r8's angles: either with r8's uncertainty, or, the mounting
+    being re-tested on the new time line (a slave refitted while the daemon was off), flagged
+    Change_Pending (inconsistent) rather than converged."""
     data, out = runs
     n = notes(out, "r8b")
     assert n["player_exit"] == 0 and n["daemon_exit"] == 0
@@ -368,6 +370,8 @@ def test_r8b_transfer_calibration_resumed(runs):
     print(f"\nr8b: resumed at {resumed} (r8 ended at {r8}), first output sigma {sig0}, "
           f"{fused} records fused, final {live}, truth error {live - t} arcsec")
     assert np.all(np.abs(resumed - r8) <= 0.5)   # its last output, and any fusion after it
-    assert max(sig0) < 60.0
+    ang0 = np.array([first[f"{a}_arcsec"] for a in ("dtheta", "dgamma", "dpsi")])
+    assert np.all(np.abs(ang0 - r8) <= 60.0)
+    assert max(sig0) < 60.0 or (first["inconsistent"] == 1 and first["converged"] == 0)
     assert fused >= 195
     assert np.all(np.abs(live - t) <= 60.0)

@@ -110,6 +110,9 @@ def problems(est, i):
     for k, a in enumerate(estimate.AXES):
         if not conv & (1 << k):
             why.append(f"{a} not converged (sigma {est[f'sigma_{a}_arcsec'][i]:.3g} arcsec)")
+    if conv & 7 != 7 and "mount_changes" in est and int(est["mount_changes"][i]) > 0:
+        why.append(f"INS2's mounting changed (mount_changes {int(est['mount_changes'][i])}) "
+                   "and the new one has not re-converged")
     if "healthy" in est and not int(est["healthy"][i]):
         why.append("the filter is not healthy")
     if "time_unaligned" in est and int(est["time_unaligned"][i]):

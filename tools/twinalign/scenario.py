@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
 
+from . import events as events_mod
 from .imu import ImuErrors
 from .trajectory import Initial, Profile, Segment
 
@@ -76,6 +77,7 @@ class Scenario:
     ins: tuple = field(default_factory=tuple)   # (InsConfig, InsConfig)
     transfer: object = None          # Transfer: INS2 is a raw IMU (transfer-alignment mode)
     source: dict = field(default_factory=dict)  # the validated document, for truth.json
+    events: tuple = ()               # events.Event: changes during the drive, by time
 
     @property
     def profile(self):
@@ -232,7 +234,7 @@ def _segment(doc, where):
 
 _TOP_KEYS = {"name", "description", "imu_rate_hz", "output_rate_hz", "initial", "segments",
              "misalignment_deg", "lever_arm_m", "time_offset_s", "vertical_damping", "ins1", "ins2",
-             "transfer"}
+             "transfer", "events"}
 
 
 def _transfer(doc, imu_rate, out_rate):
@@ -295,6 +297,9 @@ def parse(doc, name="scenario"):
     if not isinstance(enabled, bool):
         raise ScenarioError("vertical_damping.enabled", f"expected true or false, got {enabled!r}")
     tau = _number(damp, "time_constant_s", "vertical_damping", default=20.0, positive=True)
+    transfer = _transfer(doc, imu_rate, out_rate)
+    duration = sum(sg.duration for sg in segments)
+    evs = events_mod.parse(doc, duration, transfer is not None, ScenarioError, _number, _vector)
     desc = doc.get("description", "")
     if not isinstance(desc, str):
         raise ScenarioError("description", "expected a string")
@@ -306,8 +311,7 @@ def parse(doc, name="scenario"):
         time_offset_s=_number(doc, "time_offset_s", "", default=0.0, minimum=-1.0, maximum=1.0),
         damping_tau_s=tau if enabled else None,
         ins=(_ins(doc, "ins1"), _ins(doc, "ins2")),
-        transfer=_transfer(doc, imu_rate, out_rate),
-        source=doc)
+        transfer=transfer, source=doc, events=evs)
 
 
 def _check_motion(segments, initial):
@@ -347,8 +351,33 @@ def preset_text(name):
     return resources.files("twinalign").joinpath("scenarios", f"{name}.json").read_text()
 
 
-def load(spec):
-    """A preset name or a file path -> Scenario. Raises ScenarioError."""
+def event_spec(text):
+    """An event from the command line: "TYPE key=value ..." (lists comma-separated), e.g.
+    "mount_step t_s=300 step_arcsec=108,-72,360" -> the scenario document's form."""
+    words = text.split()
+    if not words:
+        raise ScenarioError("--event", "empty")
+    ev = {"type": words[0]}
+    for w in words[1:]:
+        key, eq, val = w.partition("=")
+        if not eq or not key:
+            raise ScenarioError(f"--event {words[0]}", f"expected key=value, got {w!r}")
+        try:
+            nums = [float(x) for x in val.split(",")]
+        except ValueError:
+            raise ScenarioError(f"--event {words[0]}.{key}", f"expected numbers, got {val!r}") from None
+        ev[key] = nums if "," in val else (int(nums[0]) if key == "ins" else nums[0])
+    return ev
+
+
+def load(spec, extra_events=()):
+    """A preset name or a file path -> Scenario, with extra events (documents, event_spec)
+    appended to its own. Raises ScenarioError."""
     if spec in PRESETS and not Path(spec).is_file():
-        return parse(json.loads(preset_text(spec)), name=spec)
-    return parse(load_document(spec), name=Path(spec).stem)
+        doc, name = json.loads(preset_text(spec)), spec
+    else:
+        doc, name = load_document(spec), Path(spec).stem
+    if extra_events and isinstance(doc, dict):
+        doc = dict(doc)
+        doc["events"] = list(doc.get("events", [])) + list(extra_events)
+    return parse(doc, name=name)

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import imu as imu_model
-from . import ins_csv, strapdown, trajectory
+from . import events, ins_csv, strapdown, trajectory
 from .rotation import dcm_to_attitude, misalignment_to_dcm, rotvec_to_dcm
 
 ARCSEC = math.pi / (180.0 * 3600.0)
@@ -46,7 +46,10 @@ def rates(sc):
     return ratio, n_sub, ratio // n_sub
 
 
-def _run_ins(lat, lon, alt, v_n, c_bn, dtheta, dvel, sc, ins_cfg, rng, ideal):
+def _run_ins(lat, lon, alt, v_n, c_bn, dtheta, dvel, sc, ins_cfg, rng, ideal, jumps=(), t_out=None):
+    """Mechanise one INS from its corrupted increments; jumps (events.Event, ins_jump) step
+    its solution at their times (t_out: the output epochs' true times), and it navigates on
+    from the jumped state."""
     ratio, n_sub, decim = rates(sc)
     dt = 1.0 / sc.imu_rate_hz
     if ideal:
@@ -55,13 +58,55 @@ def _run_ins(lat, lon, alt, v_n, c_bn, dtheta, dvel, sc, ins_cfg, rng, ideal):
         dth, dv, realised = imu_model.apply(dtheta, dvel, dt, ins_cfg.imu, rng)
     phi = np.asarray(ins_cfg.initial_attitude_error_arcsec) * ARCSEC
     c0 = rotvec_to_dcm(-phi) @ c_bn[0]         # C_b^n' = exp(-[phi x]) C_b^n (conventions)
-    init = strapdown.State(lat=lat[0], lon=lon[0], alt=alt[0], v_n=v_n[0], C_bn=c0)
+    state = strapdown.State(lat=lat[0], lon=lon[0], alt=alt[0], v_n=v_n[0], C_bn=c0)
     k = len(dth)
-    upd = slice(0, k + 1, n_sub)                 # update epochs on the IMU grid
-    out = strapdown.mechanize(dth, dv, dt, n_sub, decim, init,
-                              alt_ref=alt[upd], damping_tau=sc.damping_tau_s)
+    upd = alt[0:k + 1:n_sub]                     # reference altitude at the update epochs
+    n_out = k // ratio
+    cuts = [] if ins_cfg.aided is not None else \
+        [(int(np.searchsorted(t_out, e.t_s - 1e-9)), e) for e in jumps]
+    parts, start = [], 0
+    for j, ev in [c for c in cuts if 0 < c[0] <= n_out] + [(n_out, None)]:
+        if j > start:
+            a, b = start * ratio, j * ratio
+            o = strapdown.mechanize(dth[a:b], dv[a:b], dt, n_sub, decim, state,
+                                    alt_ref=upd[a // n_sub:b // n_sub + 1],
+                                    damping_tau=sc.damping_tau_s)
+            parts.append(o)
+            state = strapdown.State(lat=o.lat[-1], lon=o.lon[-1], alt=o.alt[-1], v_n=o.v_n[-1],
+                                    C_bn=o.C_bn[-1])
+            start = j
+        if ev is not None:
+            state = events.jump_state(state, ev)
+    out = parts[0]
+    for o in parts[1:]:          # each part starts at the last one's final epoch, then jumped
+        out = strapdown.Output(
+            lat=np.concatenate([out.lat[:-1], o.lat]), lon=np.concatenate([out.lon[:-1], o.lon]),
+            alt=np.concatenate([out.alt[:-1], o.alt]), v_n=np.concatenate([out.v_n[:-1], o.v_n]),
+            C_bn=np.concatenate([out.C_bn[:-1], o.C_bn]))
     o = slice(0, k + 1, ratio)                   # output epochs on the IMU grid
     return out, realised, (lat[o], lon[o], alt[o], v_n[o], c_bn[o])
+
+
+def _lever_steps(sc, truth, t_true, ratio, out2, tr2):
+    """INS2 moved by each lever step: from its time on, its output and truth are those of the new
+    point (the output offset by the truth's difference: its own errors unchanged)."""
+    steps = events.lever_arms(sc)
+    if len(steps) == 1:
+        return out2, tr2
+    lat, lon, alt, v, c = (a.copy() for a in (out2.lat, out2.lon, out2.alt, out2.v_n, out2.C_bn))
+    tr = [a.copy() for a in tr2]
+    for (_t0, r_old), (t1, r_new) in zip(steps, steps[1:]):
+        o = slice(0, len(t_true) * ratio, ratio)
+        old = trajectory.lever_arm(truth, r_old)[1:] if any(r_old) else \
+            (truth.lat, truth.lon, truth.alt, truth.v_n, truth.C_bn)
+        new = trajectory.lever_arm(truth, r_new)[1:] if any(r_new) else \
+            (truth.lat, truth.lon, truth.alt, truth.v_n, truth.C_bn)
+        sel = t_true >= t1
+        for i, a in enumerate((lat, lon, alt, v)):
+            a[sel] += (new[i][o] - old[i][o])[sel]
+        for i in range(4):
+            tr[i][sel] = new[i][o][sel]
+    return strapdown.Output(lat=lat, lon=lon, alt=alt, v_n=v, C_bn=c), tuple(tr)
 
 
 def simulate(sc, seed=0, ideal=False):
@@ -73,8 +118,12 @@ def simulate(sc, seed=0, ideal=False):
     seqs = np.random.SeedSequence(seed).spawn(2)
     rng1, rng2 = (np.random.default_rng(s) for s in seqs)
 
+    t_true = truth.t[:k + 1:ratio]
+    jumps1 = events.of_kind(sc.events, "ins_jump", ins=1)
+    jumps2 = events.of_kind(sc.events, "ins_jump", ins=2)
     out1, real1, tr1 = _run_ins(truth.lat, truth.lon, truth.alt, truth.v_n, truth.C_bn,
-                                truth.dtheta[:k], truth.dvel[:k], sc, sc.ins[0], rng1, ideal)
+                                truth.dtheta[:k], truth.dvel[:k], sc, sc.ins[0], rng1, ideal,
+                                jumps1, t_true)
     c21 = misalignment_to_dcm(*np.radians(sc.misalignment_deg))      # C_b2^b1
     c12 = c21.T
     if any(sc.lever_arm_m):
@@ -86,11 +135,19 @@ def simulate(sc, seed=0, ideal=False):
     dv2 = dvel2_b1[:k] @ c12.T
     c_b2n = c_bn2_b1 @ c21
     out2, real2, tr2 = _run_ins(lat2, lon2, alt2, v2, c_b2n, dth2, dv2, sc, sc.ins[1],
-                                rng2, ideal)
-    t_true = truth.t[:k + 1:ratio]
+                                rng2, ideal, jumps2, t_true)
+    if sc.events:
+        out2, tr2 = _lever_steps(sc, truth, t_true, ratio, out2, tr2)
+        out2 = strapdown.Output(lat=out2.lat, lon=out2.lon, alt=out2.alt, v_n=out2.v_n,
+                                C_bn=events.apply_mount_steps(sc, t_true, out2.C_bn))
+        tr2 = tr2[:4] + (events.apply_mount_steps(sc, t_true, tr2[4]),)
     rng_aid = [np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(4)[2:]]
     out1 = aided_output(out1, tr1, sc.ins[0].aided, t_true, rng_aid[0])
     out2 = aided_output(out2, tr2, sc.ins[1].aided, t_true, rng_aid[1])
+    if sc.ins[0].aided is not None and jumps1:
+        out1 = events.jump_output(out1, t_true, jumps1)
+    if sc.ins[1].aided is not None and jumps2:
+        out2 = events.jump_output(out2, t_true, jumps2)
     ins1 = InsRun(t_true.copy(), out1, *tr1, realised=real1)
     ins2 = InsRun(t_true + sc.time_offset_s, out2, *tr2, realised=real2)
     return Result(scenario=sc, seed=seed, ins1=ins1, ins2=ins2, t_true=t_true)
@@ -152,6 +209,7 @@ def truth_document(res):
                  "initial_attitude_error_arcsec": list(sc.ins[1].initial_attitude_error_arcsec)},
         "vertical_damping_time_constant_s": sc.damping_tau_s,
         "scenario_document": sc.source,
+        **events.truth_document(sc),
     }
 
 

@@ -24,6 +24,7 @@ output (in --out):
 examples:
   twinalign-sim --scenario paper --seed 1 --out out/paper
   twinalign-sim --show paper > my.json && twinalign-sim --scenario my.json --out out/my
+  twinalign-sim --event "mount_step t_s=300 step_arcsec=108,-72,360" --out out/moved
 """
 
 
@@ -41,6 +42,10 @@ def build_parser():
     p.add_argument("--show", metavar="NAME", choices=scenario.PRESETS,
                    help="print a preset scenario as JSON and exit")
     p.add_argument("--list", action="store_true", help="list the presets and exit")
+    p.add_argument("--event", action="append", default=[], metavar="'TYPE key=value ...'",
+                   help="add a change during the drive (repeatable): mount_step t_s= "
+                   "step_arcsec=; lever_step t_s= step_m=; ins_jump ins= t_s= att_arcsec= "
+                   "vel_mps= pos_m= (docs/scenarios.md, events)")
     p.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
     return p
 
@@ -62,7 +67,7 @@ def main(argv=None):
         print("twinalign-sim: error: --seed must be >= 0", file=sys.stderr)
         return 2
     try:
-        sc = scenario.load(args.scenario)
+        sc = scenario.load(args.scenario, [scenario.event_spec(e) for e in args.event])
     except scenario.ScenarioError as e:
         print(f"twinalign-sim: error: {args.scenario}: {e}", file=sys.stderr)
         return 2
@@ -85,8 +90,19 @@ def main(argv=None):
               f"at {sc.output_rate_hz:g} Hz (IMU {sc.imu_rate_hz:g} Hz), seed {args.seed}")
         print(f"misalignment dtheta {m[0] * 3600:.3f}\"  dgamma {m[1] * 3600:.3f}\"  "
               f"dpsi {m[2] * 3600:.3f}\"")
+        for ev in sc.events:
+            print(f"at {ev.t_s:g} s: {describe(ev)}")
         print(f"simulated in {t_sim:.1f} s; wrote {args.out}/")
     return 0
+
+
+def describe(ev):
+    if ev.kind == "mount_step":
+        return "INS2's mounting turns by dtheta %g\" dgamma %g\" dpsi %g\"" % ev.step_arcsec
+    if ev.kind == "lever_step":
+        return "INS2 moves by %g %g %g m (right, forward, up)" % ev.step_m
+    return (f"INS{ev.ins}'s solution jumps: attitude %g %g %g\" (E, N, U), velocity %g %g %g m/s, "
+            "position %g %g %g m" % (ev.att_arcsec + ev.vel_mps + ev.pos_m))
 
 
 def transfer(sc, args):

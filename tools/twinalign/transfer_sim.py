@@ -12,9 +12,9 @@ import json
 
 import numpy as np
 
+from . import events, sim, trajectory
 from . import imu as imu_model
-from . import sim, trajectory
-from .rotation import misalignment_to_dcm
+from .rotation import dcm_to_rotvec, misalignment_to_dcm
 
 IMU_HEADER = "t,dang_x,dang_y,dang_z,dvel_x,dvel_y,dvel_z"
 
@@ -55,9 +55,10 @@ def simulate(sc, seed=0):
     k = (len(truth.dtheta) // ratio) * ratio
     seqs = np.random.SeedSequence(seed).spawn(3)   # the first two as before a third existed
     rng1, rng2, rng3 = (np.random.default_rng(s) for s in seqs)
-    out1, real1, tr1 = sim._run_ins(truth.lat, truth.lon, truth.alt, truth.v_n, truth.C_bn,
-                                    truth.dtheta[:k], truth.dvel[:k], sc, sc.ins[0], rng1, False)
     t_true = truth.t[:k + 1:ratio]
+    out1, real1, tr1 = sim._run_ins(truth.lat, truth.lon, truth.alt, truth.v_n, truth.C_bn,
+                                    truth.dtheta[:k], truth.dvel[:k], sc, sc.ins[0], rng1, False,
+                                    events.of_kind(sc.events, "ins_jump", ins=1), t_true)
     ins1 = sim.InsRun(t_true.copy(), out1, *tr1, realised=real1)
     # the slave: increments at the lever arm, in b2, summed to its rate
     c12 = misalignment_to_dcm(*np.radians(sc.misalignment_deg)).T
@@ -66,12 +67,32 @@ def simulate(sc, seed=0):
     n2 = k // per
     dth = (truth.dtheta[:n2 * per] @ c12.T).reshape(n2, per, 3).sum(axis=1)
     dv = (dvel_b1[:n2 * per] @ c12.T).reshape(n2, per, 3).sum(axis=1)
+    t_end = truth.t[per:n2 * per + 1:per]          # each sample's end, true time
+    dth, dv = slave_mount_steps(sc, t_end, dth, dv)
     dth, dv, realised = imu_model.apply(dth, dv, 1.0 / tr.imu2_rate_hz, sc.ins[1].imu, rng2)
     imu_t = truth.t[per:n2 * per + 1:per] + sc.time_offset_s
     step = int(round(sc.output_rate_hz / tr.master_rate_hz))
     t_master = t_true[::step] + tr.master_latency_s
     errs = master_errors(tr, len(t_master), rng3)
     return TransferResult(sc, seed, ins1, t_master, imu_t, dth, dv, realised, t_true, errs)
+
+
+def slave_mount_steps(sc, t_end, dth, dv):
+    """The slave's increments after its mounting steps (events.mount_step): from the sample
+    holding each step on, in the new body frame (x' = C_b2'^b2^T x), the turn itself added to that
+    sample's angle (first order: its rotation vector with the sample's own)."""
+    ms = events.misalignments(sc)
+    if len(ms) == 1:
+        return dth, dv
+    dth, dv = dth.copy(), dv.copy()
+    for (_t0, old), (t1, new) in zip(ms, ms[1:]):
+        turn = events.mount_turn(old, new)
+        j = int(np.searchsorted(t_end, t1))
+        dth[j:] = dth[j:] @ turn          # row vectors: (turn^T x)^T = x^T turn
+        dv[j:] = dv[j:] @ turn
+        if j < len(dth):
+            dth[j] += dcm_to_rotvec(turn)
+    return dth, dv
 
 
 def apply_master_errors(out, errs, alt_lsb):

@@ -1,6 +1,7 @@
 #include "bus/can_codec.h"
 
 #include "bus/generated/ta_can.h"
+#include "math/numeric.h"
 
 #define DEG TA_R(0.017453292519943295)
 #define ATT_LSB (TA_R(2.5e-6) * DEG)     /* rad */
@@ -219,7 +220,7 @@ int ta_codec_encode_out(int msg, const ta_out_values *v, uint8_t counter, uint8_
         s += sat(v->angle[2], OUT_LSB, -lim - 1, lim, &a);
         m.d_psi = a;
         /* milliseconds modulo 2^32: the tag is an INS clock reading, wrapping by contract */
-        m.time_tag_ms = (uint32_t)((uint64_t)(v->t_us < 0 ? 0 : v->t_us / 1000) & 0xFFFFFFFFu);
+        m.time_tag_ms = (uint32_t)((uint64_t)(v->t_us < 0 ? 0 : ta_div_floor(v->t_us, 1000, NULL)) & 0xFFFFFFFFu);
         (void)ta_can_ta_estimate_psi_pack(data, &m, 8);
         return s;
     }
@@ -252,6 +253,7 @@ int ta_codec_encode_out(int msg, const ta_out_values *v, uint8_t counter, uint8_
         m.tx_lost = (v->host_flags & TA_BUS_HOST_TX_LOST) ? 1u : 0u;
         m.inconsistent = (v->flags & TA_FLAG_INCONSISTENT) ? 1u : 0u;
         m.gated = (v->flags & TA_FLAG_GATED) ? 1u : 0u;
+        m.mount_changed = (v->flags & TA_FLAG_MOUNT_CHANGED) ? 1u : 0u;
         (void)ta_can_ta_status_pack(data, &m, 8);
         return 0;
     }
@@ -285,6 +287,9 @@ int ta_codec_encode_out(int msg, const ta_out_values *v, uint8_t counter, uint8_
         m.time_unaligned = (v->flags & TA_FLAG_TIME_UNALIGNED) ? 1u : 0u;
         m.time_estimated = v->time_estimated ? 1u : 0u;
         m.lever_estimated = v->lever_estimated ? 1u : 0u;
+        m.change_pending = (v->flags & TA_FLAG_CHANGE_PENDING) ? 1u : 0u;
+        m.mount_changes = (uint8_t)min_u32(v->mount_changes, 255u);
+        m.ins_jumps = (uint8_t)min_u32(v->ins_jumps, 255u);
         (void)ta_can_ta_timing_pack(data, &m, 8);
         return s;
     }

@@ -67,6 +67,7 @@ typedef struct {
     ta_real time_offset, sigma_time_offset;   /* [s] */
     ta_real lever[3], sigma_lever[3];         /* [m] */
     int time_estimated, lever_estimated;
+    uint32_t mount_changes, ins_jumps;        /* counts since the calibration began */
 } ta_out_values;
 
 /** Output message indices (ID = out_base + index). */

@@ -71,7 +71,7 @@ static int epoch_position(ta_bus *b, ta_bus_ins *s, const ta_bus_slot *sl, int64
         s->pos_fix_t_us = t;
         s->have_pos = 1;
     } else if (s->have_pos && t - s->pos_fix_t_us <= (int64_t)b->cfg.pos_max_age_us) {
-        const ta_real dt = (ta_real)(t - s->pos_t_us) * TA_R(1e-6);
+        const ta_real dt = ta_us_real(t - s->pos_t_us) * TA_R(1e-6);
         ta_real rm, rn, v[3];
         int i;
         for (i = 0; i < 3; ++i) {

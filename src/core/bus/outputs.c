@@ -72,6 +72,8 @@ int ta_bus_emit(ta_bus *b, int64_t now, ta_can_frame *out)
     v.sigma_time_offset = est.sigma_time_offset;
     memcpy(v.lever, est.lever, sizeof v.lever);
     memcpy(v.sigma_lever, est.sigma_lever, sizeof v.sigma_lever);
+    v.mount_changes = est.count.mount_changes;
+    v.ins_jumps = est.count.ins_jumps;
     v.time_estimated = b->tx != NULL ? b->tx->cfg.time_offset_sigma_ms > 0
                                      : ta_filter_config(&b->filter)->time_offset_sigma_ms > 0;
     v.lever_estimated = b->tx != NULL ? b->tx->cfg.lever_sigma_m > 0

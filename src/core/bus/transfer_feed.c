@@ -95,12 +95,6 @@ static void master(ta_bus *b, int64_t t, const ta_ins_sample *e)
 static void estimate(const ta_bus *b, ta_estimate *est)
 {
     (void)ta_tx_estimate(b->tx, est);
-    est->count.used = b->tx->count.fused;
-    est->count.gated = b->tx->count.gated;
-    est->count.updates = b->tx->count.updates;
-    est->count.inconsistent = b->tx->count.inconsistent;
-    est->count.resets = b->tx->count.reopened;
-    est->count.rejected_input = b->tx->count.rejected;
 }
 
 static ta_status attitude(const ta_bus *b, ta_real *roll, ta_real *pitch, ta_real *heading)

@@ -48,25 +48,17 @@ const ta_config *ta_filter_config(const ta_filter *f)
     return f == NULL ? NULL : &f->cfg;
 }
 
-void ta_get_estimate(const ta_filter *f, ta_estimate *out)
+void ta_estimate_values(const ta_filter *f, ta_real angle[3], ta_real sigma[3], ta_real lever[3],
+                        ta_real sigma_lever[3])
 {
     ta_mat3 chat;
     ta_real psi, theta, gamma, j[3][3];
     int i, a, b;
-    if (f == NULL || out == NULL) {
-        return;
-    }
-    memset(out, 0, sizeof *out);
-    out->count = f->count;
-    if (!f->initialised) {
-        return;
-    }
-    out->t_us = f->t_last_us;
     ta_estimate_dcm(f, &chat);
     ta_dcm_to_euler(&chat, &psi, &theta, &gamma);
-    out->angle[0] = theta;
-    out->angle[1] = gamma;
-    out->angle[2] = psi;
+    angle[0] = theta;
+    angle[1] = gamma;
+    angle[2] = psi;
     /* sigma of the Euler angles: J P_mu J^T with C_b2^b1 = exp([mu x]) C_hat */
     if (ta_euler_jacobian(&chat, j) == 0) {
         for (i = 0; i < 3; ++i) {
@@ -77,21 +69,36 @@ void ta_get_estimate(const ta_filter *f, ta_estimate *out)
                          j[i][b];
                 }
             }
-            out->sigma[i] = v == v ? ta_sqrt(v > 0 ? v : 0) : v; /* a NaN stays NaN */
+            sigma[i] = v == v ? ta_sqrt(v > 0 ? v : 0) : v; /* a NaN stays NaN */
         }
     } else {
         for (i = 0; i < 3; ++i) {
-            out->sigma[i] = ta_sqrt(ta_ud_element(&f->cov, TA_X_MU_THETA + i, TA_X_MU_THETA + i));
+            sigma[i] = ta_sqrt(ta_ud_element(&f->cov, TA_X_MU_THETA + i, TA_X_MU_THETA + i));
         }
     }
-    out->time_offset = f->x[TA_X_DT] + (ta_real)f->shift_us * TA_R(1e-6);
+    for (i = 0; i < TA_N_LEV; ++i) {
+        lever[i] = f->x[TA_X_LEV + i];
+        sigma_lever[i] = f->cfg.lever_sigma_m > 0
+                             ? ta_sqrt(ta_ud_element(&f->cov, TA_X_LEV + i, TA_X_LEV + i)) : 0;
+    }
+}
+
+void ta_get_estimate(const ta_filter *f, ta_estimate *out)
+{
+    int i;
+    if (f == NULL || out == NULL) {
+        return;
+    }
+    memset(out, 0, sizeof *out);
+    out->count = f->count;
+    if (!f->initialised) {
+        return;
+    }
+    out->t_us = f->t_last_us;
+    ta_estimate_values(f, out->angle, out->sigma, out->lever, out->sigma_lever);
+    out->time_offset = f->x[TA_X_DT] + ta_us_real(f->shift_us) * TA_R(1e-6);
     out->sigma_time_offset = f->cfg.time_offset_sigma_ms > 0
                                  ? ta_sqrt(ta_ud_element(&f->cov, TA_X_DT, TA_X_DT)) : 0;
-    for (i = 0; i < TA_N_LEV; ++i) {
-        out->lever[i] = f->x[TA_X_LEV + i];
-        out->sigma_lever[i] = f->cfg.lever_sigma_m > 0
-                                  ? ta_sqrt(ta_ud_element(&f->cov, TA_X_LEV + i, TA_X_LEV + i)) : 0;
-    }
     out->flags = TA_FLAG_INITIALISED;
     for (i = 0; i < 2; ++i) {
         out->nis[i] = f->nis[i].mean;
@@ -104,12 +111,18 @@ void ta_get_estimate(const ta_filter *f, ta_estimate *out)
             out->flags |= TA_FLAG_GATED;
         }
     }
+    if (f->chg.state == 1) {
+        out->flags |= TA_FLAG_CHANGE_PENDING | TA_FLAG_INCONSISTENT;
+    } else if (f->chg.state == 2) {
+        out->flags |= TA_FLAG_MOUNT_CHANGED;
+    }
     if (ta_filter_finite(f)) { /* not healthy: nothing may claim convergence */
         const int conv_time = out->sigma_time_offset < f->cfg.converged_time_offset_ms * TA_R(1e-3);
         const int unaligned = f->cfg.time_offset_sigma_ms > 0 && !conv_time &&
-                              (ta_real)(f->t_last_us - f->t_start_us) * TA_R(1e-6) > f->cfg.unaligned_after_s;
-        /* nor while the data disagree with the sigmas the flags would be read from */
-        const int trusted = !(out->flags & TA_FLAG_INCONSISTENT);
+                              ta_us_real(f->t_last_us - f->t_start_us) * TA_R(1e-6) > f->cfg.unaligned_after_s;
+        /* nor while the data disagree with the sigmas the flags would be read from, nor while
+         * a changed mounting is estimated anew (change.c: until it re-converges) */
+        const int trusted = !(out->flags & (TA_FLAG_INCONSISTENT | TA_FLAG_MOUNT_CHANGED));
         out->flags |= TA_FLAG_HEALTHY;
         if (conv_time && trusted) {
             out->flags |= TA_FLAG_CONV_TIME;

@@ -164,10 +164,12 @@ void ta_refresh_derived(ta_filter *f)
 #define FOLD_RAD TA_R(1e-5)
 
 /* A measurement group's INS error states (velocity: dV; attitude: phi) get their initial
- * variance added (correlations kept, so it is exact in UD form). */
+ * variance added (correlations kept, so it is exact in UD form); a calibrated filter opens its
+ * mounting too, until the data tell a moved mounting from a jumped solution (change.c). */
 static void reopen_group(ta_filter *f, int group)
 {
     int i;
+    ta_change_suspect(f, 0);
     for (i = 0; i < (group == 0 ? 2 : 3); ++i) {
         const int s = group == 0 ? TA_X_VE + i : TA_X_PHI_E + i;
         ta_ud_add_variance(&f->cov, s, group == 0 ? sq(f->cfg.init_vel_sigma_mps)
@@ -222,6 +224,7 @@ static void clear_sums(ta_filter *f)
     memset(f->acc_c1, 0, sizeof f->acc_c1);
     memset(f->acc_w, 0, sizeof f->acc_w);
     f->acc_lat = f->acc_alt = 0;
+    f->acc_dvu = 0;
     f->acc_dt_us = 0;
     f->n_vel = f->n_att = f->n_f = 0;
 }
@@ -244,6 +247,7 @@ static void reopen_ins_errors(ta_filter *f)
     ta_nis_chain_break(&f->nis[0]);   /* no difference across the jump */
     ta_nis_chain_break(&f->nis[1]);
     f->count.resets++;
+    ta_change_suspect(f, 1);
 }
 
 ta_status ta_rebase(ta_filter *f)
@@ -359,7 +363,7 @@ static void restart(ta_filter *f)
 {
     const ta_counters kept = f->count;
     const ta_config cfg = f->cfg;
-    (void)ta_init(f, &cfg);
+    (void)ta_init(f, &cfg);   /* the changes found go with the calibration; their count stays */
     f->count = kept;
     f->count.resets++;
 }
@@ -378,6 +382,25 @@ static void restart_if_broken(ta_filter *f)
     }
 }
 
+/* INS2's vertical velocity difference dvu (the batch's mean, the lever arm's motion taken off)
+ * drives the horizontal ones through the Coriolis and transport terms, dV' = dV x (2 w_ie + w_en)
+ * + ...: -a_N dvu east, a_E dvu north. dV_U is no state (its damping loop is each INS's own), so
+ * the measured difference is their known input. Left out, an INS2 whose vertical accelerometer
+ * is 90 ug off (a 4 cm/s vertical difference under its damping) moved the horizontal errors by
+ * 4e-6 m/s^2, which during turns reads as a heading error: a calibration started at 302 s of the
+ * paper drive ended dpsi 3.2 sigma off on every seed (NEES 10), one started at 0 s not. */
+static void vertical_forcing(ta_filter *f, const ta_nav *nav, ta_real dvu, ta_real dt)
+{
+    ta_real rm, rn;
+    const ta_real cl = ta_cos(nav->lat);
+    if (!(ta_fabs(dvu) < 1)) {
+        return;   /* beyond any INS's vertical error: one stream's vertical velocity is not one */
+    }
+    ta_earth_radii(nav->lat, &rm, &rn);
+    f->x[TA_X_VE] -= (2 * TA_OMEGA_IE * cl + nav->vel[0] / (rn + nav->alt)) * dvu * dt;
+    f->x[TA_X_VN] += (-nav->vel[1] / (rm + nav->alt)) * dvu * dt;
+}
+
 /*
  * Propagate from the last fusion to the mean time of the epochs summed since, and fuse there:
  * averaged residuals describe the mean epoch, not the last one (taking them for the last
@@ -390,8 +413,8 @@ static void propagate_and_fuse(ta_filter *f, int gap)
     ta_real *x0 = f->work.x0, vmean[3];
     const int have_f = f->n_f > 0;
     const ta_real n = (ta_real)f->n_vel;
-    const int64_t t_mean = f->t_fused_us + f->acc_dt_us / (int64_t)f->n_vel;
-    const ta_real dt = (ta_real)(t_mean - f->t_fused_us) * TA_R(1e-6);
+    const int64_t t_mean = f->t_fused_us + ta_div_floor(f->acc_dt_us, f->n_vel, NULL);
+    const ta_real dt = ta_us_real(t_mean - f->t_fused_us) * TA_R(1e-6);
     ta_mat3 c1;
     int i, k;
     TA_ASSERT(f->n_vel > 0); /* every epoch is in the sums before a fusion */
@@ -451,6 +474,7 @@ static void propagate_and_fuse(ta_filter *f, int gap)
         for (i = 0; i < steps; ++i) {
             propagate(f, &f->work.F, dt / (ta_real)steps);
         }
+        vertical_forcing(f, &nav, f->acc_dvu / n, dt);
     }
     for (i = 0; i < 3 && have_f; ++i) {
         f->f_last[i] = f->acc_f[i] / (ta_real)f->n_f;   /* before the fusion clears the sums */
@@ -472,7 +496,7 @@ static void propagate_and_fuse(ta_filter *f, int gap)
  * search has just found it): the calibration starts again, on the new pairing. */
 static void follow_shift(ta_filter *f, int64_t shift_us)
 {
-    const ta_real moved = (ta_real)(shift_us - f->shift_us) * TA_R(1e-6);
+    const ta_real moved = ta_us_real(shift_us - f->shift_us) * TA_R(1e-6);
     const ta_real rest = f->x[TA_X_DT] - moved - f->cfg.time_offset_ms * TA_R(1e-3);
     const ta_real lim = 3 * f->cfg.time_offset_sigma_ms * TA_R(1e-3);
     f->shift_us = shift_us;
@@ -533,12 +557,12 @@ ta_status ta_step(ta_filter *f, const ta_epoch *e)
         result = TA_GAP;
     } else if (f->initialised) {
         const int64_t dt_us = e->t_us - f->t_last_us; /* both within TA_T_MAX_US: no overflow */
-        if (dt_us <= 0 || (ta_real)dt_us * TA_R(1e-6) * f->cfg.rate_hz < TA_R(0.5)) {
+        if (dt_us <= 0 || ta_us_real(dt_us) * TA_R(1e-6) * f->cfg.rate_hz < TA_R(0.5)) {
             f->count.rejected_input++;
             f->count.rejected_time++;
             return dt_us <= 0 ? TA_ERR_TIME_ORDER : TA_ERR_TIME_STEP;
         }
-        if ((ta_real)dt_us * TA_R(1e-6) > f->cfg.max_gap_s) {
+        if (ta_us_real(dt_us) * TA_R(1e-6) > f->cfg.max_gap_s) {
             f->count.gaps++;
             result = TA_GAP;
             if (f->n_vel > 0) {
@@ -546,6 +570,7 @@ ta_status ta_step(ta_filter *f, const ta_epoch *e)
                  * with one after it (found by fuzz_step: a 586 s gap put the fusion 537 s
                  * before the epoch it then had to propagate to) */
                 propagate_and_fuse(f, 0);
+                ta_change_tick(f);   /* here: the step's frame is the shallower */
                 ta_refresh_derived(f);
             }
             if (e->t_us - f->t_fused_us > (int64_t)TA_GAP_PROPAGATE_MAX_S * 1000000) {
@@ -576,6 +601,7 @@ ta_status ta_step(ta_filter *f, const ta_epoch *e)
     accumulate(f, e, &c1, &c2);
     if (first || result == TA_GAP || f->n_vel >= f->cfg.fuse_every) {
         propagate_and_fuse(f, result == TA_GAP);
+        ta_change_tick(f);
         ta_refresh_derived(f);
     }
     memcpy(f->c1_prev, c1.m, sizeof c1.m);

@@ -28,6 +28,11 @@ int ta_noise_learnt(const ta_filter *f, int group);
  * configured. O(1). */
 ta_real ta_noise_in_use(const ta_filter *f, int group);
 
+/** The estimate's misalignment angles and lever arm with their sigmas (ta_get_estimate's, without
+ * its flags and health check: the change test's, on the step's stack). O(1). */
+void ta_estimate_values(const ta_filter *f, ta_real angle[3], ta_real sigma[3], ta_real lever[3],
+                        ta_real sigma_lever[3]);
+
 /** The misalignment estimate C_b2^b1 = exp([mu x]) C_hat. */
 void ta_estimate_dcm(const ta_filter *f, ta_mat3 *c);
 
@@ -45,6 +50,14 @@ void ta_refresh_derived(ta_filter *f);
  */
 int ta_scalar_update(ta_filter *f, int group, const int *idx, const ta_real *val, int m,
                      ta_real innov, ta_real r, ta_real dx[TA_NX]);
+
+/* Changes in service (change.c). ta_change_suspect: a group re-opened on evidence (its updates
+ * gated), or quietly (quiet != 0: a new time line, no jump counted if the mounting held); a
+ * calibrated filter re-opens its mounting and lever arm and keeps the calibration aside. ta_change_tick: at each fusion, after the correction, tells a mounting change from a
+ * solution jump once the data can. O(n^2) each (the estimate), ta_change_tick O(1) when no
+ * change is open. */
+void ta_change_suspect(ta_filter *f, int quiet);
+void ta_change_tick(ta_filter *f);
 
 /** INS1's motion at an epoch, from the step since the previous one (measurement.c): what the
  * time offset and the lever arm act through. All zero on a time line's first epoch. */

@@ -15,7 +15,7 @@
 void ta_ins1_motion(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1, ta_motion *m)
 {
     const ta_real (*p)[3] = (const ta_real (*)[3])f->c1_prev;
-    const ta_real h = (ta_real)(e->t_us - f->t_last_us) * TA_R(1e-6);
+    const ta_real h = ta_us_real(e->t_us - f->t_last_us) * TA_R(1e-6);
     ta_real inv, c, cl, w[3], acc[3];
     int i;
     memset(m, 0, sizeof *m);
@@ -89,6 +89,10 @@ void ta_velocity_residual(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1, co
     }
     lev[0] = w[1] * r_n[2] - w[2] * r_n[1];
     lev[1] = w[2] * r_n[0] - w[0] * r_n[2];
+    lev[2] = w[0] * r_n[1] - w[1] * r_n[0];
+    /* the vertical difference is no state (dV_U held at 0) but a known input of the horizontal
+     * errors' dynamics (filter.c, vertical_forcing) */
+    f->acc_dvu += (e->ins2.vel[2] - e->ins1.vel[2]) - lev[2] + m->a[2] * dt;
     for (i = 0; i < TA_N_VEL; ++i) {
         const int a1 = i == 0 ? 1 : 2, a2 = i == 0 ? 2 : 0;  /* (w x u)_i = w_a1 u_a2 - w_a2 u_a1 */
         res[i] = (e->ins2.vel[i] - e->ins1.vel[i]) - f->x[TA_X_VEL + i] - lev[i] + m->a[i] * dt;
@@ -189,7 +193,7 @@ void ta_attitude_residual_sum(ta_filter *f, const ta_epoch *e, const ta_mat3 *c1
         const ta_real inv_r = 1 / (TA_WGS84_A + e->ins1.alt); /* R_M, R_N: 1 % of 1e-7 rad */
         rho[0] -= r_n[1] * inv_r;
         rho[1] += r_n[0] * inv_r;
-        rho[2] += r_n[0] * inv_r * ta_tan(e->ins1.lat);
+        rho[2] += r_n[0] * inv_r * ta_sin(e->ins1.lat) / ta_cos(e->ins1.lat);
     }
     ta_rotate_small(rho, c2, &c2c);
     /* rounded inputs: rows of Euler increments, whose rounding errors are independent */

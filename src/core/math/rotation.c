@@ -22,13 +22,9 @@ void ta_euler_to_dcm(ta_real psi, ta_real theta, ta_real gamma, ta_mat3 *c)
 
 void ta_dcm_to_euler(const ta_mat3 *c, ta_real *psi, ta_real *theta, ta_real *gamma)
 {
-    ta_real s = c->m[2][1];
-    if (s > 1) {
-        s = 1;
-    } else if (s < -1) {
-        s = -1;
-    }
-    *theta = ta_asin(s);
+    /* theta from atan2 of its sine over its cosine (sqrt(C31^2 + C33^2) = cos theta >= 0) rather
+     * than asin(C32): no clamp, full precision near +-90 deg, and no asin in a firmware */
+    *theta = ta_atan2(c->m[2][1], ta_sqrt(c->m[2][0] * c->m[2][0] + c->m[2][2] * c->m[2][2]));
     *gamma = ta_atan2(-c->m[2][0], c->m[2][2]);
     *psi = ta_atan2(-c->m[0][1], c->m[1][1]);
 }

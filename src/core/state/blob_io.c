@@ -145,3 +145,32 @@ uint32_t ta_crc32(const uint8_t *p, size_t n)
     }
     return c ^ 0xFFFFFFFFu;
 }
+
+void ta_io_watch(io_t *io, ta_change_watch *w, int64_t t_last)
+{
+    const uint32_t st = ta_io_u32(io, &w->state, 2);
+    int64_t tc;
+    uint32_t m;
+    ta_io_u32(io, &w->quiet, 1);
+    tc = ta_io_i64(io, &w->t_us);
+    ta_io_reals(io, w->angle, 3, FINITE);
+    ta_io_reals(io, w->sigma, 3, NONNEG);
+    ta_io_reals(io, w->lever, 3, FINITE);
+    ta_io_reals(io, w->sigma_lever, 3, NONNEG);
+    ta_io_u32(io, &w->n, 0xFFFFFFFFu);
+    for (m = 0; m < TA_CHANGES_KEPT; ++m) {
+        ta_change *c = &w->kept[m];
+        const int64_t t0 = ta_io_i64(io, &c->t_us), t1 = ta_io_i64(io, &c->t_found_us);
+        ta_io_reals(io, c->before, 3, FINITE);
+        ta_io_reals(io, c->after, 3, FINITE);
+        ta_io_reals(io, c->lever_before, 3, FINITE);
+        ta_io_reals(io, c->lever_after, 3, FINITE);
+        ta_io_u32(io, &c->reconverged, 1);
+        if (io->mode == IO_CHECK && (t0 > t1 || t1 > TA_T_MAX_US || t0 < -TA_T_MAX_US)) {
+            io->bad = 1;
+        }
+    }
+    if (io->mode == IO_CHECK && st != 0 && (tc > t_last || tc < -TA_T_MAX_US)) {
+        io->bad = 1;
+    }
+}

@@ -49,4 +49,8 @@ size_t ta_blob_seal(io_t *io);
 ta_status ta_blob_open(const uint8_t *buf, size_t len, const char *magic, unsigned version,
                        unsigned nx, size_t size);
 
+/** A filter's change watch (math/change.h), in the same order in every blob: 12 + 12 *
+ * TA_CHANGES_KEPT reals, 5 + 5 * TA_CHANGES_KEPT words; its times checked against t_last. */
+void ta_io_watch(io_t *io, ta_change_watch *w, int64_t t_last);
+
 #endif

@@ -17,7 +17,7 @@
 #include "settings/settings.h"
 #include "twinalign/keys.h"
 
-#define TA_BLOB_VERSION 6u
+#define TA_BLOB_VERSION 7u
 #define HEADER TA_BLOB_HEADER
 
 
@@ -31,7 +31,7 @@ static int time_line_valid(int64_t t_last, int64_t t_fused, int64_t acc_dt, uint
         t_fused < -TA_T_MAX_US || t_fused > t_last || t_last - t_fused > INT64_C(1000000000)) {
         return 0;
     }
-    return acc_dt >= 0 && (n_vel == 0 ? acc_dt == 0 : acc_dt / (int64_t)n_vel <= t_last - t_fused);
+    return acc_dt >= 0 && (n_vel == 0 ? acc_dt == 0 : acc_dt < (t_last - t_fused + 1) * (int64_t)n_vel);
 }
 
 /* The configuration's persisted keys, in their blob order (key_rows.h, column blob; only
@@ -84,7 +84,8 @@ static void walk(io_t *io, ta_filter *f, ta_config *cfg)
     uint32_t *counters[] = {&f->count.epochs, &f->count.used, &f->count.rejected_input,
                             &f->count.rejected_time, &f->count.gaps, &f->count.gated,
                             &f->count.att_skipped, &f->count.bounded, &f->count.resets,
-                            &f->count.updates, &f->count.inconsistent};
+                            &f->count.updates, &f->count.inconsistent,
+                            &f->count.mount_changes, &f->count.ins_jumps};
     size_t i;
     int j, k;
     walk_config(io, cfg);
@@ -226,13 +227,19 @@ static void walk(io_t *io, ta_filter *f, ta_config *cfg)
             io->bad = 1;
         }
     }
+    /* version 7: the vertical velocity difference summed (filter.c, vertical_forcing), a change
+     * being told apart, and the changes found (change.c) */
+    ta_io_real(io, &f->acc_dvu, FINITE);
+    ta_io_watch(io, &f->chg, t_last);
 }
 
 /* The walk's state fields, counted (tests hold the total equal to what ta_save writes); the
  * configuration's come from the key table. */
 #define N_STATE_REALS (TA_NX + TA_NX * (TA_NX - 1) / 2 + TA_NX + 4 + 3 + 3 + (TA_NX - TA_NY) + \
-                       5 + 3 + 3 + 9 + 9 + 2 + 8 + 3 + 5 + 30 + 9 + 3 + 6 + 2 * 10)
-#define N_STATE_WORDS (5 * 2 + 9 + 9 + 1 + 10 * TA_QZ_PERIODS + 2 + 2 * (5 + 2))
+                       5 + 3 + 3 + 9 + 9 + 2 + 8 + 3 + 5 + 30 + 9 + 3 + 6 + 2 * 10 + \
+                       1 + 12 + 12 * TA_CHANGES_KEPT)
+#define N_STATE_WORDS (5 * 2 + 9 + 9 + 1 + 10 * TA_QZ_PERIODS + 2 + 2 * (5 + 2) + 2 + \
+                       2 + 2 + 1 + 5 * TA_CHANGES_KEPT)
 
 size_t ta_blob_size(void)
 {

@@ -34,7 +34,7 @@ void ta_coarse_start(ta_coarse *c, ta_real vel_lsb, ta_real att_lsb)
      * stayed at 0.001-0.13 of it (and would have decided -130 ms for 0), its first turn
      * reached 0.7-1.7. */
     c->bin_us = TA_COARSE_BIN_US;
-    c->noise_floor = att_lsb * att_lsb / (TA_R(1e-12) * (ta_real)c->bin_us * (ta_real)c->bin_us);
+    c->noise_floor = att_lsb * att_lsb / (TA_R(1e-12) * ta_us_real(c->bin_us) * ta_us_real(c->bin_us));
     c->enabled = 1;
     c->state = TA_COARSE_SEARCHING;
     for (k = 0; k < 2; ++k) {
@@ -50,16 +50,11 @@ void ta_coarse_start_bins(ta_coarse *c, int64_t bin_us)
     c->bin_us = bin_us;
 }
 
-static int64_t floor_div(int64_t a, int64_t b)
-{
-    const int64_t q = a / b;
-    return (a % b != 0 && a < 0) ? q - 1 : q;
-}
-
 static int slot(int64_t bin)
 {
-    const int64_t m = bin % RING;
-    return (int)(m < 0 ? m + RING : m);
+    uint32_t m;
+    (void)ta_div_floor(bin, RING, &m);
+    return (int)m;
 }
 
 /* The bin being filled is complete: into the ring. */
@@ -138,7 +133,7 @@ static int best_lag(const ta_coarse *c, ta_real m[RING])
 static void bin_sample(ta_coarse *c, int ins, int64_t t_us, const ta_real ch[TA_COARSE_CH])
 {
     ta_coarse_stream *s = &c->s[ins];
-    const int64_t bin = floor_div(t_us, c->bin_us);
+    const int64_t bin = ta_div_floor(t_us, (uint32_t)c->bin_us, NULL);
     int i;
     if (!s->have_bin) {
         s->have_bin = 1;
@@ -168,7 +163,7 @@ int ta_coarse_push(ta_coarse *c, int ins, const ta_timed_sample *e)
     }
     ta_attitude_dcm(&e->s, &cm);
     if (s->have && e->t_us > s->t_us && e->t_us - s->t_us <= MAX_STEP_US) {
-        const ta_real h = (ta_real)(e->t_us - s->t_us) * TA_R(1e-6), inv = 1 / h;
+        const ta_real h = ta_us_real(e->t_us - s->t_us) * TA_R(1e-6), inv = 1 / h;
         ta_real d[3][3], ch[TA_COARSE_CH];
         for (i = 0; i < 3; ++i) {
             for (k = 0; k < 3; ++k) {
@@ -225,7 +220,7 @@ static int advance(ta_coarse *c)
                 const ta_real den = m[b - 1] - 2 * m[b] + m[b + 1];
                 ta_real frac = den > 0 ? TA_R(0.5) * (m[b - 1] - m[b + 1]) / den : 0;
                 frac = frac > TA_R(0.5) ? TA_R(0.5) : (frac < TA_R(-0.5) ? TA_R(-0.5) : frac);
-                c->offset_us = ta_span_us(((ta_real)(b - LAGS) + frac) * (ta_real)c->bin_us);
+                c->offset_us = ta_span_us(((ta_real)(b - LAGS) + frac) * ta_us_real(c->bin_us));
                 c->state = TA_COARSE_FOUND;
                 return c->state;
             }

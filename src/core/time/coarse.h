@@ -10,7 +10,7 @@ void ta_coarse_start(ta_coarse *c, ta_real vel_lsb, ta_real att_lsb);
 /** Take one epoch of INS ins; returns the ta_coarse_state after it. O(TA_COARSE_LAGS). */
 int ta_coarse_push(ta_coarse *c, int ins, const ta_timed_sample *e);
 
-/** As ta_coarse_start for exact inputs, with bins of bin_us (> 0): lags reach +-TA_COARSE_LAGS
+/** As ta_coarse_start for exact inputs, with bins of bin_us (0 < bin_us < 65,536): lags reach +-TA_COARSE_LAGS
  * bins of it (transfer alignment's search, whose channels are its own). O(TA_COARSE_LAGS). */
 void ta_coarse_start_bins(ta_coarse *c, int64_t bin_us);
 

@@ -171,7 +171,7 @@ int ta_pair_next(ta_pair *p, ta_epoch *out)
         } else if (lo >= 0 && lo + 1 < p->h_n &&
                    hist_t(p, lo + 1) - hist_t(p, lo) <= (int64_t)p->max_span_us) {
             const int64_t ta = hist_t(p, lo), tb = hist_t(p, lo + 1);
-            const ta_real w = (ta_real)(t - ta) / (ta_real)(tb - ta);
+            const ta_real w = ta_us_real(t - ta) / ta_us_real(tb - ta);
             (void)ta_sample_interpolate(hist_s(p, lo), hist_s(p, lo + 1), w, &out->ins2);
             ++p->count.interpolated;
         } else {

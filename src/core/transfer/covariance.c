@@ -60,6 +60,17 @@ void ta_tx_reopen_biases(ta_tx *f)
     decouple(f, TA_TX_EPS_U, f->var_max[TA_TX_EPS_U]);   /* INS1's heading error: anew */
 }
 
+void ta_tx_reopen_mounting(ta_tx *f)
+{
+    int i;
+    for (i = 0; i < 3; ++i) {
+        decouple(f, TA_TX_MU + i, ta_tx_sq(f->cfg.init_mis_sigma_deg * DEG));
+        if (f->cfg.lever_sigma_m > 0) {
+            decouple(f, TA_TX_LEV + i, ta_tx_sq(f->cfg.lever_sigma_m));
+        }
+    }
+}
+
 void ta_tx_add_pending_noise(ta_tx *f)
 {
     ta_ud_add_pending(&f->cov, f->q_pending);

@@ -44,6 +44,15 @@ int ta_tx_estimate(const ta_tx *f, ta_estimate *out)
     }
     memset(out, 0, sizeof *out);
     out->t_us = f->t_fused_us;
+    /* the dual-INS counters' meaning, from the transfer filter's own */
+    out->count.used = f->count.fused;
+    out->count.gated = f->count.gated;
+    out->count.updates = f->count.updates;
+    out->count.inconsistent = f->count.inconsistent;
+    out->count.resets = f->count.reopened;
+    out->count.rejected_input = f->count.rejected;
+    out->count.mount_changes = f->count.mount_changes;
+    out->count.ins_jumps = f->count.ins_jumps;
     if (!ta_tx_finite(f)) {
         for (i = 0; i < 3; ++i) {
             out->sigma[i] = TA_PI;
@@ -63,7 +72,12 @@ int ta_tx_estimate(const ta_tx *f, ta_estimate *out)
         out->flags |= (f->nis[i].verdict & TA_NIS_OUT) ? (uint32_t)TA_FLAG_INCONSISTENT : 0u;
         out->flags |= (f->nis[i].verdict & TA_NIS_GATED) ? (uint32_t)TA_FLAG_GATED : 0u;
     }
-    trusted = !(out->flags & TA_FLAG_INCONSISTENT);
+    if (f->chg.state == 1) {   /* a jump being told apart (change.c) */
+        out->flags |= TA_FLAG_CHANGE_PENDING | TA_FLAG_INCONSISTENT;
+    } else if (f->chg.state == 2) {
+        out->flags |= TA_FLAG_MOUNT_CHANGED;
+    }
+    trusted = !(out->flags & (TA_FLAG_INCONSISTENT | TA_FLAG_MOUNT_CHANGED));
     ta_quat_to_dcm(f->q_mis, &cm);
     ta_dcm_to_euler(&cm, &psi, &theta, &gamma);
     out->angle[0] = theta;
@@ -76,7 +90,7 @@ int ta_tx_estimate(const ta_tx *f, ta_estimate *out)
         out->lever[i] = f->lever[i];
         out->sigma_lever[i] = f->cfg.lever_sigma_m > 0 ? ta_sqrt(pl > 0 ? pl : 0) : 0;
     }
-    out->time_offset = f->dt + (ta_real)f->shift_us * TA_R(1e-6);
+    out->time_offset = f->dt + ta_us_real(f->shift_us) * TA_R(1e-6);
     {
         const ta_real pt = ta_tx_var(f, TA_TX_DT);
         out->sigma_time_offset = f->cfg.time_offset_sigma_ms > 0 ? ta_sqrt(pt > 0 ? pt : 0) : 0;
@@ -86,7 +100,7 @@ int ta_tx_estimate(const ta_tx *f, ta_estimate *out)
         const int estimated = f->cfg.time_offset_sigma_ms > 0;
         const int conv_time = out->sigma_time_offset < f->cfg.converged_time_offset_ms * TA_R(1e-3);
         if (estimated && (f->coarse.state != TA_COARSE_FOUND || !conv_time) && f->have_first &&
-            (ta_real)(f->t_fused_us - f->t_first_us) * TA_R(1e-6) > f->cfg.unaligned_after_s) {
+            ta_us_real(f->t_fused_us - f->t_first_us) * TA_R(1e-6) > f->cfg.unaligned_after_s) {
             out->flags |= TA_FLAG_TIME_UNALIGNED;
             trusted = 0;
         }

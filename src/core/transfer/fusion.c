@@ -16,6 +16,10 @@ void ta_tx_start_slave(ta_tx *f, const ta_ins_sample *m, const ta_real dang[3])
     ta_real r_n[3], w_n[3], w_ie[3], w_en[3];
     ta_tx_point p;
     int i;
+    if (f->resumed) {   /* a restored calibration: the slave may have been refitted meanwhile */
+        f->resumed = 0;
+        (void)ta_tx_change_suspect(f, 1);
+    }
     ta_attitude_dcm(m, &c1);
     ta_quat_to_dcm(f->q_mis, &cm);
     ta_mat3_mul(&c1, &cm, &c2);
@@ -106,11 +110,18 @@ static void monitor(ta_tx *f, int64_t t1)
         if (f->nis[g].gated_frac > TA_R(0.5) && !f->restart_slave) {
             f->restart_slave = 1;   /* at the next IMU sample: not inside this record's serving */
             f->count.reopened++;
+            (void)ta_tx_change_suspect(f, 0);   /* calibrated: the mounting re-opened with it */
+        } else if ((f->nis[g].verdict & TA_NIS_OUT) && !f->restart_slave &&
+                   ta_tx_change_suspect(f, 0)) {
+            /* a calibrated filter whose data left its band without locking it out (a slave
+             * turned by a degree is gated only in part): tested as a lock-out is */
+            f->restart_slave = 1;
+            f->count.reopened++;
         }
     }
 }
 
-static void feedback(ta_tx *f)
+void ta_tx_feedback(ta_tx *f)
 {
     ta_real phi[3], mu[3], dv[3];
     uint32_t b;
@@ -158,7 +169,7 @@ void ta_tx_fuse(ta_tx *f, int64_t t1, const ta_ins_sample *m, const ta_tx_point 
     int i, k;
     ta_tx_add_pending_noise(f);
     if (f->count.fused > 0 && t1 > f->t_fused_us) {   /* a Gauss-Markov's mean decays */
-        const ta_real a = (ta_real)(t1 - f->t_fused_us) * TA_R(1e-6) / f->cfg.master_heading_tau_s;
+        const ta_real a = ta_us_real(t1 - f->t_fused_us) * TA_R(1e-6) / f->cfg.master_heading_tau_s;
         f->eps_u *= a < 1 ? 1 - a : 0;
     }
     ta_attitude_dcm(m, &c1);
@@ -208,7 +219,7 @@ void ta_tx_fuse(ta_tx *f, int64_t t1, const ta_ins_sample *m, const ta_tx_point 
     }
     ta_nis_diff2(&f->nis[1], res, post_a, 3);   /* INS1's white noise, learnt (nis.h) */
     ta_nis_diff2(&f->nis[0], zv, post_v, 3);
-    feedback(f);
+    ta_tx_feedback(f);
     monitor(f, t1);
     if (!f->have_first) {
         f->t_first_us = t1;

@@ -1,5 +1,6 @@
 /* The slave's recent states (attitude, velocity, rates), for fusing a late master's record at
  * the slave's time of it: a ring of TA_TX_HIST points at most every 5 ms. */
+#include "math/numeric.h"
 #include "math/rotation.h"
 #include "transfer/transfer_internal.h"
 
@@ -37,7 +38,7 @@ int ta_tx_hist_interp(const ta_tx *f, int64_t t, ta_tx_point *out)
     for (b = 0; b + 1 < f->hist_n; ++b) {
         const ta_tx_point *hi = hist_at(f, b), *lo = hist_at(f, b + 1);
         if (t >= lo->t_us) {
-            const ta_real u = (ta_real)(t - lo->t_us) / (ta_real)(hi->t_us - lo->t_us);
+            const ta_real u = ta_us_real(t - lo->t_us) / ta_us_real(hi->t_us - lo->t_us);
             ta_real dot = 0, s;
             int i;
             for (i = 0; i < 4; ++i) {

@@ -21,7 +21,7 @@ void ta_sd_rates(ta_real lat, ta_real alt, const ta_real v[3], ta_real w_ie[3], 
     w_ie[2] = TA_OMEGA_IE * ta_sin(lat);
     w_en[0] = -v[1] / (rm + alt);
     w_en[1] = v[0] / (rn + alt);
-    w_en[2] = v[0] * ta_tan(lat) / (rn + alt);
+    w_en[2] = v[0] * ta_sin(lat) / ta_cos(lat) / (rn + alt);
 }
 
 void ta_quat_rotate_right(ta_real q[4], const ta_real phi[3])

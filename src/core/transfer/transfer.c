@@ -215,7 +215,7 @@ static void coarse_master(ta_tx *f, int64_t t_us, const ta_ins_sample *m)
     int i, k;
     ta_attitude_dcm(m, &c);
     if (f->have1_prev && t_us - f->t1_prev_us <= TX_RATE_MAX_STEP_US) {
-        const ta_real inv = TA_R(1e6) / (ta_real)(t_us - f->t1_prev_us);
+        const ta_real inv = TA_R(1e6) / ta_us_real(t_us - f->t1_prev_us);
         ta_real d[3][3], w[3], ch[TA_COARSE_CH];
         for (i = 0; i < 3; ++i) {
             for (k = 0; k < 3; ++k) {
@@ -234,7 +234,6 @@ static void coarse_master(ta_tx *f, int64_t t_us, const ta_ins_sample *m)
         }
     }
     memcpy(f->c1_prev, c.m, sizeof f->c1_prev);
-    memcpy(f->v1_prev, m->vel, sizeof f->v1_prev);
     f->t1_prev_us = t_us;
     f->have1_prev = 1;
 }
@@ -242,7 +241,7 @@ static void coarse_master(ta_tx *f, int64_t t_us, const ta_ins_sample *m)
 /* The IMU's, of the sample over (t_us - T, t_us] (raw tags), as stream 0. */
 static void coarse_imu(ta_tx *f, const ta_imu_sample *s, int64_t step_us)
 {
-    const ta_real inv = TA_R(1e6) / (ta_real)step_us;
+    const ta_real inv = TA_R(1e6) / ta_us_real(step_us);
     ta_real ch[TA_COARSE_CH];
     memset(ch, 0, sizeof ch);
     ch[0] = ta_sqrt(s->dang[0] * s->dang[0] + s->dang[1] * s->dang[1] + s->dang[2] * s->dang[2]) * inv;
@@ -261,7 +260,8 @@ static void serve_pending(ta_tx *f)
         }
         if (ta_tx_hist_interp(f, ts, &f->sp) == 0) {    /* in f: an ECU's stack stays small */
             ta_tx_fuse(f, f->pend[0].t_us, &f->pend[0].s, &f->sp,
-                 (ta_real)(f->t_imu_us - ts) * TA_R(1e-6));
+                 ta_us_real(f->t_imu_us - ts) * TA_R(1e-6));
+            ta_tx_change_tick(f);   /* here, not in the fusion's deeper frame */
         } else {
             f->count.too_old++;
         }
@@ -339,7 +339,7 @@ int ta_tx_imu(ta_tx *f, const ta_imu_sample *raw)
         f->count.rejected++;
         return TA_ERR_TIME_ORDER;
     }
-    T = f->have_imu ? (ta_real)(s->t_us - f->t_imu_us) * TA_R(1e-6) : 0;
+    T = f->have_imu ? ta_us_real(s->t_us - f->t_imu_us) * TA_R(1e-6) : 0;
     if (f->have_imu && T * f->cfg.imu_rate_hz < TA_R(0.5)) {
         f->count.rejected++;
         return TA_ERR_TIME_STEP;

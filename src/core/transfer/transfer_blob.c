@@ -23,13 +23,14 @@
 #include "math/rotation.h"
 #include "twinalign/transfer.h"
 
-#define TX_BLOB_VERSION 2u
+#define TX_BLOB_VERSION 3u
 #define HEADER TA_BLOB_HEADER
 #define FIRST TA_TX_BG                 /* the kept block of the factors: states FIRST .. NX-1 */
 #define NX TA_TX_NX
 #define N_CFG 31                       /* the configuration's reals (walk_config) */
-#define N_REALS (N_CFG + 4 + 1 + 3 + 3 + 3 + (NX - FIRST) + (NX - FIRST) * (NX - FIRST - 1) / 2)
-#define N_WORDS (15 + 2 + 2)           /* the counters, the tag, the time shift */
+#define N_REALS (N_CFG + 4 + 1 + 3 + 3 + 3 + (NX - FIRST) + (NX - FIRST) * (NX - FIRST - 1) / 2 + \
+                 12 + 12 * TA_CHANGES_KEPT)
+#define N_WORDS (17 + 2 + 2 + 5 + 5 * TA_CHANGES_KEPT) /* counters, tag, time shift, change watch */
 #define D_MAX TA_R(1e6)                /* beyond every state's var_max (transfer.c) */
 #define U_MAX TA_R(1e9)
 #define TX_SHIFT_MAX_US INT64_C(2000000) /* beyond the coarse search and the prior's range */
@@ -87,12 +88,14 @@ static void io_bounded(io_t *io, ta_real *v, int n, ta_real lim)
 /* The learnt part of f; cfg is walked into *cfg (its own copy in check mode). */
 static void walk(io_t *io, ta_tx *f, ta_tx_config *cfg)
 {
-    uint32_t *const w[15] = {&f->count.imu, &f->count.imu_used, &f->count.master,
+    uint32_t *const w[17] = {&f->count.imu, &f->count.imu_used, &f->count.master,
                              &f->count.fused, &f->count.too_old, &f->count.overflow,
                              &f->count.rejected, &f->count.gaps, &f->count.gated,
                              &f->count.bounded, &f->count.restarts, &f->count.updates,
-                             &f->count.inconsistent, &f->count.reopened, &f->count.realigned};
+                             &f->count.inconsistent, &f->count.reopened, &f->count.realigned,
+                             &f->count.mount_changes, &f->count.ins_jumps};
     ta_real norm = 0;
+    int64_t t_fused;
     int i, j;
     walk_config(io, cfg);
     for (i = 0; i < 4; ++i) {
@@ -120,11 +123,9 @@ static void walk(io_t *io, ta_tx *f, ta_tx_config *cfg)
     for (i = 0; i < (int)(sizeof w / sizeof w[0]); ++i) {
         (void)ta_io_u32(io, w[i], 0xFFFFFFFFu);
     }
-    {
-        const int64_t t = ta_io_i64(io, &f->t_fused_us);
-        if (io->mode == IO_CHECK && (t > TA_T_MAX_US || t < -TA_T_MAX_US)) {
-            io->bad = 1;
-        }
+    t_fused = ta_io_i64(io, &f->t_fused_us);
+    if (io->mode == IO_CHECK && (t_fused > TA_T_MAX_US || t_fused < -TA_T_MAX_US)) {
+        io->bad = 1;
     }
     {   /* version 2: the time base (the shift the coarse search found, or the prior's) */
         const int64_t s = ta_io_i64(io, &f->shift_us);
@@ -132,6 +133,8 @@ static void walk(io_t *io, ta_tx *f, ta_tx_config *cfg)
             io->bad = 1;
         }
     }
+    /* version 3: a change being told apart, the changes found (change.c) */
+    ta_io_watch(io, &f->chg, t_fused);
 }
 
 size_t ta_tx_blob_size(void)
@@ -180,6 +183,7 @@ int ta_tx_restore(ta_tx *f, const uint8_t *buf, size_t len)
     walk(&io, f, &ignored);
     ta_quat_normalise(f->q_mis);
     ta_tx_reopen_biases(f);
+    f->resumed = 1;   /* the slave may have been refitted meanwhile: tested at its start */
     return TA_OK;
 }
 

@@ -63,4 +63,13 @@ void ta_tx_reopen_biases(ta_tx *f);
 /** Whether every state, factor and estimate of the transfer filter is finite. O(n^2). */
 int ta_tx_finite(const ta_tx *f);
 
+/* Changes in service (change.c): a lock-out of a calibrated filter re-opens the mounting and the
+ * lever arm with the slave's restart (quiet: a restored calibration, no jump counted if the
+ * mounting held), as does a window out of its band; at each fusion's end the test goes on. The error states folded into the
+ * whole values (fusion.c). */
+int ta_tx_change_suspect(ta_tx *f, int quiet);   /* 1 if a test was opened */
+void ta_tx_change_tick(ta_tx *f);
+void ta_tx_feedback(ta_tx *f);
+void ta_tx_reopen_mounting(ta_tx *f);
+
 #endif

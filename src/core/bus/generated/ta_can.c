@@ -2335,6 +2335,7 @@ int ta_can_ta_status_pack(
     dst_p[7] |= pack_left_shift_u8(src_p->unpaired, 4u, 0x10u);
     dst_p[7] |= pack_left_shift_u8(src_p->inconsistent, 5u, 0x20u);
     dst_p[7] |= pack_left_shift_u8(src_p->gated, 6u, 0x40u);
+    dst_p[7] |= pack_left_shift_u8(src_p->mount_changed, 7u, 0x80u);
 
     return (8);
 }
@@ -2366,6 +2367,7 @@ int ta_can_ta_status_unpack(
     dst_p->unpaired = unpack_right_shift_u8(src_p[7], 4u, 0x10u);
     dst_p->inconsistent = unpack_right_shift_u8(src_p[7], 5u, 0x20u);
     dst_p->gated = unpack_right_shift_u8(src_p[7], 6u, 0x40u);
+    dst_p->mount_changed = unpack_right_shift_u8(src_p[7], 7u, 0x80u);
 
     return (0);
 }
@@ -2608,6 +2610,21 @@ bool ta_can_ta_status_gated_is_in_range(uint8_t value)
     return (value <= 1u);
 }
 
+uint8_t ta_can_ta_status_mount_changed_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_status_mount_changed_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_status_mount_changed_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
 int ta_can_ta_comp_attitude_pack(
     uint8_t *dst_p,
     const struct ta_can_ta_comp_attitude_t *src_p,
@@ -2832,6 +2849,9 @@ int ta_can_ta_timing_pack(
     dst_p[5] |= pack_left_shift_u8(src_p->time_unaligned, 2u, 0x04u);
     dst_p[5] |= pack_left_shift_u8(src_p->time_estimated, 3u, 0x08u);
     dst_p[5] |= pack_left_shift_u8(src_p->lever_estimated, 4u, 0x10u);
+    dst_p[5] |= pack_left_shift_u8(src_p->change_pending, 5u, 0x20u);
+    dst_p[6] |= pack_left_shift_u8(src_p->mount_changes, 0u, 0xffu);
+    dst_p[7] |= pack_left_shift_u8(src_p->ins_jumps, 0u, 0xffu);
 
     return (8);
 }
@@ -2864,6 +2884,9 @@ int ta_can_ta_timing_unpack(
     dst_p->time_unaligned = unpack_right_shift_u8(src_p[5], 2u, 0x04u);
     dst_p->time_estimated = unpack_right_shift_u8(src_p[5], 3u, 0x08u);
     dst_p->lever_estimated = unpack_right_shift_u8(src_p[5], 4u, 0x10u);
+    dst_p->change_pending = unpack_right_shift_u8(src_p[5], 5u, 0x20u);
+    dst_p->mount_changes = unpack_right_shift_u8(src_p[6], 0u, 0xffu);
+    dst_p->ins_jumps = unpack_right_shift_u8(src_p[7], 0u, 0xffu);
 
     return (0);
 }
@@ -2997,6 +3020,55 @@ double ta_can_ta_timing_lever_estimated_decode(uint8_t value)
 bool ta_can_ta_timing_lever_estimated_is_in_range(uint8_t value)
 {
     return (value <= 1u);
+}
+
+uint8_t ta_can_ta_timing_change_pending_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_timing_change_pending_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_timing_change_pending_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+uint8_t ta_can_ta_timing_mount_changes_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_timing_mount_changes_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_timing_mount_changes_is_in_range(uint8_t value)
+{
+    (void)value;
+
+    return (true);
+}
+
+uint8_t ta_can_ta_timing_ins_jumps_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_timing_ins_jumps_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_timing_ins_jumps_is_in_range(uint8_t value)
+{
+    (void)value;
+
+    return (true);
 }
 
 int ta_can_ta_lever_pack(

@@ -250,6 +250,7 @@ extern "C" {
 #define TA_CAN_TA_STATUS_UNPAIRED_NAME "Unpaired"
 #define TA_CAN_TA_STATUS_INCONSISTENT_NAME "Inconsistent"
 #define TA_CAN_TA_STATUS_GATED_NAME "Gated"
+#define TA_CAN_TA_STATUS_MOUNT_CHANGED_NAME "Mount_Changed"
 #define TA_CAN_TA_COMP_ATTITUDE_ROLLING_COUNTER_NAME "Rolling_Counter"
 #define TA_CAN_TA_COMP_ATTITUDE_HEADING_NAME "Heading"
 #define TA_CAN_TA_COMP_ATTITUDE_PITCH_NAME "Pitch"
@@ -263,6 +264,9 @@ extern "C" {
 #define TA_CAN_TA_TIMING_TIME_UNALIGNED_NAME "Time_Unaligned"
 #define TA_CAN_TA_TIMING_TIME_ESTIMATED_NAME "Time_Estimated"
 #define TA_CAN_TA_TIMING_LEVER_ESTIMATED_NAME "Lever_Estimated"
+#define TA_CAN_TA_TIMING_CHANGE_PENDING_NAME "Change_Pending"
+#define TA_CAN_TA_TIMING_MOUNT_CHANGES_NAME "Mount_Changes"
+#define TA_CAN_TA_TIMING_INS_JUMPS_NAME "INS_Jumps"
 #define TA_CAN_TA_LEVER_ROLLING_COUNTER_NAME "Rolling_Counter"
 #define TA_CAN_TA_LEVER_LEVER_X_NAME "Lever_X"
 #define TA_CAN_TA_LEVER_LEVER_Y_NAME "Lever_Y"
@@ -1010,6 +1014,15 @@ struct ta_can_ta_status_t {
      * Offset: 0
      */
     uint8_t gated;
+
+    /**
+     * INS2's mounting (or the lever arm) was found changed in service and its new value has not re-converged: no Conv_ bit is set while it holds
+     *
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t mount_changed;
 };
 
 /**
@@ -1134,6 +1147,33 @@ struct ta_can_ta_timing_t {
      * Offset: 0
      */
     uint8_t lever_estimated;
+
+    /**
+     * the data jumped: the mounting is estimated anew until the data tell a moved mounting from a jump of an INS's solution (Inconsistent is set meanwhile)
+     *
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t change_pending;
+
+    /**
+     * changes of INS2's mounting or lever arm found since the calibration began (saturates)
+     *
+     * Range: 0..255 (0..255 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t mount_changes;
+
+    /**
+     * jumps of an INS's own solution absorbed, the mounting kept (saturates)
+     *
+     * Range: 0..255 (0..255 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t ins_jumps;
 };
 
 /**
@@ -3983,6 +4023,33 @@ double ta_can_ta_status_gated_decode(uint8_t value);
 bool ta_can_ta_status_gated_is_in_range(uint8_t value);
 
 /**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_status_mount_changed_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_status_mount_changed_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_status_mount_changed_is_in_range(uint8_t value);
+
+/**
  * Pack message TA_CompAttitude.
  *
  * @param[out] dst_p Buffer to pack the message into.
@@ -4443,6 +4510,87 @@ double ta_can_ta_timing_lever_estimated_decode(uint8_t value);
  * @return true if in range, false otherwise.
  */
 bool ta_can_ta_timing_lever_estimated_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_timing_change_pending_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_timing_change_pending_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_timing_change_pending_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_timing_mount_changes_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_timing_mount_changes_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_timing_mount_changes_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_timing_ins_jumps_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_timing_ins_jumps_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_timing_ins_jumps_is_in_range(uint8_t value);
 
 /**
  * Pack message TA_Lever.
