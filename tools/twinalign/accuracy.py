@@ -240,9 +240,7 @@ def main(argv=None):
         if len(profiles) != 2 or any(x not in vendor.PROFILES for x in profiles):
             p.error(f"--profile: one or two of {', '.join(vendor.PROFILES)}")
     try:
-        doc = (json.loads(scenario.preset_text(args.scenario)) if args.scenario in scenario.PRESETS
-               else scenario.load_document(args.scenario))
-        scenario.parse(doc)
+        doc = scenario.document(args.scenario)
     except scenario.ScenarioError as e:
         print(f"twinalign-accuracy: error: {args.scenario}: {e}", file=sys.stderr)
         return 2

@@ -24,7 +24,8 @@ from pathlib import Path
 
 import numpy as np
 
-from . import estimate, events, scenario, sim
+from . import estimate, events, scenario
+from .accuracy import _simulate as accuracy_simulate
 from .accuracy import nees_band, runner
 
 # (name, event document without t_s, kind): the bars
@@ -49,14 +50,6 @@ def case_doc(base, case, at):
     if ev is not None:
         doc["events"] = list(base.get("events", [])) + [dict(ev, t_s=at)]
     return doc
-
-
-def _simulate(job):
-    doc, seed, out = job
-    out = Path(out)
-    if not (out / "truth.json").is_file():
-        sim.write_outputs(sim.simulate(scenario.parse(doc), seed=seed), out)
-    return str(out)
 
 
 def run(data_dir, extra=()):
@@ -119,10 +112,10 @@ def evaluate(base, seeds, at, work, jobs=2, cases=CASES, extra=()):
             where.setdefault(case[0], []).append(d)
     if jobs > 1:
         with ProcessPoolExecutor(max_workers=jobs) as ex:
-            list(ex.map(_simulate, jobs_list))
+            list(ex.map(accuracy_simulate, jobs_list))
     else:
         for j in jobs_list:
-            _simulate(j)
+            accuracy_simulate(j)
     out = {}
     for name, ev, kind in cases:
         dirs = where[name]
@@ -175,9 +168,7 @@ def main(argv=None):
     if args.seeds < 1:
         p.error("--seeds must be >= 1")
     try:
-        base = (json.loads(scenario.preset_text(args.scenario)) if args.scenario in scenario.PRESETS
-                else scenario.load_document(args.scenario))
-        scenario.parse(base)
+        base = scenario.document(args.scenario)
     except scenario.ScenarioError as e:
         print(f"twinalign-change-accuracy: error: {args.scenario}: {e}", file=sys.stderr)
         return 2

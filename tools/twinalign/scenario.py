@@ -370,6 +370,15 @@ def event_spec(text):
     return ev
 
 
+def document(spec):
+    """A preset name or a file path -> its document, validated (a Scenario parses from it).
+    Raises ScenarioError."""
+    doc = (json.loads(preset_text(spec)) if spec in PRESETS and not Path(spec).is_file()
+           else load_document(spec))
+    parse(doc)
+    return doc
+
+
 def load(spec, extra_events=()):
     """A preset name or a file path -> Scenario, with extra events (documents, event_spec)
     appended to its own. Raises ScenarioError."""
