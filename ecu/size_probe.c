@@ -16,7 +16,7 @@ typedef void (*ta_any_fn)(void);
 volatile ta_any_fn ta_size_probe_keep[] = {
     (ta_any_fn)ta_config_default, (ta_any_fn)ta_init,         (ta_any_fn)ta_step,
     (ta_any_fn)ta_get_estimate,   (ta_any_fn)ta_compensate,   (ta_any_fn)ta_blob_size,
-    (ta_any_fn)ta_get_changes,
+    (ta_any_fn)ta_get_changes,    (ta_any_fn)ta_retest_mounting,
     (ta_any_fn)ta_save,           (ta_any_fn)ta_restore,      (ta_any_fn)ta_sample_interpolate,
     (ta_any_fn)ta_status_str,     (ta_any_fn)ta_bus_config_default, (ta_any_fn)ta_bus_init,
     (ta_any_fn)ta_bus_set_hook,   (ta_any_fn)ta_bus_on_frame, (ta_any_fn)ta_bus_poll,

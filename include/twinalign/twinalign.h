@@ -440,6 +440,18 @@ ta_status ta_step(ta_filter *f, const ta_epoch *e);
  */
 ta_status ta_rebase(ta_filter *f);
 
+/**
+ * A resumed calibration (ta_restore, then ta_rebase, after the host was off): its mounting is
+ * re-tested against the data rather than trusted (a unit may have been refitted meanwhile). A
+ * calibrated filter keeps its calibration aside and re-opens the mounting and lever arm until
+ * the data confirm it (no jump counted) or find it changed (counted, ta_get_changes); nothing
+ * reads converged meanwhile (TA_FLAG_CHANGE_PENDING). A gap longer than TA_GAP_PROPAGATE_MAX_S
+ * is tested the same way by ta_step itself; an INS clock restart (ta_rebase alone) is not.
+ * Returns TA_OK (nothing done on a filter not calibrated or before its first epoch), or
+ * TA_ERR_ARG on NULL. O(n^2).
+ */
+ta_status ta_retest_mounting(ta_filter *f);
+
 /** Nonzero once an epoch has been accepted (ta_init clears it). O(1). NULL gives 0. */
 int ta_initialised(const ta_filter *f);
 

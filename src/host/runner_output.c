@@ -63,6 +63,7 @@ int resume_state(ta_filter *f, const char *path)
         return 1;
     }
     (void)ta_rebase(f);
+    (void)ta_retest_mounting(f);
     return 0;
 }
 

@@ -56,6 +56,7 @@ void daemon_resume_state(int reset)
         if (got > 0) {   /* the calibration as saved; the new time line then re-tests it */
             ta_get_estimate(&D.bus.filter, &e);
             (void)ta_rebase(&D.bus.filter);
+            (void)ta_retest_mounting(&D.bus.filter);
         }
     }
     if (got > 0) {

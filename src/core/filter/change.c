@@ -13,9 +13,10 @@
  *    and kept (ta_get_changes), flagged until the new value re-converges;
  *  - re-converged within it: a jump of a solution, counted; the kept calibration is fused back
  *    in as a measurement of the mounting and lever arm, so nothing learnt before is lost.
- * A new time line (a resumed calibration, ta_rebase; a gap too long to propagate) is tested the
+ * A resumed calibration (ta_retest_mounting) and a gap too long to propagate are tested the
  * same way, quietly (no jump counted when the mounting held): a unit refitted while the
- * daemon was off is found, not trusted at its old angles.
+ * daemon was off is found, not trusted at its old angles. An INS clock restart is not: its
+ * solution goes on, and re-opening there only made the estimate follow the restart's noise.
  * Meanwhile nothing reads converged (TA_FLAG_CHANGE_PENDING, with INCONSISTENT).
  */
 #include <string.h>

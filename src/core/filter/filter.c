@@ -247,7 +247,17 @@ static void reopen_ins_errors(ta_filter *f)
     ta_nis_chain_break(&f->nis[0]);   /* no difference across the jump */
     ta_nis_chain_break(&f->nis[1]);
     f->count.resets++;
-    ta_change_suspect(f, 1);
+}
+
+ta_status ta_retest_mounting(ta_filter *f)
+{
+    if (f == NULL) {
+        return TA_ERR_ARG;
+    }
+    if (f->initialised) {
+        ta_change_suspect(f, 1);
+    }
+    return TA_OK;
 }
 
 ta_status ta_rebase(ta_filter *f)
@@ -575,6 +585,7 @@ ta_status ta_step(ta_filter *f, const ta_epoch *e)
             }
             if (e->t_us - f->t_fused_us > (int64_t)TA_GAP_PROPAGATE_MAX_S * 1000000) {
                 reopen_ins_errors(f);  /* too long to extrapolate: a new time line */
+                ta_change_suspect(f, 1);   /* long enough to refit a unit: tested (change.c) */
                 start_time_line(f, e);
             }
         }

@@ -52,7 +52,7 @@ int ta_scalar_update(ta_filter *f, int group, const int *idx, const ta_real *val
                      ta_real innov, ta_real r, ta_real dx[TA_NX]);
 
 /* Changes in service (change.c). ta_change_suspect: a group re-opened on evidence (its updates
- * gated), or quietly (quiet != 0: a new time line, no jump counted if the mounting held); a
+ * gated), or quietly (quiet != 0: a resume or a long gap, no jump counted if the mounting held); a
  * calibrated filter re-opens its mounting and lever arm and keeps the calibration aside. ta_change_tick: at each fusion, after the correction, tells a mounting change from a
  * solution jump once the data can. O(n^2) each (the estimate), ta_change_tick O(1) when no
  * change is open. */
