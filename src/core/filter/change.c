@@ -9,8 +9,9 @@
  * sigmas kept aside, and the filter estimates them anew from the data after the jump. The two
  * estimates then rest on disjoint data, so their difference over the sum of their variances is
  * chi-square (math/change.h):
- *  - beyond TA_WATCH_CHI2 (p = 1e-5) for the mounting or the lever arm: INS2's mounting changed, counted
- *    and kept (ta_get_changes), flagged until the new value re-converges;
+ *  - beyond TA_WATCH_CHI2 (p = 1e-5) once settled, or TA_WATCH_CHI2_EARLY before, for the
+ *    mounting or the lever arm: INS2's mounting changed, counted and kept (ta_get_changes),
+ *    flagged until the new value re-converges;
  *  - re-converged within it: a jump of a solution, counted; the kept calibration is fused back
  *    in as a measurement of the mounting and lever arm, so nothing learnt before is lost.
  * A resumed calibration (ta_retest_mounting) and a gap too long to propagate are tested the
@@ -86,18 +87,6 @@ void ta_change_suspect(ta_filter *f, int quiet)
     }
 }
 
-/* One scalar pseudo-measurement of the state: z = h x with variance r (innov = z - h x). */
-static void pseudo(ta_filter *f, const int *idx, const ta_real *val, int m, ta_real innov, ta_real r)
-{
-    ta_real *kg = f->work.kg;
-    int i;
-    ta_ud_prepare(&f->cov, idx, val, m, r, &f->work.z);
-    ta_ud_update(&f->cov, &f->work.z, kg);
-    for (i = 0; i < TA_NX; ++i) {
-        f->x[i] += kg[i] * innov;
-    }
-}
-
 /* No change after all: the calibration kept aside is a measurement of the same mounting (the
  * Euler angles through their Jacobian in mu, the lever arm directly), its variance its own. */
 static void fuse_back(ta_filter *f, const ta_watch_values *e)
@@ -116,12 +105,14 @@ static void fuse_back(ta_filter *f, const ta_watch_values *e)
         for (k = 0; k < 3; ++k) {
             now += j[i][k] * (f->x[TA_X_MU + k] - mu0[k]);
         }
-        pseudo(f, idx, j[i], 3, f->chg.angle[i] - now, sq(f->chg.sigma[i]));
+        ta_ud_fuse(&f->cov, &f->work, f->x, idx, j[i], 3, f->chg.angle[i] - now,
+                   sq(f->chg.sigma[i]));
     }
     for (i = 0; i < TA_N_LEV && lever_estimated(f); ++i) {
         const int l = TA_X_LEV + i;
         const ta_real one = 1;
-        pseudo(f, &l, &one, 1, f->chg.lever[i] - f->x[l], sq(f->chg.sigma_lever[i]));
+        ta_ud_fuse(&f->cov, &f->work, f->x, &l, &one, 1, f->chg.lever[i] - f->x[l],
+                   sq(f->chg.sigma_lever[i]));
     }
 }
 

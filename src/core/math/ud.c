@@ -264,3 +264,14 @@ void ta_ud_add_pending(ta_ud *p, ta_real pending[TA_NX])
         }
     }
 }
+
+void ta_ud_fuse(ta_ud *p, ta_work *wk, ta_real x[TA_NX], const int *idx, const ta_real *val,
+                int m, ta_real innov, ta_real r)
+{
+    int i;
+    ta_ud_prepare(p, idx, val, m, r, &wk->z);
+    ta_ud_update(p, &wk->z, wk->kg);
+    for (i = 0; i < TA_NX; ++i) {
+        x[i] += wk->kg[i] * innov;
+    }
+}

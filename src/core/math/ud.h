@@ -40,6 +40,12 @@ ta_real ta_ud_prepare(const ta_ud *p, const int *idx, const ta_real *val, int m,
  */
 ta_real ta_ud_update(ta_ud *p, const ta_ud_meas *z, ta_real k[TA_NX]);
 
+/** A measurement fused without gating or monitoring (a pseudo-measurement, change.c): h x with
+ * variance r (h sparse: idx, val, m nonzeros), innov = z - h x; the factors updated in place and
+ * x corrected by k innov, wk's z and kg its scratch. O(n^2). */
+void ta_ud_fuse(ta_ud *p, ta_work *wk, ta_real x[TA_NX], const int *idx, const ta_real *val,
+                int m, ta_real innov, ta_real r);
+
 /** Agee-Turner rank-one update U D U^T <- U D U^T + c e_i e_i^T, c > 0. */
 void ta_ud_add_variance(ta_ud *p, int i, ta_real c);
 

@@ -61,17 +61,6 @@ int ta_tx_change_suspect(ta_tx *f, int quiet)
     return 1;
 }
 
-static void pseudo(ta_tx *f, const int *idx, const ta_real *val, int m, ta_real innov, ta_real r)
-{
-    ta_real *kg = f->work.kg;
-    int i;
-    ta_ud_prepare(&f->cov, idx, val, m, r, &f->work.z);
-    ta_ud_update(&f->cov, &f->work.z, kg);
-    for (i = 0; i < TA_TX_NX; ++i) {
-        f->x[i] += kg[i] * innov;
-    }
-}
-
 /* The kept calibration as a measurement of the same mounting: the Euler angles of C_b2^b1 =
  * exp([mu x]) C_hat through their Jacobian in mu, the lever arm directly; then folded in. */
 static void fuse_back(ta_tx *f, const ta_watch_values *e)
@@ -89,13 +78,14 @@ static void fuse_back(ta_tx *f, const ta_watch_values *e)
         for (k = 0; k < 3; ++k) {
             now += j[i][k] * f->x[TA_TX_MU + k];
         }
-        pseudo(f, idx, j[i], 3, f->chg.angle[i] - now, f->chg.sigma[i] * f->chg.sigma[i]);
+        ta_ud_fuse(&f->cov, &f->work, f->x, idx, j[i], 3, f->chg.angle[i] - now,
+                   f->chg.sigma[i] * f->chg.sigma[i]);
     }
     for (i = 0; i < 3 && lever_estimated(f); ++i) {
         const int l = TA_TX_LEV + i;
         const ta_real one = 1;
-        pseudo(f, &l, &one, 1, f->chg.lever[i] - (f->lever[i] + f->x[l]),
-               f->chg.sigma_lever[i] * f->chg.sigma_lever[i]);
+        ta_ud_fuse(&f->cov, &f->work, f->x, &l, &one, 1, f->chg.lever[i] - (f->lever[i] + f->x[l]),
+                   f->chg.sigma_lever[i] * f->chg.sigma_lever[i]);
     }
     ta_tx_feedback(f);
 }
