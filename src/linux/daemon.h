@@ -33,6 +33,7 @@ typedef struct {
     int fd;                     /* CAN socket, -1 while the interface is down */
     int ep, in_epoll;           /* the epoll set, and the socket registered in it (or -1) */
     int64_t reconnect_at, backoff_us;
+    char connect_err[256];     /* the last failure to open the socket, said once */
     int stepped;
     int64_t last_step_us, last_rx_us;
     int missed_open;            /* the current lack of epochs is counted already */

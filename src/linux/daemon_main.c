@@ -106,7 +106,7 @@ static void daemon_tick(uint64_t expirations, int64_t period_us, int64_t *next_s
     }
     if (D.fd < 0) {
         daemon_try_connect(now);
-    } else if (now - D.last_rx_us > 1000000 && !ta_iface_up(D.o.iface)) {
+    } else if (now - D.last_rx_us > 1000000 && !ta_iface_up(D.fd, D.o.iface)) {
         daemon_iface_down("interface down");
     }
     if (D.o.state_file[0] != '\0' && now >= *next_save && daemon_learnt()) {

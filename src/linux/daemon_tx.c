@@ -113,14 +113,17 @@ void daemon_try_connect(int64_t now)
     if (D.fd >= 0 || now < D.reconnect_at) {
         return;
     }
-    if (ta_iface_up(D.o.iface)) {
+    if (ta_iface_up(D.fd, D.o.iface)) {
         D.fd = ta_sock_open(D.o.iface, &D.s.bus, err, sizeof err);
         if (D.fd >= 0) {
             ta_log(TA_LOG_NOTICE, "%s: %s", D.o.iface, D.reconnects++ ? "reconnected" : "listening");
             D.backoff_us = 100000;
+            D.connect_err[0] = '\0';
             return;
         }
-        ta_log(TA_LOG_WARNING, "%s", err);
+        /* said once: without CAN in the kernel every retry fails the same way */
+        ta_log(strcmp(err, D.connect_err) != 0 ? TA_LOG_WARNING : TA_LOG_DEBUG, "%s", err);
+        snprintf(D.connect_err, sizeof D.connect_err, "%s", err);
     } else if (D.backoff_us >= (int64_t)(D.o.reconnect_max_s * 1e6)) {
         ta_log(TA_LOG_DEBUG, "%s: still down", D.o.iface);
     }

@@ -34,16 +34,11 @@ int ta_sock_open(const char *iface, const ta_bus_config *bus, char *err, size_t 
     struct sockaddr_can addr;
     const int on = 1;
     can_err_mask_t emask = CAN_ERR_MASK;
-    unsigned idx;
+    struct ifreq ifr;
     int fd, i, saved;
     if (strlen(iface) >= IFNAMSIZ) {
         snprintf(err, errlen, "%s: interface name too long", iface);
         errno = EINVAL;
-        return -1;
-    }
-    idx = if_nametoindex(iface);
-    if (idx == 0) {
-        snprintf(err, errlen, "%s: no such interface: %s", iface, strerror(errno));
         return -1;
     }
     fd = socket(PF_CAN, SOCK_RAW | SOCK_NONBLOCK | SOCK_CLOEXEC, CAN_RAW);
@@ -51,6 +46,14 @@ int ta_sock_open(const char *iface, const ta_bus_config *bus, char *err, size_t 
         snprintf(err, errlen, "socket(PF_CAN, SOCK_RAW, CAN_RAW): %s%s", strerror(errno),
                  errno == EAFNOSUPPORT ? " (no CAN support in this kernel: modprobe can-raw?)" : "");
         return -1;
+    }
+    /* the index asked of the CAN socket itself: if_nametoindex would open a socket of another
+     * family (AF_UNIX, then AF_INET), which the systemd unit does not allow (dist/) */
+    memset(&ifr, 0, sizeof ifr);
+    memcpy(ifr.ifr_name, iface, strlen(iface));
+    if (ioctl(fd, SIOCGIFINDEX, &ifr) != 0) {
+        snprintf(err, errlen, "%s: no such interface: %s", iface, strerror(errno));
+        goto fail;
     }
     for (i = 0; i < n; ++i) {
         struct can_filter *p = &flt[i];
@@ -76,7 +79,7 @@ int ta_sock_open(const char *iface, const ta_bus_config *bus, char *err, size_t 
     }
     memset(&addr, 0, sizeof addr);
     addr.can_family = AF_CAN;
-    addr.can_ifindex = (int)idx;
+    addr.can_ifindex = ifr.ifr_ifindex;
     if (bind(fd, (struct sockaddr *)&addr, sizeof addr) != 0) {
         snprintf(err, errlen, "%s: bind: %s", iface, strerror(errno));
         goto fail;
@@ -146,22 +149,28 @@ int ta_sock_send(int fd, const ta_can_frame *f)
     return n == (ssize_t)sizeof cf ? 0 : -1;
 }
 
-int ta_iface_up(const char *iface)
+int ta_iface_up(int fd, const char *iface)
 {
     struct ifreq ifr;
-    int fd = socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0), up = 0;
-    if (fd < 0 || strlen(iface) >= IFNAMSIZ) {
-        if (fd >= 0) {
-            close(fd);
-        }
+    int own = -1, up = 0;
+    if (strlen(iface) >= IFNAMSIZ) {
         return 0;
+    }
+    if (fd < 0) {
+        /* any socket answers SIOCGIFFLAGS: a CAN one, the only family the unit allows */
+        own = fd = socket(PF_CAN, SOCK_RAW | SOCK_CLOEXEC, CAN_RAW);
+        if (fd < 0) {
+            return 1;  /* cannot ask: ta_sock_open will say why (no CAN in the kernel, ...) */
+        }
     }
     memset(&ifr, 0, sizeof ifr);
     memcpy(ifr.ifr_name, iface, strlen(iface));
     if (ioctl(fd, SIOCGIFFLAGS, &ifr) == 0) {
         up = (ifr.ifr_flags & IFF_UP) && (ifr.ifr_flags & IFF_RUNNING);
     }
-    close(fd);
+    if (own >= 0) {
+        close(own);
+    }
     return up;
 }
 

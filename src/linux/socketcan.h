@@ -26,8 +26,13 @@ int ta_sock_recv(int fd, ta_can_frame *f, int64_t *rx_us);
 /** Send one classic frame. Returns 0, or -1 (errno: ENOBUFS when the queue is full, ...). */
 int ta_sock_send(int fd, const ta_can_frame *f);
 
-/** Nonzero if iface exists and is up and running. */
-int ta_iface_up(const char *iface);
+/**
+ * Nonzero if iface exists and is up and running, asked through fd (an open CAN socket) or, if
+ * fd < 0, a CAN socket opened for the question. Opens no socket of another family (the systemd
+ * unit allows AF_CAN only). Nonzero too when no CAN socket can be opened at all: the caller's
+ * ta_sock_open then reports why.
+ */
+int ta_iface_up(int fd, const char *iface);
 
 /** CLOCK_MONOTONIC in microseconds. */
 int64_t ta_mono_us(void);

@@ -8,7 +8,8 @@ r1: 300 s of the paper drive at 3x: accuracy, equal to `twinalign --log`, no out
 r4: twinalign-replay and python-can's logger on the same bus.
 r5: the 600 s capture with faults at 3x. r6: two SBG units at 1x. r7: an Xsens INS1 and an
     OxTS INS2 at 1x. r8: transfer alignment, INS2 a raw MEMS IMU, at 1x; r8b: the daemon
-    started again on r8's state file, 20 s of the drive.
+    started again on r8's state file, 20 s of the drive. r9: the daemon inside its systemd unit's
+    sandbox (tests/sandbox/unit-sandbox), --realtime, stopped and resumed.
 """
 
 import json
@@ -232,10 +233,21 @@ def test_r5_faults_live_equal_offline(runs):
     res = can2est.read(out / "r5.rec.log")
     text, summary = daemon_summary(out, "r5")
     not_sent = int(re.findall(r"output frames lost (\d+)", text)[-1])
-    worst, rows = matches_offline(res, data / "offline600f_all.csv")
-    live, off = last_estimate(res), final_row(data / "offline600f.csv")
+    # with duplicated and reordered frames the epoch timeout, on receive time, decides which
+    # copy makes an epoch, and the VM's receive times are not the capture's: a bit-flipped
+    # heading taken live and not offline (one run: 1.1 deg, right after a clock restart had
+    # widened the gate) sends the two apart. So the reference is the offline run on what the
+    # daemon received, as candump recorded it (the same kernel receive times); the capture's
+    # offline run is reported beside it.
+    ref = out / "r5.offline_all.csv"
+    subprocess.run([str(ROOT / "build" / "twinalign"), "--log", str(out / "r5.rec.log"), "--rate",
+                    "0", "-q", "--set", "bus.epoch_timeout_ms=200", "--out", str(ref)], check=True)
+    worst, rows = matches_offline(res, ref)
+    live, off = last_estimate(res), final_row(ref)
     err = live - truth(data)
-    print(f"\nr5: {len(res.rows)} estimate groups recorded (590 s of INS time paired: 5900 due), "
+    print(f"\nr5: the capture's offline run ends {final_row(data / 'offline600f.csv') - live} arcsec "
+          "from the live one")
+    print(f"r5: {len(res.rows)} estimate groups recorded (590 s of INS time paired: 5900 due), "
           f"{sum(res.lost.values())} frames lost by the rolling counters, {not_sent} the daemon could "
           f"not send; outputs equal to offline within {worst:.4f} arcsec; truth error {err} arcsec; "
           f"counted: {count(summary, 'out of range')} out of range, {count(summary, 'duplicates')} "
@@ -375,3 +387,42 @@ def test_r8b_transfer_calibration_resumed(runs):
     assert max(sig0) < 60.0 or (first["inconsistent"] == 1 and first["converged"] == 0)
     assert fused >= 195
     assert np.all(np.abs(live - t) <= 60.0)
+
+
+def test_r9_daemon_inside_its_unit_sandbox(runs):
+    """The daemon inside dist/twinalignd.service's rules (tests/sandbox/unit-sandbox: the
+    system-call allow-list, AF_CAN alone, no writable executable memory, no namespaces, no
+    capabilities, umask 0077, uid 65534) with --realtime on a replayed capture: SCHED_FIFO and
+    mlockall granted, the calibration saved at SIGTERM (readable by it alone) and resumed, the
+    resumed estimate on the truth; nothing it needs refused. The probe in the same VM: a CAN
+    socket allowed, every other family and what test_sandbox.py lists refused."""
+    data, out = runs
+    notes_ = {}
+    for line in (out / "r9.notes").read_text().splitlines():
+        k, v = line.split(maxsplit=1)
+        notes_.setdefault(k, []).append(v)
+    print(f"\nr9: {notes_}")
+    assert notes_["probe_exit"] == ["0"], (out / "r9.probe.err").read_text()[-2000:]
+    assert notes_["player_exit"] == ["0"] and notes_["player2_exit"] == ["0"]
+    assert notes_["daemon_exit"] == ["0", "0"]
+    assert notes_["state_mode"] == ["600"] and notes_["state_owner"] == ["65534"]
+    got = json.loads((out / "r9.probe.json").read_text())
+    print(f"r9 probe: {got}")
+    from test_sandbox import REFUSED
+    for k, why in REFUSED.items():
+        assert got[k] == why, (k, got[k])
+    assert got["socket_can"] == "ok" and got["sched_fifo"] == "ok" and got["mlockall"] == "ok"
+    assert got["uid"] == 65534 and int(got["cap_bounding"], 16) == 0 and got["seccomp"] == "2"
+    text = (out / "r9.daemon.log").read_text()
+    assert text.count("real-time: SCHED_FIFO priority") == 2, text[-3000:]
+    assert text.count("real-time: memory locked") == 2
+    assert "not permitted" not in text and "Operation not permitted" not in text, text[-3000:]
+    assert text.count("vcan0: listening") == 2 and text.count("resumed from") == 1
+    stops = re.findall(r"stop took \d+ us \(([^)]*)\)", text)
+    assert len(stops) == 2 and "nothing to save" not in stops[0], stops
+    res = can2est.read(out / "r9.rec.log")
+    # the restarted daemon's rolling counters start again: one step of each (4 bits), no more
+    assert all(v <= 15 for v in res.lost.values()), res.lost
+    err = last_estimate(res) - truth(data)
+    print(f"r9: {len(res.rows)} estimate groups, the resumed estimate {err} arcsec from the truth")
+    assert len(res.rows) >= 1000 and np.all(np.abs(err) <= 1.0)

@@ -72,6 +72,9 @@ def main(out):
     write(out / "cap70_a.log", [r for r in fault if r[0] < 45.0])
     write(out / "cap70_b.log", [r for r in fault if r[0] >= 46.0])
     write(out / "cap4.log", [r for r in rows if r[0] < 4.0])
+    # r9 (the daemon in its unit's sandbox): 120 s of the drive at 3x, then the next 30 s
+    write(out / "cap120_x3.log", [r for r in rows if r[0] < 120.0], scale=3.0)
+    write(out / "cap150_x3.log", [r for r in rows if 120.0 <= r[0] < 150.0], scale=3.0, t0=120.0)
     offline(out / "cap300.log", out / "offline300.csv")
     # the 1x run loses 45..46 s to the interface down/up: its reference skips that second
     write(out / "cap70_ref.log", [r for r in fault if not (45.0 <= r[0] < 46.0)])

@@ -1,7 +1,7 @@
 #!/bin/sh
 # The live part of the vcan end-to-end tests: run with vcan0 up (tools/vcan-run), as root.
 # Usage: scenarios.sh DATA_DIR OUT_DIR [RUNS]   (DATA_DIR made by tests/vcan/prepare.py;
-#        RUNS: which of "r1 r2 r3 r4 r5 r6 r7 r8", all by default)
+#        RUNS: which of "r1 r2 r3 r4 r5 r6 r7 r8 r9", all by default)
 # Each run leaves in OUT_DIR the bus recording (<run>.rec.log), the daemon's log
 # (<run>.daemon.log) and timing notes (<run>.notes); tests/python/test_vcan.py judges them.
 # Full-rate traffic is replayed with can-utils (canplayer) and recorded with candump: under
@@ -14,7 +14,7 @@ flock -n 9 || { echo "scenarios.sh: already running for $2" >&2; exit 1; }
 OUT=$2
 ROOT=${TA_ROOT:-$(cd "$(dirname "$0")/../.." && pwd)}
 D=$ROOT/build/twinalignd
-RUNS=" ${3:-r1 r2 r3 r4 r5 r6 r7 r8} "
+RUNS=" ${3:-r1 r2 r3 r4 r5 r6 r7 r8 r9} "
 want() { case "$RUNS" in *" $1 "*) return 0 ;; *) return 1 ;; esac; }
 mkdir -p "$OUT"
 # recordings and state files on a local tmpfs where there is one: the VM's shared folders are
@@ -27,10 +27,14 @@ sysctl -q -w net.core.rmem_max=67108864 net.core.rmem_default=67108864 || true
 ms() { date +%s%3N; }
 note() { echo "$2" >> "$OUT/$1.notes"; }
 
-start_daemon() { # run extra-args...  (AS_UID set: as that user, no groups, no capabilities)
+start_daemon() { # run extra-args...  (AS_UID set: as that user, no groups, no capabilities;
+    # SANDBOX=1: in the systemd unit's sandbox, as uid 65534, through tests/sandbox/unit-sandbox)
     run=$1; shift
     AS=""
     [ -n "${AS_UID:-}" ] && AS="setpriv --reuid=$AS_UID --regid=$AS_UID --clear-groups --inh-caps=-all"
+    # (--kill: a call outside the unit's allow-list kills it rather than failing with EPERM, so
+    # a clean exit proves it needs none)
+    [ "${SANDBOX:-0}" = 1 ] && AS="$ROOT/tests/sandbox/unit-sandbox --kill --user 65534 --"
     # shellcheck disable=SC2086
     $AS "$D" -i vcan0 --state-file "$STATE/$run.state" --save-every-s 1 --log-every-s 10 $EXTRA "$@" \
         2>> "$OUT/$run.daemon.log" &
@@ -204,6 +208,35 @@ canplayer -I "$DATA/cap_imu20.log" vcan0=can0
 note r8b "player_exit $?"
 sleep 1
 stop_daemon r8b
+stop_record
+fi
+# r9: the daemon inside its systemd unit's sandbox (dist/twinalignd.service as
+# tests/sandbox/unit-sandbox applies it: the system-call allow-list, AF_CAN only, no writable
+# executable memory, no namespaces, no capabilities, umask 0077, uid 65534) with --realtime:
+# 120 s of the drive at 3x, SIGTERM (the state saved), started again on its state, the next
+# 30 s; and the probe of what the sandbox refuses (tests/sandbox/probe.py)
+if want r9; then
+rm -f "$OUT"/r9.*
+chmod 0755 "$STATE"
+mkdir -p "$STATE/r9.d" && chown 65534:65534 "$STATE/r9.d"
+"$ROOT/tests/sandbox/unit-sandbox" --user 65534 -- /usr/bin/python3 "$ROOT/tests/sandbox/probe.py" \
+    "$STATE/r9.d" > "$OUT/r9.probe.json" 2> "$OUT/r9.probe.err"
+note r9 "probe_exit $?"
+record r9 r9.rec.log
+SANDBOX=1 start_daemon r9 --state-file "$STATE/r9.d/twinalignd.state" --realtime
+sleep 1
+canplayer -I "$DATA/cap120_x3.log" vcan0=can0
+note r9 "player_exit $?"
+sleep 1
+stop_daemon r9
+note r9 "state_mode $(stat -c %a "$STATE/r9.d/twinalignd.state" 2>/dev/null || echo none)"
+note r9 "state_owner $(stat -c %u "$STATE/r9.d/twinalignd.state" 2>/dev/null || echo none)"
+SANDBOX=1 start_daemon r9 --state-file "$STATE/r9.d/twinalignd.state" --realtime
+sleep 1
+canplayer -I "$DATA/cap150_x3.log" vcan0=can0
+note r9 "player2_exit $?"
+sleep 1
+stop_daemon r9
 stop_record
 fi
 echo "scenarios done"

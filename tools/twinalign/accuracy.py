@@ -132,6 +132,10 @@ def score(runs, truth_list, times=TIMES, timings=None):
         sigs.append(s)
         flags.append(int(est["converged"][-1]))
     out = {"rms": {}, "nees": {}, "settle5": [], "settle1": [], "final_flags": flags}
+    # these drives have no change in service: a mounting change or a jump counted is a false alarm
+    out["mount_changes"] = [int(est["mount_changes"][-1]) if "mount_changes" in est else 0
+                            for est in runs]
+    out["ins_jumps"] = [int(est["ins_jumps"][-1]) if "ins_jumps" in est else 0 for est in runs]
     for when in times:
         e = np.array([estimate.at_time(t, e, when) for t, e in zip(ts, errs)])
         s = np.array([estimate.at_time(t, s, when) for t, s in zip(ts, sigs)])
@@ -196,6 +200,12 @@ def fmt_table(results, title):
     lines.append(f"model  scalar | NEES at 600 s (th ga ps), 95 % band [{lo:.2f}, {hi:.2f}]")
     for (model, scalar), m in results.items():
         lines.append(f"{model:6s} {scalar:6s} | " + " ".join(f"{v:6.2f}" for v in m["nees"][600.0]))
+    lines.append("model  scalar | false alarms (no change in these drives): runs that counted a "
+                 "mounting change, a solution jump")
+    for (model, scalar), m in results.items():
+        n = len(m["mount_changes"])
+        lines.append(f"{model:6s} {scalar:6s} | {sum(v > 0 for v in m['mount_changes'])} of {n}, "
+                     f"{sum(v > 0 for v in m['ins_jumps'])} of {n}")
     if any(m.get("timing") for m in results.values()):
         lines.append("model  scalar | at 600 s: time offset err RMS / max [ms], NEES | "
                      "lever err RMS (x y z) / max [m], NEES")

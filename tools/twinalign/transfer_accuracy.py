@@ -81,6 +81,9 @@ def score_seed(est, truth_doc, times=TIMES):
         "dt_err_ms": dt_err,
         "z_dt": dt_err / max(est["sigma_time_offset_ms"][-1], 1e-9),
         "healthy": int(est["healthy"][-1]),
+        # no change in these drives: any count is a false alarm
+        "mount_changes": int(est["mount_changes"][-1]) if "mount_changes" in est else 0,
+        "ins_jumps": int(est["ins_jumps"][-1]) if "ins_jumps" in est else 0,
     }
 
 
@@ -117,6 +120,8 @@ def summary(runs, times=TIMES):
     res["converged_all"] = [int(all(r["conv"] & (1 << k) for r in runs)) for k in range(3)]
     res["converged_any"] = [int(any(r["conv"] & (1 << k) for r in runs)) for k in range(3)]
     res["healthy"] = int(all(r["healthy"] for r in runs))
+    res["false_mount_changes"] = sum(r["mount_changes"] > 0 for r in runs)
+    res["false_ins_jumps"] = sum(r["ins_jumps"] > 0 for r in runs)
     return res
 
 
@@ -137,6 +142,9 @@ def fmt(name, doc, results, times=TIMES):
         lines.append(f"  biases: worst |err|/sigma gyro {s['worst_z_bg']:.2f}, accel {s['worst_z_ba']:.2f}; "
                      f"time offset error RMS {s['dt_err_rms_ms']:.3f} ms; converged on every seed "
                      f"{s['converged_all']}, on some {s['converged_any']}; healthy {s['healthy']}")
+        lines.append(f"  false alarms (no change in these drives): a mounting change on "
+                     f"{s['false_mount_changes']} of {s['seeds']} seeds, a jump on "
+                     f"{s['false_ins_jumps']} of {s['seeds']}")
     return "\n".join(lines)
 
 
