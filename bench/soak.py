@@ -8,8 +8,8 @@ Each hour: the paper drive's INSs (Table 1 grade), a misalignment of up to 0.5 d
 then segments drawn at random (cruise 10-90 s, turns of 20-180 deg either way, hills of 2-6 deg
 up and back down, speed changes within 3-30 m/s, stops); simulated by twinalign-sim's engine,
 run through build/twinalign-<scalar> (dcm, defaults). Prints one line per hour and the totals:
-false alarms per hour. A benchmark (hours of simulation: about 2-3 min per hour on these
-machines), not a test; tests/python/test_changes.py runs the short drives.
+false alarms per hour. A benchmark (about 9 min per 24 h on these two cores), not a test;
+tests/python/test_changes.py runs the short drives.
 """
 import argparse
 import copy

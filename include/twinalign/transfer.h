@@ -214,6 +214,8 @@ typedef struct ta_tx_s {
     int restart_slave;      /* a lock-out seen: the slave restarts at the next IMU sample */
     ta_change_watch chg;    /* a jump in the data being told apart (transfer/change.c) */
     int resumed;            /* restored: the slave's next start tests the mounting (quietly) */
+    int gated_run[2];       /* velocity / attitude: the last record had an update gated */
+    int64_t gated_since_us[2]; /* the first record of that run */
 } ta_tx;
 
 /** The defaults of every "tx." key. */

@@ -343,6 +343,7 @@ typedef struct {
     ta_real mean;       /* the last closed window's mean NIS (1 when consistent; 0: none yet) */
     ta_real gated_frac; /* the last closed window's gated fraction */
     uint32_t verdict;   /* of the last closed window: TA_NIS_OUT | TA_NIS_GATED */
+    ta_real out_rate;   /* windows out of band, weighted 1/10 each (about the last ten) */
     ta_real white;      /* the white noise learnt from the residuals' differences: its variance
                            per residual (an epoch's; in transfer alignment a record's) */
     uint32_t white_n;   /* differences it is the mean of (saturating: then a running mean) */
@@ -355,7 +356,7 @@ typedef struct {
 
 /**
  * The filter. Treat as opaque: its layout may change between versions; persist it only
- * through ta_save / ta_restore. 12,384 bytes in double, 6,560 in float (x86-64).
+ * through ta_save / ta_restore. 12,400 bytes in double, 6,576 in float (x86-64).
  */
 typedef struct {
     ta_config cfg;

@@ -184,3 +184,37 @@ def test_export_refuses_a_changed_mounting_until_it_reconverged(drives, tmp_path
     r = subprocess.run([exe, "--est", tmp_path / "e.csv", "--format", "quat"], capture_output=True,
                        text=True)
     assert r.returncode == 0, r.stderr
+
+
+def test_transfer_slave_turned_or_master_jumped(tmp_path):
+    """Transfer alignment (car_swing twice over, 200 s, seeds 1-3; twinalign-change-accuracy's
+    transfer cases): a slave turned by 0.5 deg in yaw at 50 s is found on every seed within 20 s
+    (the slave is kept, its errors and the mounting re-opened: its gyros saw the turn) and ends
+    at the usual accuracy against the new mounting, never converged on the old one; INS1's
+    heading jumping 0.1 deg counts no change, the jump absorbed; no event: nothing counted."""
+    from twinalign import change_accuracy as ca
+    base = json.loads(scenario.preset_text("car_swing"))
+    base["name"], base["segments"] = "car_swing2", base["segments"] * 2
+    cases = [c for c in ca.TX_CASES if c[0] in ("none", "slave yaw 0.5 deg", "INS1 heading 0.1 deg")]
+    res = ca.evaluate(base, [1, 2, 3], 50.0, tmp_path, jobs=2, cases=cases)
+    print("\n" + ca.fmt(res, 3, 50.0, "car_swing x2, seeds 1-3"))
+    none, turned, jump = (res[c[0]] for c in cases)
+    assert sum(none["found"]) == 0 and sum(none["ins_jumps"]) == 0
+    assert all(n > 0 for n in turned["found"]) and max(turned["latency_s"]) <= 20.0
+    assert turned["old_converged_rows"] == 0
+    # at the end as accurate as the drive without a change (within 2 of its sigmas, ~10-15")
+    assert np.all(np.array(turned["max_err"]) <= 40.0) and np.all(np.array(turned["nees"]) <= 3.0)
+    assert sum(jump["found"]) == 0 and all(n > 0 for n in jump["ins_jumps"])
+    assert np.all(np.array(jump["max_err"]) <= 40.0)
+
+
+def test_no_change_claimed_on_data_that_do_not_fit(tmp_path):
+    """The aided preset (two GNSS-aided INSs whose headings wander: correlated errors the model
+    treats as white, inconsistent on every run): on seeds 3 and 10 the change test once read the
+    wandering as a mounting change (its calibration's sigmas unsupported). No test is opened
+    while the windows are mostly out of band (TA_WATCH_MAX_OUT_RATE): nothing counted."""
+    doc = json.loads(scenario.preset_text("aided"))
+    for d in accuracy.simulate_all(doc, [3, 10], tmp_path, jobs=2):
+        est = accuracy.run_one(d, "dcm", "double")
+        assert est["mount_changes"][-1] == 0 and est["ins_jumps"][-1] == 0
+        assert est["inconsistent"].mean() > 0.9      # and it says the data do not fit

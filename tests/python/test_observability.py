@@ -136,3 +136,44 @@ def test_compensation_removes_the_misalignment(tmp_path):
     t, before, after = report.attitude_differences(d / "ins1.csv", d / "ins2.csv", [360.0, 360.0, 360.0])
     assert np.ptp(before[:, 0]) > 10           # the raw difference moves with roll and turns
     assert np.max(np.abs(after)) < 0.01        # exactly compensated with the true angles
+
+
+def test_what_noticing_a_change_needs(tmp_path):
+    """--changes (issue 26): a slave turned 0.5 deg at 40 s of car_swing is found within 20 s
+    (its manoeuvres go on to 68 s); one at 80 s, after the last manoeuvre, is noticed at once
+    (nothing converged meanwhile) and not called a change or a jump, for no turn tells the two
+    apart."""
+    r = subprocess.run([sys.executable, "-m", "twinalign.observability", "--scenario", "car_swing",
+                        "--changes", "40", "--out", str(tmp_path)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    import json
+    ch = {c["t_s"]: c for c in json.loads((tmp_path / "observability.json").read_text())["changes"]}
+    print("\n" + "\n".join(observability.change_lines(ch.values())))
+    assert set(ch) == {40.0, 80.0}
+    assert ch[40.0]["found_after_s"] is not None and ch[40.0]["found_after_s"] <= 20.0
+    assert ch[80.0]["noticed_after_s"] is not None and ch[80.0]["noticed_after_s"] <= 5.0
+    assert ch[80.0]["found_after_s"] is None and ch[80.0]["converged_after_s"] is None
+    assert "a mounting change at    80 s: noticed" in r.stdout
+    r = subprocess.run([sys.executable, "-m", "twinalign.observability", "--ins", "a", "b",
+                        "--changes", "10"], capture_output=True, text=True)
+    assert r.returncode == 2 and "--changes needs --scenario" in r.stderr
+
+
+def test_report_shows_changes(tmp_path):
+    """twinalign-report on a drive with a change: changes.png, the events and what the run made
+    of them in the table, the truth column the mounting in force at the end."""
+    d = tmp_path / "moved"
+    subprocess.run([str(accuracy.ROOT / ".venv" / "bin" / "twinalign-sim"), "--seed", "2", "--no-plots",
+                    "-q", "--event", "mount_step t_s=300 step_arcsec=108,-72,360", "--out", str(d)],
+                   check=True)
+    est = d / "est.csv"
+    subprocess.run([str(accuracy.runner("double")), "--ins1", str(d / "ins1.csv"), "--ins2",
+                    str(d / "ins2.csv"), "--out", str(est), "-q"], check=True)
+    r = subprocess.run([sys.executable, "-m", "twinalign.report", "--est", str(est), "--truth",
+                        str(d / "truth.json"), "--out", str(tmp_path / "rep")], capture_output=True,
+                       text=True)
+    assert r.returncode == 0, r.stderr
+    md = (tmp_path / "rep" / "index.md").read_text()
+    assert (tmp_path / "rep" / "changes.png").stat().st_size > 10000
+    assert "| INS2's mounting turned | at 300.0 s |" in md and "| change found | at 30" in md
+    assert "| dpsi | " in md and "| 720.000 |" in md     # 360 + 360: the new mounting

@@ -12,6 +12,10 @@ lever_arm_changes):
             [arcsec], NEES (mean (error / sigma)^2), lever arm max |error| [m];
   old       rows after the change was counted that read converged within 3 arcsec of the old
             mounting on a changed axis (must be none).
+  within    max |error| over the seeds --within seconds after the event (against the truth
+            then in force) [arcsec].
+A scenario with a `transfer` section (car_swing, ...) runs transfer alignment: the slave IMU's
+mounting turned, or INS1's solution jumped (default --at 50 s).
 """
 
 import argparse
@@ -41,6 +45,15 @@ CASES = (
     ("INS2 position 1 m", {"type": "ins_jump", "ins": 2, "pos_m": [1, 0, 0]}, "jump"),
     ("INS1 heading 0.1 deg", {"type": "ins_jump", "ins": 1, "att_arcsec": [0, 0, 360]}, "jump"),
 )
+# transfer alignment: the slave is a raw IMU (no solution of its own to jump)
+TX_CASES = (
+    ("none", None, "none"),
+    ("slave yaw 0.5 deg", {"type": "mount_step", "step_arcsec": [0, 0, 1800]}, "mount"),
+    ("slave 300/-300/600", {"type": "mount_step", "step_arcsec": [300, -300, 600]}, "mount"),
+    ("INS1 heading 0.1 deg", {"type": "ins_jump", "ins": 1, "att_arcsec": [0, 0, 360]}, "jump"),
+    ("INS1 tilt 60/-40", {"type": "ins_jump", "ins": 1, "att_arcsec": [60, -40, 0]}, "jump"),
+    ("INS1 velocity 0.1", {"type": "ins_jump", "ins": 1, "vel_mps": [0.1, 0, 0]}, "jump"),
+)
 
 
 def case_doc(base, case, at):
@@ -52,11 +65,20 @@ def case_doc(base, case, at):
     return doc
 
 
-def run(data_dir, extra=()):
+def run(data_dir, extra=(), transfer=False):
     out = data_dir / "est-change.csv"
-    subprocess.run([str(runner("double")), "--ins1", str(data_dir / "ins1.csv"), "--ins2",
-                    str(data_dir / "ins2.csv"), "--out", str(out), "-q", *extra], check=True)
+    unit = ["--imu2", str(data_dir / "imu2.csv")] if transfer else ["--ins2", str(data_dir / "ins2.csv")]
+    subprocess.run([str(runner("double")), "--ins1", str(data_dir / "ins1.csv"), *unit,
+                    "--out", str(out), "-q", *extra], check=True)
     return estimate.read(out)
+
+
+def simulate(job):
+    doc = job[0]
+    if "transfer" in doc:
+        from .transfer_accuracy import _simulate as transfer_simulate
+        return transfer_simulate(job)
+    return accuracy_simulate(job)
 
 
 def truth_series(truth_doc, t):
@@ -71,13 +93,14 @@ def truth_series(truth_doc, t):
     return m, r
 
 
-def score_case(runs, truths, kind, at):
-    found, latency, err, sig, lev, old_conv, jumps = [], [], [], [], [], 0, []
+def score_case(runs, truths, kind, at, within=60.0):
+    found, latency, err, sig, lev, old_conv, jumps, soon = [], [], [], [], [], 0, [], []
     for est, tj in zip(runs, truths):
         t = est["t"]
         m, r = truth_series(tj, t)
         e = np.column_stack([est[f"{a}_arcsec"] for a in estimate.AXES]) - m
         s = np.column_stack([est[f"sigma_{a}_arcsec"] for a in estimate.AXES])
+        soon.append(e[max(0, int(np.searchsorted(t, at + within, side="right")) - 1)])
         err.append(e[-1])
         sig.append(s[-1])
         lev.append(np.array([est[f"lever_{a}_m"][-1] for a in "xyz"]) - r[-1])
@@ -98,10 +121,11 @@ def score_case(runs, truths, kind, at):
             "max_err": np.max(np.abs(err), axis=0).tolist(),
             "nees": np.mean((err / sig) ** 2, axis=0).tolist(),
             "lever_max_err_m": np.max(np.abs(lev), axis=0).tolist(), "old_converged_rows": old_conv,
-            "ins_jumps": jumps}
+            "ins_jumps": jumps, "within_s": within,
+            "max_err_within": np.max(np.abs(np.array(soon)), axis=0).tolist()}
 
 
-def evaluate(base, seeds, at, work, jobs=2, cases=CASES, extra=()):
+def evaluate(base, seeds, at, work, jobs=2, cases=CASES, extra=(), within=60.0):
     jobs_list, where = [], {}
     for case in cases:
         doc = case_doc(base, case, at)
@@ -112,16 +136,16 @@ def evaluate(base, seeds, at, work, jobs=2, cases=CASES, extra=()):
             where.setdefault(case[0], []).append(d)
     if jobs > 1:
         with ProcessPoolExecutor(max_workers=jobs) as ex:
-            list(ex.map(accuracy_simulate, jobs_list))
+            list(ex.map(simulate, jobs_list))
     else:
         for j in jobs_list:
-            accuracy_simulate(j)
+            simulate(j)
     out = {}
     for name, ev, kind in cases:
         dirs = where[name]
-        runs = [run(d, extra) for d in dirs]
+        runs = [run(d, extra, "transfer" in base) for d in dirs]
         truths = [json.loads((d / "truth.json").read_text()) for d in dirs]
-        out[name] = dict(score_case(runs, truths, kind, at), kind=kind)
+        out[name] = dict(score_case(runs, truths, kind, at, within), kind=kind)
     return out
 
 
@@ -129,7 +153,8 @@ def fmt(results, n, at, title):
     lo, hi = nees_band(n)
     lines = [title, f"{'case':22s} | found (of {n})  latency med/max [s] | max |err| at end "
              f"(th ga ps) [\"] | NEES, band [{lo:.2f}, {hi:.2f}] | lever max err [m] | "
-             "converged on old | jumps counted"]
+             f"converged on old | jumps counted | max |err| {next(iter(results.values()))['within_s']:g} s "
+             "after (th ga ps) [\"]"]
     for name, m in results.items():
         lat = np.array(m["latency_s"], dtype=float)
         ok = lat[np.isfinite(lat)]
@@ -139,7 +164,8 @@ def fmt(results, n, at, title):
                      f"   | " + " ".join(f"{v:6.3f}" for v in m["max_err"]) + "  | "
                      + " ".join(f"{v:5.2f}" for v in m["nees"]) + "          | "
                      + " ".join(f"{v:6.3f}" for v in m["lever_max_err_m"]) + " | "
-                     f"{m['old_converged_rows']:5d}           | {sum(m['ins_jumps']):3d}")
+                     f"{m['old_converged_rows']:5d}           | {sum(m['ins_jumps']):3d}           | "
+                     + " ".join(f"{v:6.1f}" for v in m["max_err_within"]))
     return "\n".join(lines)
 
 
@@ -149,22 +175,19 @@ def main(argv=None):
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--seeds", type=int, default=10, help="number of seeds (default 10)")
     p.add_argument("--scenario", default="paper", help="preset or scenario file (default paper)")
-    p.add_argument("--at", type=float, default=300.0, help="time of each event [s] (default 300)")
+    p.add_argument("--at", type=float, help="time of each event [s] (default 300; transfer 50)")
+    p.add_argument("--within", type=float, default=60.0,
+                   help="also the error this long after the event [s] (default 60)")
     p.add_argument("--case", action="append", default=[], metavar="NAME",
                    help="only this case (repeatable; default all): "
-                   + "; ".join(c[0] for c in CASES))
+                   + "; ".join(c[0] for c in CASES) + "; transfer: "
+                   + "; ".join(c[0] for c in TX_CASES))
     p.add_argument("--work", type=Path, help="folder for the simulations (kept; default a temp dir)")
     p.add_argument("--json", type=Path, help="write the metrics here")
     p.add_argument("--jobs", type=int, default=2)
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="a filter configuration key for every run (repeatable)")
     args = p.parse_args(argv)
-    cases = CASES
-    if args.case:
-        unknown = [c for c in args.case if c not in [k[0] for k in CASES]]
-        if unknown:
-            p.error(f"--case: unknown {unknown[0]!r}")
-        cases = [c for c in CASES if c[0] in args.case]
     if args.seeds < 1:
         p.error("--seeds must be >= 1")
     try:
@@ -172,11 +195,19 @@ def main(argv=None):
     except scenario.ScenarioError as e:
         print(f"twinalign-change-accuracy: error: {args.scenario}: {e}", file=sys.stderr)
         return 2
+    cases = TX_CASES if "transfer" in base else CASES
+    if args.case:
+        unknown = [c for c in args.case if c not in [k[0] for k in cases]]
+        if unknown:
+            p.error(f"--case: unknown {unknown[0]!r} for this scenario")
+        cases = [c for c in cases if c[0] in args.case]
+    if args.at is None:
+        args.at = 50.0 if "transfer" in base else 300.0
     work = args.work or Path(tempfile.mkdtemp(prefix="twinalign-change-"))
     seeds = list(range(1, args.seeds + 1))
     extra = [x for kv in args.set for x in ("--set", kv)]
     try:
-        res = evaluate(base, seeds, args.at, work, args.jobs, cases, extra)
+        res = evaluate(base, seeds, args.at, work, args.jobs, cases, extra, args.within)
     except scenario.ScenarioError as e:
         print(f"twinalign-change-accuracy: error: {e}", file=sys.stderr)
         return 2

@@ -266,6 +266,70 @@ TX_HINT = {"dtheta": "roll swings or turns (an attitude change separates it from
            "dpsi": "a turn or an acceleration (horizontal acceleration shows the slave's heading error)"}
 
 
+# the changes --changes puts into the drive: the issue's smallest dual-INS step on every axis,
+# and the slave turned 0.5 deg in yaw
+CHANGE_DUAL = [60.0, 60.0, 60.0]
+CHANGE_TX = [0.0, 0.0, 1800.0]
+
+
+def change_needs(spec, every_s, work):
+    """What the change test needs from the drive: for a mounting change at every every_s
+    seconds, an error-free copy of the drive with the change made there, run through the core
+    (build/twinalign-double, defaults): how long until it is found (mount_changes) and until
+    every axis reads converged again. Returns a list of {t_s, noticed_after_s (the test open,
+    nothing converged), found_after_s, converged_after_s} (None: not by the end of the drive)."""
+    from . import accuracy, estimate, transfer_sim
+    doc = scenario.document(spec) if isinstance(spec, (str, Path)) else dict(spec)
+    transfer = "transfer" in doc
+    duration = sum(float(sg["duration_s"]) for sg in doc["segments"])
+    out = []
+    t_k = every_s
+    while t_k < duration - 1.0:
+        d = Path(work) / f"change-{t_k:g}"
+        step = CHANGE_TX if transfer else CHANGE_DUAL
+        dk = dict(doc, events=list(doc.get("events", [])) + [
+            {"type": "mount_step", "t_s": t_k, "step_arcsec": step}])
+        if transfer:
+            dk["ins1"], dk["ins2"] = {"imu": {}}, {"imu": {}}
+            transfer_sim.write_outputs(transfer_sim.simulate(scenario.parse(dk), seed=0), d)
+            unit = ["--imu2", str(d / "imu2.csv")]
+        else:
+            sim.write_outputs(sim.simulate(scenario.parse(dk), seed=0, ideal=True), d)
+            unit = ["--ins2", str(d / "ins2.csv")]
+        est_path = d / "est.csv"
+        subprocess.run([str(accuracy.runner("double")), "--ins1", str(d / "ins1.csv"), *unit,
+                        "--out", str(est_path), "-q"], check=True)
+        est = estimate.read(est_path)
+        t = est["t"] - (est["t"][0] - 0.1 if transfer else 0.0)
+        found = np.nonzero((est["mount_changes"] > 0) & (t >= t_k))[0]
+        # noticed: the test open (inconsistent: change pending) or the change already found
+        seen = np.nonzero(((est["inconsistent"] > 0) | (est["mount_changes"] > 0)) & (t >= t_k))[0]
+        conv = None
+        if len(found):
+            again = np.nonzero(((est["converged"].astype(int) & 7) == 7) & (t >= t[found[0]]))[0]
+            conv = float(t[again[0]] - t_k) if len(again) else None
+        out.append({"t_s": float(t_k), "noticed_after_s": float(t[seen[0]] - t_k) if len(seen) else None,
+                    "found_after_s": float(t[found[0]] - t_k) if len(found) else None,
+                    "converged_after_s": conv})
+        t_k += every_s
+    return out
+
+
+def change_lines(changes):
+    out = []
+    for c in changes:
+        f, v, n = c["found_after_s"], c["converged_after_s"], c["noticed_after_s"]
+        out.append(f"a mounting change at {c['t_s']:5.0f} s: "
+                   + (f"found {f:5.1f} s after" if f is not None else
+                      f"noticed {n:5.1f} s after (not converged meanwhile), not told from a jump "
+                      "of a solution by the end (that needs a turn)" if n is not None else
+                      "not noticed by the end")
+                   + (f", every axis converged again {v:5.1f} s after" if v is not None else
+                      ", not converged again by the end (the drive after it settles nothing)"
+                      if f is not None else ""))
+    return out
+
+
 def transfer_analysis(ins1, imu2, name, threshold=30.0, extra=()):
     """Run the transfer filter (build/twinalign-double --imu2) and give each axis's verdict."""
     from . import estimate
@@ -341,6 +405,11 @@ def transfer_main(args, work):
           f"(threshold {res['threshold_arcsec']:g} arcsec)")
     for line in transfer_lines(res):
         print(line)
+    if args.changes:
+        res["changes"] = change_needs(args.scenario, args.changes, work)
+        print(f"what the change test needs (the slave turned {CHANGE_TX[2] / 3600:g} deg in yaw):")
+        for line in change_lines(res["changes"]):
+            print(line)
     if args.out:
         args.out.mkdir(parents=True, exist_ok=True)
         (args.out / "observability.json").write_text(json.dumps(res, indent=1))
@@ -359,6 +428,10 @@ def main(argv=None):
     p.add_argument("--out", type=Path, help="folder for observability.png and observability.json")
     p.add_argument("--interval", type=float, default=2.0, help="PWCS interval [s] (default 2)")
     p.add_argument("--model", choices=("dcm", "paper"), default="dcm")
+    p.add_argument("--changes", type=float, metavar="EVERY_S",
+                   help="with --scenario: also what noticing a change needs, a mounting change "
+                        "made every EVERY_S seconds of an error-free copy of the drive (one run "
+                        "each): how long until it is found and every axis converged again")
     p.add_argument("--threshold", type=float, default=None,
                    help="sigma below which an axis counts as calibrated [arcsec] (default 2; "
                         "transfer alignment 30)")
@@ -367,6 +440,8 @@ def main(argv=None):
     args.threshold = 2.0 if args.threshold is None else args.threshold
     if not (args.interval > 0 and math.isfinite(args.interval)):
         p.error("--interval must be > 0")
+    if args.changes is not None and (not args.scenario or not (args.changes > 0)):
+        p.error("--changes needs --scenario and a period > 0")
     work = args.out / "drive" if args.out else Path(tempfile.mkdtemp(prefix="twinalign-obs-"))
     try:
         if args.imu or (args.scenario and scenario.load(args.scenario).transfer is not None):
@@ -389,6 +464,16 @@ def main(argv=None):
         print(f"{name:10s} {deg[j]:18.3g}  {est[j]:12.3g}")
     for line in verdict_lines(res):
         print(line)
+    if args.changes:
+        try:
+            res["changes"] = change_needs(args.scenario, args.changes, work)
+        except (scenario.ScenarioError, OSError, subprocess.CalledProcessError) as e:
+            print(f"twinalign-observability: error: {e}", file=sys.stderr)
+            return 2
+        print("what the change test needs (INS2's mounting turned "
+              f"{'/'.join(f'{v:g}' for v in CHANGE_DUAL)} arcsec):")
+        for line in change_lines(res["changes"]):
+            print(line)
     if args.out:
         args.out.mkdir(parents=True, exist_ok=True)
         (args.out / "observability.json").write_text(json.dumps(res, indent=1))

@@ -6,7 +6,10 @@ Fig. 9), residual.png (estimate - truth; Fig. 10), attitude_difference.png (INS2
 before and after compensating the final estimate; Fig. 14), time_lever.png (the time offset and
 the lever arm with +-1 sigma, and their truth, when the estimate has them), biases.png (transfer
 alignment, `twinalign --imu2`: the slave IMU's gyro and accelerometer bias estimates with +-1
-sigma and the truth's constants), and index.md / index.html.
+sigma and the truth's constants), changes.png (when the drive had changes in service or the
+run counted any: the error against the truth in force with +-1 sigma, the simulated changes and
+jumps and when the run found or absorbed them), and index.md / index.html. With changes in the
+truth, the table's truth is the one in force at the end.
 """
 
 import argparse
@@ -142,6 +145,68 @@ def figure_biases(est, truth_path, path):
     return path
 
 
+def truth_events(tdoc):
+    """[(t_s, label)] of the simulated changes in service (truth.json)."""
+    out = []
+    for c in (tdoc.get("misalignment_changes") or [])[1:]:
+        out.append((float(c["t_s"]), "INS2's mounting turned"))
+    for c in (tdoc.get("lever_arm_changes") or [])[1:]:
+        out.append((float(c["t_s"]), "INS2 moved (lever arm)"))
+    for j in tdoc.get("ins_jumps") or []:
+        out.append((float(j["t_s"]), f"INS{j['ins']}'s solution jumped"))
+    return sorted(out)
+
+
+def run_events(est):
+    """[(t_s, label)] of the changes the run counted: the rows where a count went up."""
+    out = []
+    for col, label in (("mount_changes", "change found"), ("ins_jumps", "jump absorbed")):
+        if col in est:
+            for i in np.flatnonzero(np.diff(est[col]) > 0):
+                out.append((float(est["t"][i + 1]), label))
+    return sorted(out)
+
+
+def truth_in_force(tdoc, t):
+    """The misalignment (N, 3) [arcsec] in force at each time t."""
+    from .events import truth_at
+    ch = tdoc.get("misalignment_changes") or [{"t_s": 0.0, "misalignment_arcsec": tdoc["misalignment_arcsec"]}]
+    return truth_at([(c["t_s"], [c["misalignment_arcsec"][a] for a in estimate.AXES]) for c in ch], t)
+
+
+def figure_changes(est, tdoc, path):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    t = est["t"]
+    fig, axes = plt.subplots(3, 1, figsize=(9, 6.5), sharex=True)
+    truth = truth_in_force(tdoc, t) if tdoc is not None else None
+    for k, (ax, a) in enumerate(zip(axes, estimate.AXES)):
+        v, sg = est[f"{a}_arcsec"], est[f"sigma_{a}_arcsec"]
+        e = v - truth[:, k] if truth is not None else v - v[-1]
+        ax.fill_between(t, -sg, sg, color="0.85", lw=0, label="+-1 sigma")
+        ax.plot(t, e, "C0", lw=1.0, label="estimate - truth in force" if truth is not None
+                else "estimate - final estimate")
+        lim = max(3.0, 4 * float(np.nanmedian(sg[len(sg) // 2:])))
+        ax.set_ylim(-lim, lim)
+        ax.set_ylabel(f"{a} [arcsec]")
+        ax.grid(True, alpha=0.3)
+        for tt, label in truth_events(tdoc or {}):
+            ax.axvline(tt, color="C3", ls="--", lw=1, label=label if k == 0 else None)
+        for tt, label in run_events(est):
+            ax.axvline(tt, color="C2" if label == "change found" else "C1", lw=1,
+                       label=label if k == 0 else None)
+    axes[0].legend(fontsize=7, loc="upper right", ncol=2)
+    axes[-1].set_xlabel("time [s]")
+    fig.suptitle("Changes in service: what happened and what the run made of it", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110, metadata={"Software": None})
+    plt.close(fig)
+    return path
+
+
 def write_page(out, rows, figures, title):
     md = [f"# {title}", "", "| axis | estimate [arcsec] | sigma [arcsec] | truth [arcsec] | error [arcsec] | converged |",
           "|---|---|---|---|---|---|"]
@@ -179,9 +244,16 @@ def main(argv=None):
         if len(est["t"]) == 0:
             raise ValueError(f"{args.est}: no estimate rows")
         truth = estimate.truth_angles(args.truth) if args.truth else None
+        import json
+        tdoc = json.loads(args.truth.read_text()) if args.truth else None
         args.out.mkdir(parents=True, exist_ok=True)
         figures = []
         figures += estimate.figures(est, truth, args.out)
+        changed = tdoc is not None and bool(truth_events(tdoc))
+        if changed or run_events(est):
+            figures.append(figure_changes(est, tdoc, args.out / "changes.png"))
+        if changed:     # the table against the truth in force at the end
+            truth = truth_in_force(tdoc, est["t"][-1:])[0]
         final = np.array([est[f"{a}_arcsec"][-1] for a in estimate.AXES])
         if args.ins1:
             t, before, after = attitude_differences(args.ins1, args.ins2, final)
@@ -222,6 +294,9 @@ def main(argv=None):
                 rows.append([f"{'gyro' if key == 'bg' else 'accel'} bias {c} [{'deg/h' if key == 'bg' else 'mg'}]",
                              f"{v:.3f}", f"{sg:.3f}", f"{tv:.3f}" if tv is not None else "-",
                              f"{v - tv:+.3f}" if tv is not None else "-", "-"])
+    if changed or run_events(est):
+        for tt, label in truth_events(tdoc or {}) + run_events(est):
+            rows.append([label, f"at {tt:.1f} s", "-", "-", "-", "-"])
     write_page(args.out, rows, figures, args.title)
     for f in figures + [args.out / "index.html"]:
         print(f"wrote {f}")

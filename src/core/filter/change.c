@@ -63,8 +63,8 @@ void ta_change_suspect(ta_filter *f, int quiet)
     if (f->chg.state != 0 || !f->initialised) {
         return;       /* already open: the data since the first jump decide */
     }
-    if (!values(f, &v, &settled) || !settled) {
-        return;       /* nothing calibrated to keep: the filter is still converging */
+    if (!values(f, &v, &settled) || !settled || !ta_watch_supported(f->nis)) {
+        return;       /* nothing calibrated to keep: still converging, or its sigmas unsupported */
     }
     ta_watch_open(&f->chg, f->t_last_us, &v, quiet);
     /* every INS error state with the mounting: were only the gated group's opened, the

@@ -80,3 +80,8 @@ int ta_watch_changes(const ta_change_watch *w, ta_change *out, int max)
     }
     return n;
 }
+
+int ta_watch_supported(const ta_nis nis[2])
+{
+    return nis[0].out_rate <= TA_WATCH_MAX_OUT_RATE && nis[1].out_rate <= TA_WATCH_MAX_OUT_RATE;
+}

@@ -15,6 +15,15 @@
 #define TA_WATCH_CHI2 TA_R(25.9)
 /** Beyond this a change is found at once, before the new estimate settled (a 10-sigma jump). */
 #define TA_WATCH_CHI2_EARLY TA_R(100.0)
+/** No test is opened while either group's windows were out of band this often (ta_nis
+ * out_rate): data that do not fit the model (an aided INS's wandering heading) leave the
+ * calibration's sigmas unsupported, and the difference of two estimates over them would read as
+ * a change (the aided preset: 3-4 of 10 drives before). A genuine change's own windows come
+ * after its lock-out opened the test. */
+#define TA_WATCH_MAX_OUT_RATE TA_R(0.3)
+
+/** 1 if the consistency monitors support a test (both below TA_WATCH_MAX_OUT_RATE). O(1). */
+int ta_watch_supported(const ta_nis nis[2]);
 
 /** What the test compares: the misalignment (dtheta, dgamma, dpsi [rad]) and the lever arm [m]
  * with their sigmas, of the estimate now or of the calibration kept. */

@@ -20,6 +20,7 @@ void ta_nis_reset(ta_nis *m)
     m->mean = 0;
     m->gated_frac = 0;
     m->verdict = 0;
+    m->out_rate = 0;
     m->white = 0;
     m->white_n = 0;
     ta_nis_chain_break(m);
@@ -47,6 +48,7 @@ int ta_nis_tick(ta_nis *m, int64_t t_us, int64_t window_us)
     m->gated_frac = (ta_real)m->gated / (ta_real)m->n;
     m->verdict = (m->mean > ta_nis_band(m->n) ? TA_NIS_OUT : 0u) |
                  (m->gated_frac > TA_NIS_GATED_FRAC ? TA_NIS_GATED : 0u);
+    m->out_rate += (((m->verdict & TA_NIS_OUT) ? TA_R(1) : TA_R(0)) - m->out_rate) * TA_R(0.1);
     m->sum = 0;
     m->n = 0;
     m->gated = 0;

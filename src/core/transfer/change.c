@@ -1,10 +1,13 @@
 /* Transfer alignment's test of a jump in its data (math/change.h), as the dual-INS filter's
- * (filter/change.c): a lock-out of a calibrated filter (most of a window gated, fusion.c) is a
- * slave that turned on its mounting, moved, or an INS1 whose solution jumped. The slave restarts
- * from INS1 as before, and with it the mounting and the lever arm are re-opened (their priors),
- * the calibration kept aside: a moved slave is found and estimated anew (counted, kept); a
- * jump of INS1's solution re-converges to the same mounting, and the kept calibration is fused
- * back in. A restored calibration is tested the same way, quietly. */
+ * (filter/change.c): a lock-out of a calibrated filter (a second of records with an update
+ * gated, or a window mostly gated or out of band: fusion.c) is a slave that turned on its
+ * mounting, moved, or an INS1 whose solution jumped. The slave is kept (a turned slave's gyros
+ * saw the turn: its attitude is still right, and a restart from INS1 would throw that away and
+ * wait for manoeuvres to find it again); its attitude and velocity errors are re-opened with the
+ * mounting and the lever arm (their priors), the calibration kept aside: a moved slave is found
+ * and estimated anew (counted, kept); a jump of INS1's solution re-converges to the same
+ * mounting, and the kept calibration is fused back in. A restored calibration is tested the
+ * same way, quietly, at the slave's start. */
 #include <string.h>
 
 #include "filter/model.h"
@@ -53,7 +56,7 @@ int ta_tx_change_suspect(ta_tx *f, int quiet)
 {
     ta_watch_values v;
     int settled;
-    if (f->chg.state != 0 || !values(f, &v, &settled) || !settled) {
+    if (f->chg.state != 0 || !values(f, &v, &settled) || !settled || !ta_watch_supported(f->nis)) {
         return 0;
     }
     ta_watch_open(&f->chg, f->t_fused_us, &v, quiet);

@@ -71,6 +71,18 @@ void ta_tx_reopen_mounting(ta_tx *f)
     }
 }
 
+/* The slave's attitude and velocity errors re-opened where they stand (their initial variance
+ * added, correlations kept: exact in UD form), for a test of a change: the slave itself kept,
+ * for a turned slave's gyros saw the turn and its attitude is still right. */
+void ta_tx_reopen_slave_errors(ta_tx *f)
+{
+    int i;
+    for (i = 0; i < 3; ++i) {
+        ta_ud_add_variance(&f->cov, TA_TX_PHI + i, ta_tx_sq(f->cfg.init_att_sigma_deg * DEG));
+        ta_ud_add_variance(&f->cov, TA_TX_VEL + i, ta_tx_sq(f->cfg.init_vel_sigma_mps));
+    }
+}
+
 void ta_tx_add_pending_noise(ta_tx *f)
 {
     ta_ud_add_pending(&f->cov, f->q_pending);

@@ -10,6 +10,8 @@
 #include "transfer/strapdown.h"
 #include "transfer/transfer_internal.h"
 
+#define GATED_RUN_US 1000000   /* as the dual-INS filter's reset_after_s default */
+
 void ta_tx_start_slave(ta_tx *f, const ta_ins_sample *m, const ta_real dang[3])
 {
     ta_mat3 c1, cm, c2;
@@ -39,6 +41,7 @@ void ta_tx_start_slave(ta_tx *f, const ta_ins_sample *m, const ta_real dang[3])
     memset(f->dvel_prev, 0, sizeof f->dvel_prev);
     memset(f->x, 0, sizeof f->x);
     ta_tx_open_slave(f, &c1);
+    f->gated_run[0] = f->gated_run[1] = 0;
     ta_nis_chain_break(&f->nis[0]);   /* a new slave: no difference across its start */
     ta_nis_chain_break(&f->nis[1]);
     f->started = 1;
@@ -92,10 +95,11 @@ static int scalar(ta_tx *f, int group, const ta_real h[NX], ta_real z, ta_real r
 
 /* Each group's consistency window (nis.c), at a fusion of INS1's record tagged t1. A window
  * that closes with most of its updates gated is a lock-out (the slave drifted off beyond its
- * sigmas while the noise was set too low, or INS1's solution jumped): the slave restarts from
- * the next INS1 record, as after an IMU gap (its attitude and velocity anew; biases, mounting,
- * time offset and lever arm kept), so that the estimate follows the data again; if they still
- * disagree, the next window says so (TA_FLAG_INCONSISTENT). */
+ * sigmas while the noise was set too low, or INS1's solution jumped): a calibrated filter tests
+ * it for a change (change.c: the slave kept, its errors and the mounting re-opened); one not yet
+ * calibrated restarts the slave from the next INS1 record, as after an IMU gap (its attitude and
+ * velocity anew; biases, mounting, time offset and lever arm kept), so that the estimate follows
+ * the data again; if they still disagree, the next window says so (TA_FLAG_INCONSISTENT). */
 static void monitor(ta_tx *f, int64_t t1)
 {
     const int64_t window_us = ta_span_us(f->cfg.consistency_window_s * TA_R(1e6));
@@ -108,14 +112,38 @@ static void monitor(ta_tx *f, int64_t t1)
             f->count.inconsistent++;
         }
         if (f->nis[g].gated_frac > TA_R(0.5) && !f->restart_slave) {
-            f->restart_slave = 1;   /* at the next IMU sample: not inside this record's serving */
             f->count.reopened++;
-            (void)ta_tx_change_suspect(f, 0);   /* calibrated: the mounting re-opened with it */
+            if (ta_tx_change_suspect(f, 0)) {
+                ta_tx_reopen_slave_errors(f);   /* calibrated: tested (change.c) */
+            } else {
+                f->restart_slave = 1;   /* at the next IMU sample: not inside this record's serving */
+            }
         } else if ((f->nis[g].verdict & TA_NIS_OUT) && !f->restart_slave &&
                    ta_tx_change_suspect(f, 0)) {
             /* a calibrated filter whose data left its band without locking it out (a slave
              * turned by a degree is gated only in part): tested as a lock-out is */
-            f->restart_slave = 1;
+            ta_tx_reopen_slave_errors(f);
+            f->count.reopened++;
+        }
+    }
+}
+
+/* A calibrated filter whose group had an update gated on every record for a second has seen
+ * its data jump (a turned slave, INS1's solution stepping): tested at once, not at the end of
+ * the window (change.c), the slave kept and its errors re-opened with the mounting. */
+static void track_gating(ta_tx *f, int g, int gated, int64_t t1)
+{
+    if (!gated) {
+        f->gated_run[g] = 0;
+        return;
+    }
+    if (!f->gated_run[g]) {
+        f->gated_run[g] = 1;
+        f->gated_since_us[g] = t1;
+    } else if (t1 - f->gated_since_us[g] >= GATED_RUN_US && !f->restart_slave) {
+        f->gated_run[g] = 0;
+        if (ta_tx_change_suspect(f, 0)) {
+            ta_tx_reopen_slave_errors(f);
             f->count.reopened++;
         }
     }
@@ -163,6 +191,7 @@ void ta_tx_fuse(ta_tx *f, int64_t t1, const ta_ins_sample *m, const ta_tx_point 
 {
     ta_mat3 c1, cs, ma, mb;
     ta_real res[3], r_n[3], lev_v[3], zv[3], post_a[3], post_v[3], *h = f->h;
+    int gated_att = 0, gated_vel = 0;
     const ta_real ra = ta_nis_noise(&f->nis[1], ta_tx_sq(f->cfg.att_noise_arcsec * TA_ARCSEC),
                                     f->cfg.noise_learn_max);
     const ta_real rv = ta_nis_noise(&f->nis[0], ta_tx_sq(f->cfg.vel_noise_mps), f->cfg.noise_learn_max);
@@ -191,7 +220,7 @@ void ta_tx_fuse(ta_tx *f, int64_t t1, const ta_ins_sample *m, const ta_tx_point 
             h[TA_TX_EPS_U] = 1;
             res[2] -= f->eps_u;
         }
-        scalar(f, 1, h, res[i], ra, &post_a[i]);
+        gated_att |= scalar(f, 1, h, res[i], ra, &post_a[i]);
     }
     /* z_v = v_hat(t_s) - v1 - w x C1 r = dv(t_s) - a dt_err + [w x] C1 dr,
      * dv(t_s) = dv - ([f x] phi + C dba) back */
@@ -215,11 +244,13 @@ void ta_tx_fuse(ta_tx *f, int64_t t1, const ta_ins_sample *m, const ta_tx_point 
             h[TA_TX_LEV + k] = wx[i][0] * c1.m[0][k] + wx[i][1] * c1.m[1][k] + wx[i][2] * c1.m[2][k];
         }
         h[TA_TX_DT] = -sp->a_n[i];
-        scalar(f, 0, h, zv[i], rv, &post_v[i]);
+        gated_vel |= scalar(f, 0, h, zv[i], rv, &post_v[i]);
     }
     ta_nis_diff2(&f->nis[1], res, post_a, 3);   /* INS1's white noise, learnt (nis.h) */
     ta_nis_diff2(&f->nis[0], zv, post_v, 3);
     ta_tx_feedback(f);
+    track_gating(f, 0, gated_vel, t1);
+    track_gating(f, 1, gated_att, t1);
     monitor(f, t1);
     if (!f->have_first) {
         f->t_first_us = t1;

@@ -71,5 +71,6 @@ int ta_tx_change_suspect(ta_tx *f, int quiet);   /* 1 if a test was opened */
 void ta_tx_change_tick(ta_tx *f);
 void ta_tx_feedback(ta_tx *f);
 void ta_tx_reopen_mounting(ta_tx *f);
+void ta_tx_reopen_slave_errors(ta_tx *f);
 
 #endif
