@@ -222,21 +222,19 @@ mkdir -p "$STATE/r9.d" && chown 65534:65534 "$STATE/r9.d"
 "$ROOT/tests/sandbox/unit-sandbox" --user 65534 -- /usr/bin/python3 "$ROOT/tests/sandbox/probe.py" \
     "$STATE/r9.d" > "$OUT/r9.probe.json" 2> "$OUT/r9.probe.err"
 note r9 "probe_exit $?"
+r9_leg() { # capture note-key: the sandboxed daemon on its state file through one capture
+    SANDBOX=1 start_daemon r9 --state-file "$STATE/r9.d/twinalignd.state" --realtime
+    sleep 1
+    canplayer -I "$DATA/$1" vcan0=can0
+    note r9 "$2 $?"
+    sleep 1
+    stop_daemon r9
+}
 record r9 r9.rec.log
-SANDBOX=1 start_daemon r9 --state-file "$STATE/r9.d/twinalignd.state" --realtime
-sleep 1
-canplayer -I "$DATA/cap120_x3.log" vcan0=can0
-note r9 "player_exit $?"
-sleep 1
-stop_daemon r9
+r9_leg cap120_x3.log player_exit
 note r9 "state_mode $(stat -c %a "$STATE/r9.d/twinalignd.state" 2>/dev/null || echo none)"
 note r9 "state_owner $(stat -c %u "$STATE/r9.d/twinalignd.state" 2>/dev/null || echo none)"
-SANDBOX=1 start_daemon r9 --state-file "$STATE/r9.d/twinalignd.state" --realtime
-sleep 1
-canplayer -I "$DATA/cap150_x3.log" vcan0=can0
-note r9 "player2_exit $?"
-sleep 1
-stop_daemon r9
+r9_leg cap150_x3.log player2_exit
 stop_record
 fi
 echo "scenarios done"
