@@ -5,6 +5,7 @@ tests/sandbox/unit-sandbox (the same rules, read from the unit) to tests/sandbox
 the daemon itself runs inside them on vcan in test_vcan.py (r9)."""
 
 import json
+import os
 import re
 import shutil
 import subprocess
@@ -76,6 +77,8 @@ def run_probe(d, sandboxed, unit):
 
 @pytest.fixture(scope="module")
 def seccomp_ready():
+    if os.geteuid() != 0:     # CI runs as root; elsewhere the probe cannot become uid 65534
+        pytest.skip("the probe runs as uid 65534: needs root")
     r = subprocess.run([PY, "-c", "import seccomp"], capture_output=True)
     assert r.returncode == 0, "no python3-seccomp: tools/setup installs it"
 
