@@ -47,9 +47,7 @@ def run(exe, d, out, *extra, ins1="ins1.csv", ins2="ins2.csv"):
 
 
 def truth_now(d, t):
-    tj = json.loads((d / "truth.json").read_text())
-    ch = tj.get("misalignment_changes") or [{"t_s": 0.0, "misalignment_arcsec": tj["misalignment_arcsec"]}]
-    return events.truth_at([(c["t_s"], [c["misalignment_arcsec"][a] for a in AXES]) for c in ch], t)
+    return events.truth_series(json.loads((d / "truth.json").read_text()), t)[0]
 
 
 @pytest.mark.parametrize("scalar", ["float", "double"])

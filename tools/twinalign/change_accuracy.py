@@ -81,23 +81,11 @@ def simulate(job):
     return accuracy_simulate(job)
 
 
-def truth_series(truth_doc, t):
-    """Misalignment (N, 3) arcsec and lever arm (N, 3) m in force at each time t."""
-    mis = truth_doc.get("misalignment_changes") or [
-        {"t_s": 0.0, "misalignment_arcsec": truth_doc["misalignment_arcsec"]}]
-    lev = truth_doc.get("lever_arm_changes") or [
-        {"t_s": 0.0, "lever_arm_m": truth_doc.get("lever_arm_m", [0.0, 0.0, 0.0])}]
-    m = events.truth_at([(c["t_s"], [c["misalignment_arcsec"][a] for a in estimate.AXES])
-                         for c in mis], t)
-    r = events.truth_at([(c["t_s"], c["lever_arm_m"]) for c in lev], t)
-    return m, r
-
-
 def score_case(runs, truths, kind, at, within=60.0):
     found, latency, err, sig, lev, old_conv, jumps, soon = [], [], [], [], [], 0, [], []
     for est, tj in zip(runs, truths):
         t = est["t"]
-        m, r = truth_series(tj, t)
+        m, r = events.truth_series(tj, t)
         e = np.column_stack([est[f"{a}_arcsec"] for a in estimate.AXES]) - m
         s = np.column_stack([est[f"sigma_{a}_arcsec"] for a in estimate.AXES])
         soon.append(e[max(0, int(np.searchsorted(t, at + within, side="right")) - 1)])
@@ -110,7 +98,7 @@ def score_case(runs, truths, kind, at, within=60.0):
         k = np.nonzero(mc > 0)[0]
         latency.append(float(t[k[0]] - at) if len(k) else np.nan)
         if len(k) and kind == "mount":
-            before, _ = truth_series(tj, np.array([at - 1e-3]))
+            before, _ = events.truth_series(tj, np.array([at - 1e-3]))
             changed = np.abs(m[-1] - before[0]) > 1.0
             est_a = np.column_stack([est[f"{a}_arcsec"] for a in estimate.AXES])
             conv = np.column_stack([(est["converged"].astype(int) >> i) & 1 for i in range(3)]) > 0

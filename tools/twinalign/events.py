@@ -116,6 +116,18 @@ def truth_at(changes, t):
     return out
 
 
+def truth_series(truth_doc, t):
+    """From truth.json: the misalignment (N, 3) [arcsec: dtheta, dgamma, dpsi] and the lever arm
+    (N, 3) [m] in force at each time t."""
+    mis = truth_doc.get("misalignment_changes") or [
+        {"t_s": 0.0, "misalignment_arcsec": truth_doc["misalignment_arcsec"]}]
+    lev = truth_doc.get("lever_arm_changes") or [
+        {"t_s": 0.0, "lever_arm_m": truth_doc.get("lever_arm_m", [0.0, 0.0, 0.0])}]
+    m = truth_at([(c["t_s"], [c["misalignment_arcsec"][a] for a in ("dtheta", "dgamma", "dpsi")])
+                  for c in mis], t)
+    return m, truth_at([(c["t_s"], c["lever_arm_m"]) for c in lev], t)
+
+
 def mount_turn(old_deg, new_deg):
     """C_b2'^b2: the new INS2 body frame in the old (both through C_b2^b1 of conventions.md)."""
     return misalignment_to_dcm(*np.radians(old_deg)).T @ misalignment_to_dcm(*np.radians(new_deg))

@@ -272,13 +272,21 @@ CHANGE_DUAL = [60.0, 60.0, 60.0]
 CHANGE_TX = [0.0, 0.0, 1800.0]
 
 
+def write_error_free_transfer(doc, work):
+    """The transfer scenario document's drive without any IMU error, into work/ (ins1.csv,
+    imu2.csv): its covariance depends on the trajectory only."""
+    from . import transfer_sim
+    doc = dict(doc, ins1={"imu": {}}, ins2={"imu": {}})
+    transfer_sim.write_outputs(transfer_sim.simulate(scenario.parse(doc), seed=0), work)
+
+
 def change_needs(spec, every_s, work):
     """What the change test needs from the drive: for a mounting change at every every_s
     seconds, an error-free copy of the drive with the change made there, run through the core
     (build/twinalign-double, defaults): how long until it is found (mount_changes) and until
     every axis reads converged again. Returns a list of {t_s, noticed_after_s (the test open,
     nothing converged), found_after_s, converged_after_s} (None: not by the end of the drive)."""
-    from . import accuracy, estimate, transfer_sim
+    from . import change_accuracy
     doc = scenario.document(spec) if isinstance(spec, (str, Path)) else dict(spec)
     transfer = "transfer" in doc
     duration = sum(float(sg["duration_s"]) for sg in doc["segments"])
@@ -290,17 +298,11 @@ def change_needs(spec, every_s, work):
         dk = dict(doc, events=list(doc.get("events", [])) + [
             {"type": "mount_step", "t_s": t_k, "step_arcsec": step}])
         if transfer:
-            dk["ins1"], dk["ins2"] = {"imu": {}}, {"imu": {}}
-            transfer_sim.write_outputs(transfer_sim.simulate(scenario.parse(dk), seed=0), d)
-            unit = ["--imu2", str(d / "imu2.csv")]
+            write_error_free_transfer(dk, d)
         else:
             sim.write_outputs(sim.simulate(scenario.parse(dk), seed=0, ideal=True), d)
-            unit = ["--ins2", str(d / "ins2.csv")]
-        est_path = d / "est.csv"
-        subprocess.run([str(accuracy.runner("double")), "--ins1", str(d / "ins1.csv"), *unit,
-                        "--out", str(est_path), "-q"], check=True)
-        est = estimate.read(est_path)
-        t = est["t"] - (est["t"][0] - 0.1 if transfer else 0.0)
+        est = change_accuracy.run(d, transfer=transfer)
+        t = est["t"]
         found = np.nonzero((est["mount_changes"] > 0) & (t >= t_k))[0]
         # noticed: the test open (inconsistent: change pending) or the change already found
         seen = np.nonzero(((est["inconsistent"] > 0) | (est["mount_changes"] > 0)) & (t >= t_k))[0]
@@ -390,12 +392,10 @@ def transfer_figure(res, path):
 
 
 def transfer_main(args, work):
-    from . import transfer_sim
     if args.scenario:
         doc = scenario.load_document(args.scenario) if Path(args.scenario).is_file() else \
             json.loads(scenario.preset_text(args.scenario))
-        doc["ins1"], doc["ins2"] = {"imu": {}}, {"imu": {}}    # the error-free copy of the drive
-        transfer_sim.write_outputs(transfer_sim.simulate(scenario.parse(doc), seed=0), work)
+        write_error_free_transfer(doc, work)
         ins1, imu2, name = work / "ins1.csv", work / "imu2.csv", doc.get("name", args.scenario)
     else:
         ins1, imu2 = Path(args.imu[0]), Path(args.imu[1])

@@ -20,6 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from . import estimate, ins_csv
+from .events import truth_series
 from .rotation import attitude_to_dcm, dcm_to_euler, misalignment_to_dcm
 
 ARCSEC = 180.0 * 3600.0 / np.pi
@@ -167,13 +168,6 @@ def run_events(est):
     return sorted(out)
 
 
-def truth_in_force(tdoc, t):
-    """The misalignment (N, 3) [arcsec] in force at each time t."""
-    from .events import truth_at
-    ch = tdoc.get("misalignment_changes") or [{"t_s": 0.0, "misalignment_arcsec": tdoc["misalignment_arcsec"]}]
-    return truth_at([(c["t_s"], [c["misalignment_arcsec"][a] for a in estimate.AXES]) for c in ch], t)
-
-
 def figure_changes(est, tdoc, path):
     import matplotlib
 
@@ -182,7 +176,7 @@ def figure_changes(est, tdoc, path):
 
     t = est["t"]
     fig, axes = plt.subplots(3, 1, figsize=(9, 6.5), sharex=True)
-    truth = truth_in_force(tdoc, t) if tdoc is not None else None
+    truth = truth_series(tdoc, t)[0] if tdoc is not None else None
     for k, (ax, a) in enumerate(zip(axes, estimate.AXES)):
         v, sg = est[f"{a}_arcsec"], est[f"sigma_{a}_arcsec"]
         e = v - truth[:, k] if truth is not None else v - v[-1]
@@ -253,7 +247,7 @@ def main(argv=None):
         if changed or run_events(est):
             figures.append(figure_changes(est, tdoc, args.out / "changes.png"))
         if changed:     # the table against the truth in force at the end
-            truth = truth_in_force(tdoc, est["t"][-1:])[0]
+            truth = truth_series(tdoc, est["t"][-1:])[0][0]
         final = np.array([est[f"{a}_arcsec"][-1] for a in estimate.AXES])
         if args.ins1:
             t, before, after = attitude_differences(args.ins1, args.ins2, final)

@@ -93,6 +93,18 @@ static int scalar(ta_tx *f, int group, const ta_real h[NX], ta_real z, ta_real r
     return 0;
 }
 
+/* A calibrated filter's lock-out tested for a change (change.c): the slave kept, its errors
+ * re-opened with the mounting, counted. Returns 0 if the filter had nothing calibrated to test. */
+static int test_change(ta_tx *f)
+{
+    if (!ta_tx_change_suspect(f, 0)) {
+        return 0;
+    }
+    ta_tx_reopen_slave_errors(f);
+    f->count.reopened++;
+    return 1;
+}
+
 /* Each group's consistency window (nis.c), at a fusion of INS1's record tagged t1. A window
  * that closes with most of its updates gated is a lock-out (the slave drifted off beyond its
  * sigmas while the noise was set too low, or INS1's solution jumped): a calibrated filter tests
@@ -112,18 +124,14 @@ static void monitor(ta_tx *f, int64_t t1)
             f->count.inconsistent++;
         }
         if (f->nis[g].gated_frac > TA_R(0.5) && !f->restart_slave) {
-            f->count.reopened++;
-            if (ta_tx_change_suspect(f, 0)) {
-                ta_tx_reopen_slave_errors(f);   /* calibrated: tested (change.c) */
-            } else {
+            if (!test_change(f)) {
                 f->restart_slave = 1;   /* at the next IMU sample: not inside this record's serving */
+                f->count.reopened++;
             }
-        } else if ((f->nis[g].verdict & TA_NIS_OUT) && !f->restart_slave &&
-                   ta_tx_change_suspect(f, 0)) {
+        } else if ((f->nis[g].verdict & TA_NIS_OUT) && !f->restart_slave) {
             /* a calibrated filter whose data left its band without locking it out (a slave
              * turned by a degree is gated only in part): tested as a lock-out is */
-            ta_tx_reopen_slave_errors(f);
-            f->count.reopened++;
+            (void)test_change(f);
         }
     }
 }
@@ -142,10 +150,7 @@ static void track_gating(ta_tx *f, int g, int gated, int64_t t1)
         f->gated_since_us[g] = t1;
     } else if (t1 - f->gated_since_us[g] >= GATED_RUN_US && !f->restart_slave) {
         f->gated_run[g] = 0;
-        if (ta_tx_change_suspect(f, 0)) {
-            ta_tx_reopen_slave_errors(f);
-            f->count.reopened++;
-        }
+        (void)test_change(f);
     }
 }
 
