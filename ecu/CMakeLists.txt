@@ -78,7 +78,7 @@ target_compile_definitions(cmocka_target PRIVATE HAVE_INTTYPES_H HAVE_STRINGS_H 
 target_compile_options(cmocka_target PRIVATE -std=gnu99 -w)
 
 set(TA_ECU_TESTS test_rotation test_numeric test_model test_ud test_filter test_bus test_keys test_pair
-    test_transfer)
+    test_transfer test_orient)
 if(TA_PROFILES STREQUAL "sbg;xsens;oxts")
   list(APPEND TA_ECU_TESTS test_vendor)     # it tests every profile
 endif()

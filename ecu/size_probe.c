@@ -37,6 +37,7 @@ volatile ta_any_fn ta_size_probe_keep[] = {
     (ta_any_fn)ta_tx_biases,      (ta_any_fn)ta_tx_attitude,  (ta_any_fn)ta_tx_blob_size,
     (ta_any_fn)ta_tx_save,        (ta_any_fn)ta_tx_restore,   (ta_any_fn)ta_tx_config_equal,
     (ta_any_fn)ta_tx_config_grade, (ta_any_fn)ta_tx_time_shift, (ta_any_fn)ta_tx_get_changes,
+    (ta_any_fn)ta_tx_config_axes, (ta_any_fn)ta_tx_orientation,
 };
 
 int main(void)

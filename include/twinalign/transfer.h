@@ -123,7 +123,70 @@ typedef struct {
                                        sigma; 0 = INS1's heading taken as exact (a navigation
                                        INS; the paper's free-inertial master); default 0 */
     ta_real master_heading_tau_s; /**< its correlation time [s], [1, 1e5]; default 60 */
+    ta_real mount_deg[3];         /**< the nominal mounting C_b2^b1 [deg] as the estimate's Euler
+                                       angles (dtheta [-90, 90], dgamma and dpsi [-180, 180];
+                                       conventions.md): the fine filter starts from it, within
+                                       init_mis_sigma_deg; default 0 (the slave's axes right,
+                                       forward, up as INS1's) */
+    int orientation;              /**< TA_TX_ORIENT_SEARCH (default): the slave's orientation
+                                       is found from the data (ta_tx_orient) and nothing reads
+                                       converged before; TA_TX_ORIENT_NOMINAL: mount_deg is
+                                       trusted to within init_mis_sigma_deg (a known bracket) */
 } ta_tx_config;
+
+/** tx.orientation. */
+enum {
+    TA_TX_ORIENT_SEARCH = 0,  /**< the coarse stage runs (the default) */
+    TA_TX_ORIENT_NOMINAL = 1  /**< the nominal mounting is trusted: no coarse stage */
+};
+
+/** The coarse stage's outcome (ta_tx_orient.state). */
+enum {
+    TA_TX_ORIENT_SEARCHING = 0, /**< not decided: too little rotation on a settled time base */
+    TA_TX_ORIENT_FOUND = 1,     /**< decided: q holds the slave's orientation */
+    TA_TX_ORIENT_GIVEN = 2      /**< not run: tx.orientation = nominal (or a restored state) */
+};
+
+/**
+ * The coarse stage of the slave's orientation (transfer/orient.c). Why: the fine filter is
+ * linearised about its mounting and takes errors of a few degrees (its prior,
+ * init_mis_sigma_deg); a slave mounted sideways or upside down is 90-180 deg from any nominal.
+ * Pairs of INS1's rotation rate and specific force (b1, from consecutive records) and the
+ * slave's raw ones (b2, the IMU's increments before any bias estimate, at the middle of the
+ * record's interval) are summed; each group is centred, so a constant gyro or accelerometer bias
+ * cancels; the rotation C_b2^b1 that best maps one set onto the other is Wahba's problem, solved
+ * by Davenport's q-method (math/wahba.h), each group weighted by its residual's variance. Its
+ * predicted error covariance (the inverse of the information the pairs carry about a small
+ * rotation) says when the rotation seen so far fixes all three axes: one axis of rotation and a
+ * level drive leave the rotation about it open, and that shows as a small eigenvalue. The stage
+ * decides once the time base is settled (the coarse time search found or the offset held), at
+ * least TX_ORIENT_MIN_PAIRS pairs are in, the rates fit a rigid rotation (residual below a third
+ * of their spread) and the worst axis's predicted 1-sigma is a sixth of init_mis_sigma_deg. If the
+ * mounting the calibration started from is then further than twice init_mis_sigma_deg from it, the
+ * calibration restarts from it (counted reoriented): the fine filter ran outside its
+ * linearisation meanwhile, whatever its mounting came to. Memory: the sums below; O(1) per record, O(1) per solve
+ * (a 4x4 and a 3x3 Jacobi eigen-decomposition, at most once per second of records).
+ */
+typedef struct {
+    int64_t t1_prev_us;       /* INS1's previous record served: its tag (attitude, velocity below) */
+    int64_t t_solve_us;       /* the next solve at or after this record tag */
+    int64_t t_found_us;       /* the record at which it was found */
+    ta_real n;                /* pairs taken */
+    ta_real s1[2][3], s2[2][3];   /* per group (0 rate, 1 specific force): sums of INS1's (b1)
+                                     and the slave's (b2) vectors */
+    ta_real s12[2][3][3];     /* sums of a b^T (a INS1's, b the slave's) */
+    ta_real s22[2][3][3];     /* sums of b b^T */
+    ta_real s11[2];           /* sums of |a|^2 */
+    ta_real q[4];             /* the orientation found, C_b2^b1 (scalar first) */
+    ta_real sigma;            /* its predicted 1-sigma, worst axis [rad] */
+    ta_real fit;              /* the rates' residual over their spread (rms ratio) at the last solve */
+    ta_real c1_prev[3][3];    /* INS1's previous record served: attitude, velocity */
+    ta_real v1_prev[3];
+    int state;                /* TA_TX_ORIENT_* */
+    int restart;              /* found far from the calibration's start: restart from q */
+    int solve_due;            /* a solve to make once the records are served */
+    int have_prev;            /* t1_prev_us, c1_prev and v1_prev hold a record */
+} ta_tx_orient;
 
 /** One IMU sample: increments over (t_prev, t_us], INS2's body axes (right, forward, up). */
 typedef struct {
@@ -152,6 +215,7 @@ typedef struct {
     uint32_t realigned;  /**< the calibration restarted on the time base the coarse search found */
     uint32_t mount_changes; /**< changes of the slave's mounting or lever arm found (change.c) */
     uint32_t ins_jumps;  /**< jumps in the data absorbed, the mounting kept (INS1's solution) */
+    uint32_t reoriented; /**< the calibration restarted on the orientation the coarse stage found */
 } ta_tx_counters;
 
 /** A point of the slave's history. */
@@ -162,19 +226,24 @@ typedef struct {
     ta_real w_n[3];     /* body rate w_nb in n [rad/s] (compensated) */
     ta_real a_n[3];     /* acceleration dv/dt in n [m/s^2] */
     ta_real f_n[3];     /* specific force in n [m/s^2] */
+    ta_real w_raw[3];   /* the IMU's raw rate [rad/s] (b2, no bias removed): the coarse stage's */
 } ta_tx_point;
 
 /** The transfer filter. Treat as opaque. */
 typedef struct ta_tx_s {
     ta_tx_config cfg;
     /* the time base, kept when the filter restarts (before x) */
+    int have1_prev;               /* here and below: an order without padding in either type */
     ta_coarse coarse;             /* the coarse search: the IMU's rates against INS1's */
     int64_t shift_us;             /* the IMU's sample tagged t counts as of t - shift */
-    ta_real c1_prev[3][3];        /* INS1's last record while the coarse search runs, for its rate */
     int64_t t1_prev_us;
-    int have1_prev;
     int64_t t_first_us;           /* the first record fused on this time base (UNALIGNED) */
+    ta_real c1_prev[3][3];        /* INS1's last record while the coarse search runs, for its rate */
     int have_first;
+    ta_tx_orient orient;          /* the coarse stage of the slave's orientation (kept across
+                                     restarts, reset with the time base) */
+    ta_real q_start[4];           /* the mounting a calibration starts from: the nominal, then
+                                     the orientation found */
     ta_real x[TA_TX_NX];
     ta_ud cov;                    /* covariance of x, factorised */
     ta_work work;                 /* scratch of the factor routines; meaningless between calls */
@@ -239,6 +308,25 @@ int ta_tx_config_grade(ta_tx_config *cfg, ta_tx_grade grade);
 const char *ta_tx_config_problem(const ta_tx_config *cfg);
 
 /**
+ * A bracket known by its axes (the host key tx.axes): where the slave's x, y and z point on the
+ * vehicle, three letters of r, l, f, b, u, d (INS1's right, forward, up and their opposites),
+ * each direction once and right-handed: "rfu" as INS1, "flu" x forward, y left, z up (a
+ * consumer IMU's usual axes), "frd" forward, right, down. Sets mount_deg to that rotation in the
+ * estimate's Euler form and orientation to TA_TX_ORIENT_NOMINAL; nothing else changes. O(1).
+ * Returns TA_OK, or TA_ERR_ARG (NULL, or not such a mapping: cfg unchanged).
+ */
+int ta_tx_config_axes(ta_tx_config *cfg, const char *axes);
+
+/**
+ * The slave's orientation as the coarse stage has it (ta_tx_orient): C_b2^b1 in the estimate's
+ * Euler form, angle = (dtheta, dgamma, dpsi) [rad], and its predicted worst-axis 1-sigma [rad]
+ * (pi before a solve) for TA_TX_ORIENT_FOUND; the nominal mounting for TA_TX_ORIENT_GIVEN; the
+ * last solve's for TA_TX_ORIENT_SEARCHING. Returns the stage's state (TA_TX_ORIENT_*), or
+ * TA_ERR_ARG for NULL arguments. O(1).
+ */
+int ta_tx_orientation(const ta_tx *f, ta_real angle[3], ta_real *sigma);
+
+/**
  * Start a filter: the slave not yet running, the priors of cfg. O(TA_TX_NX^2).
  * Returns TA_OK, or TA_ERR_ARG (NULL, or cfg invalid: ta_tx_config_problem).
  */
@@ -277,6 +365,9 @@ int ta_tx_master(ta_tx *f, int64_t t_us, const ta_ins_sample *m);
  * finite never reads as an estimate: angles 0, sigmas pi, not healthy, nothing converged; the
  * next sample or record restarts the filter (priors, the slave stopped; counted restarts).
  * TA_FLAG_CHANGE_PENDING and TA_FLAG_MOUNT_CHANGED of the change test (ta_tx_get_changes).
+ * TA_FLAG_UNORIENTED while the coarse stage searches the slave's orientation (ta_tx_orient):
+ * the angles are the fine filter's, their sigmas pi, nothing converged, and after
+ * unaligned_after_s of fused records TA_FLAG_TIME_UNALIGNED as well.
  * The counters the dual filter's mean the same are filled from ta_tx_counters (used = fused,
  * gated, updates, inconsistent, resets = reopened, rejected_input = rejected, mount_changes,
  * ins_jumps); the others are zero. O(TA_TX_NX^2).
@@ -298,7 +389,9 @@ int64_t ta_tx_time_shift(const ta_tx *f);
 
 /** The bias estimates with their sigmas: gyro [rad/s] and accelerometer [m/s^2], b2. The
  * sigmas are the filter's with INS1's own bias grade (master_*_bias) added in quadrature: the
- * slave is corrected to INS1's motion, INS1's errors included. */
+ * slave is corrected to INS1's motion, INS1's errors included. While the slave's orientation is
+ * not found (TA_FLAG_UNORIENTED) the sigmas read 1 rad/s and 10 m/s^2: the estimates may have
+ * been fitted to a slave turned far from the mounting the filter assumes. */
 int ta_tx_biases(const ta_tx *f, ta_real bg[3], ta_real sigma_bg[3], ta_real ba[3],
                  ta_real sigma_ba[3]);
 

@@ -142,6 +142,10 @@ enum {
     TA_FLAG_MOUNT_CHANGED = 1u << 11, /**< INS2's mounting (or the lever arm) was found changed
                                        (ta_counters.mount_changes) and its new value has not
                                        re-converged yet: nothing reads converged meanwhile */
+    TA_FLAG_UNORIENTED = 1u << 12, /**< transfer alignment: the slave's orientation is not yet
+                                       found from the data (ta_tx_orient; tx.orientation =
+                                       search): nothing reads converged meanwhile, and after
+                                       unaligned_after_s TIME_UNALIGNED is set too */
     TA_FLAG_TIME_UNALIGNED = 1u << 7 /**< the time offset is estimated and not converged after
                                        unaligned_after_s of epochs: the two streams could not be
                                        aligned in time (too little motion, or an offset beyond

@@ -4,8 +4,9 @@
 # order and never back: math, vendor, settings, filter, time, state, transfer, bus.
 set(TA_CORE_SOURCES
   # math: rotations, the earth model, UD factors, INS samples interpolated, finiteness, the
-  # consistency monitor's NIS test, the test of a jump in the data (change.c)
+  # consistency monitor's NIS test, the test of a jump in the data (change.c), Wahba's problem
   math/numeric.c math/rotation.c math/earth.c math/ud.c math/interp.c math/nis.c math/change.c
+  math/wahba.c
   # vendor: what the vendor profiles share (their IDs, resolutions, angle and time helpers)
   vendor/common.c
   # settings: the key table (key_rows.h): each group's numbers and rules (filter_keys.c, bus_keys.c,
@@ -20,9 +21,10 @@ set(TA_CORE_SOURCES
   # state: the blob walk and the dual-INS filter's state blob
   state/blob_io.c state/filter_blob.c
   # transfer: transfer alignment (INS2 a raw IMU): samples and records, covariance, the slave's
-  # history, fusion, estimate, the slave's strapdown, its blob
+  # history, fusion, estimate, the slave's strapdown, its blob, changes, the slave's orientation
   transfer/transfer.c transfer/covariance.c transfer/history.c transfer/fusion.c
   transfer/estimate.c transfer/strapdown.c transfer/transfer_blob.c transfer/change.c
+  transfer/orient.c
   # bus: CAN frames in and out: routing and liveness (bus.c), the contract's assembly, vendor
   # groups, an epoch paired and stepped, the outputs, the receive IDs, the attach calls of the
   # optional parts (transfer filter, vendor profiles); the twinalign contract's codec

@@ -9,7 +9,8 @@
 
 int ta_config_has_key(const char *key)
 {
-    return ta_key_find(key, NULL) != NULL || strcmp(key, "tx.slave_grade") == 0;
+    return ta_key_find(key, NULL) != NULL || strcmp(key, "tx.slave_grade") == 0 ||
+           strcmp(key, "tx.axes") == 0;
 }
 
 int ta_config_equal(const ta_config *a, const ta_config *b)
@@ -62,6 +63,19 @@ static int set_grade(ta_settings *s, const char *value, char *err, size_t errlen
         }
     }
     s->tx_grade = grade;
+    return 0;
+}
+
+/* tx.axes: a bracket known by its axes (ta_tx_config_axes): the nominal mounting's three angles
+ * and tx.orientation = nominal, printed as those keys. */
+static int set_axes(ta_settings *s, const char *value, char *err, size_t errlen)
+{
+    if (ta_tx_config_axes(&s->tx, value) != TA_OK) {
+        snprintf(err, errlen, "tx.axes: expected where the slave's x, y, z point, three of "
+                 "r l f b u d naming each of the three directions once and right-handed (e.g. "
+                 "rfu, flu, frd, rbd), got '%s'", value);
+        return -1;
+    }
     return 0;
 }
 
@@ -178,6 +192,9 @@ int ta_settings_set(ta_settings *s, const char *key, const char *value, char *er
     int rc, i;
     if (strcmp(key, "tx.slave_grade") == 0) {
         return set_grade(s, value, err, errlen);
+    }
+    if (strcmp(key, "tx.axes") == 0) {
+        return set_axes(s, value, err, errlen);
     }
     k = ta_key_find(key, &ins);
     for (i = 0; i < 6; ++i) {

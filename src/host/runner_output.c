@@ -280,14 +280,21 @@ int show_state(const char *path)
            (double)e.time_offset * 1e3, (double)e.sigma_time_offset * 1e3, (double)e.lever[0],
            (double)e.lever[1], (double)e.lever[2], (double)e.sigma_lever[0],
            (double)e.sigma_lever[1], (double)e.sigma_lever[2]);
-    printf("%s%s%s%s; %lu updates (%lu gated), %lu windows out of band, %lu re-opened\n",
+    printf("%s%s%s%s%s; %lu updates (%lu gated), %lu windows out of band, %lu re-opened\n",
            (e.flags & TA_FLAG_HEALTHY) ? "healthy" : "NOT healthy",
+           (e.flags & TA_FLAG_UNORIENTED) ? ", UNORIENTED" : "",
            (e.flags & TA_FLAG_CHANGE_PENDING) ? ", CHANGE PENDING" : "",
            (e.flags & TA_FLAG_MOUNT_CHANGED) ? ", MOUNT CHANGED" : "",
            (e.flags & TA_FLAG_INCONSISTENT) ? ", inconsistent" : "",
            (unsigned long)e.count.updates, (unsigned long)e.count.gated,
            (unsigned long)e.count.inconsistent, (unsigned long)e.count.resets);
     if (kind == 2) {
+        static const char *const how[3] = {"not yet found (searched at the next start)",
+                                           "found from the data", "nominal (tx.orientation)"};
+        printf("orientation: %s; the calibration starts from C_b2^b1 = (%.6f, %.6f, %.6f, %.6f)"
+               "\n", how[tx.orient.state >= 0 && tx.orient.state <= 2 ? tx.orient.state : 0],
+               (double)tx.q_start[0], (double)tx.q_start[1], (double)tx.q_start[2],
+               (double)tx.q_start[3]);
         print_changes_transfer(&tx, &e);
     } else {
         print_changes(&f, &e);

@@ -18,7 +18,7 @@
 
 const char *const TRANSFER_COLUMNS =
     ",bg_x_dph,bg_y_dph,bg_z_dph,sigma_bg_x_dph,sigma_bg_y_dph,sigma_bg_z_dph,"
-    "ba_x_mg,ba_y_mg,ba_z_mg,sigma_ba_x_mg,sigma_ba_y_mg,sigma_ba_z_mg";
+    "ba_x_mg,ba_y_mg,ba_z_mg,sigma_ba_x_mg,sigma_ba_y_mg,sigma_ba_z_mg,unoriented";
 
 typedef struct {
     ta_tx f;
@@ -54,7 +54,7 @@ void write_transfer_row(FILE *fo, const ta_tx *f)
     for (i = 0; i < 3; ++i) {
         fprintf(fo, ",%.5f", (double)sba[i] * MG_PER_MPS2);
     }
-    fputc('\n', fo);
+    fprintf(fo, ",%d\n", (e.flags & TA_FLAG_UNORIENTED) ? 1 : 0);
 }
 
 static void write_tx_row(tx_run *r)
@@ -113,6 +113,22 @@ void print_transfer_estimate(const ta_tx *f, const ta_settings *s)
            (double)ba[1] * MG_PER_MPS2, (double)ba[2] * MG_PER_MPS2,
            (double)sba[0] * MG_PER_MPS2, (double)sba[1] * MG_PER_MPS2,
            (double)sba[2] * MG_PER_MPS2);
+    if (f->orient.state == TA_TX_ORIENT_GIVEN) {
+        printf("orientation: nominal (tx.orientation = nominal, or resumed)\n");
+    } else if (f->orient.state == TA_TX_ORIENT_FOUND) {
+        ta_real a[3], sigma;
+        (void)ta_tx_orientation(f, a, &sigma);
+        printf("orientation: found at %.1f s, dtheta %.2f dgamma %.2f dpsi %.2f deg (predicted "
+               "sigma %.3f deg, fit %.3f); the calibration restarted from it %lu times\n",
+               (double)f->orient.t_found_us * 1e-6, (double)a[0] * 57.29577951308232,
+               (double)a[1] * 57.29577951308232, (double)a[2] * 57.29577951308232,
+               (double)sigma * 57.29577951308232, (double)f->orient.fit,
+               (unsigned long)f->count.reoriented);
+    } else {
+        printf("orientation: NOT found (too little rotation on a settled time base: predicted "
+               "sigma %.2f deg); nothing reads converged\n",
+               (double)f->orient.sigma * 57.29577951308232);
+    }
 }
 
 void print_transfer_counts(const ta_tx *f)

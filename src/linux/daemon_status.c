@@ -74,7 +74,8 @@ void daemon_on_step(void *user, const ta_filter *f, const ta_epoch *e, ta_status
 /* The consistency monitor's word for a status line: what an operator must read first. */
 static const char *consistency(uint32_t flags)
 {
-    return (flags & TA_FLAG_CHANGE_PENDING) ? "CHANGE PENDING (the data jumped: mounting re-estimated)"
+    return (flags & TA_FLAG_UNORIENTED) ? "UNORIENTED (the slave's orientation not yet found)"
+           : (flags & TA_FLAG_CHANGE_PENDING) ? "CHANGE PENDING (the data jumped: mounting re-estimated)"
            : (flags & TA_FLAG_MOUNT_CHANGED) ? "MOUNT CHANGED (the new mounting not re-converged)"
            : (flags & TA_FLAG_INCONSISTENT) ? "INCONSISTENT (data disagree with the sigmas)"
            : (flags & TA_FLAG_GATED)      ? "consistent, over 10 % gated"

@@ -10,6 +10,7 @@ set(TA_CORE_TESTS
   test_keys
   test_pair
   test_transfer
+  test_orient
 )
 if(TA_PROFILES STREQUAL "sbg;xsens;oxts")
   list(APPEND TA_CORE_TESTS test_vendor)     # it tests every profile

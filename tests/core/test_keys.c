@@ -61,7 +61,8 @@ static void test_table_is_consistent(void **state)
                 sizeof(ta_config) - bytes[0] < sizeof(uint32_t) * (sizeof(ta_real) == 4 ? 1 : 3));
     assert_true(bytes[1] <= sizeof(ta_bus_config) &&
                 sizeof(ta_bus_config) - bytes[1] < sizeof(uint32_t));
-    assert_int_equal(bytes[2], sizeof(ta_tx_config));   /* all ta_real: no padding */
+    /* all ta_real but the last, tx.orientation's int: at most its padding in double */
+    assert_true(bytes[2] <= sizeof(ta_tx_config) && sizeof(ta_tx_config) - bytes[2] < sizeof(ta_real));
 }
 
 static void test_defaults_come_from_the_table(void **state)

@@ -538,6 +538,7 @@ static void test_calibration_blob(void **state)
     assert_true(n <= sizeof blob);
     ta_tx_config_default(&c);
     c.lever_m[1] = TA_R(0.5);
+    c.orientation = TA_TX_ORIENT_NOMINAL;   /* at rest nothing could find it (test_orient.c) */
     assert_int_equal(ta_tx_init(&f, &c), TA_OK);
     (void)run_at_rest(&f, 0, 50);
     assert_int_equal(ta_tx_save(&f, blob, n - 1), 0);
@@ -586,7 +587,8 @@ static void test_calibration_blob(void **state)
     assert_int_equal(ta_tx_restore(&g, bad, n), TA_ERR_BLOB_CRC);
     {   /* valid bytes out of range, the CRC made right: the misalignment quaternion's scalar
          * part zeroed (off unit norm), then a time offset of 2 s */
-        const size_t q0 = 8 + 31 * sizeof(ta_real), dt = q0 + 4 * sizeof(ta_real); /* 31 keys */
+        /* 34 real keys and tx.orientation's word */
+        const size_t q0 = 8 + 34 * sizeof(ta_real) + 4, dt = q0 + 4 * sizeof(ta_real);
         ta_real q;
         memcpy(&q, blob + q0, sizeof q);
         assert_true(q == f.q_mis[0]);   /* the place is the quaternion's (a key more moves it) */

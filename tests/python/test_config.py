@@ -93,6 +93,30 @@ def test_slave_grade_sets_the_slave_keys_but_those_set(tmp_path, text, prog):
     assert r.returncode == 2 and "expected one of consumer, industrial, tactical, navigation" in r.stderr
 
 
+@pytest.mark.parametrize("prog", [RUNNER, DAEMON])
+def test_slave_axes_set_the_nominal_mounting(tmp_path, prog):
+    """tx.axes names where the slave's x, y, z point (three of r l f b u d): the nominal
+    mounting's angles and tx.orientation = nominal, printed as those keys and read back."""
+    def axes(v):
+        return ("--set", f"tx.axes={v}") if prog == RUNNER else ("--tx.axes", v)
+    for v, want in (("flu", ("0", "0", "90")), ("frd", ("0", "-180", "-90")),
+                    ("rfu", ("0", "0", "0")), ("rbd", ("0", "-180", "-180")),
+                    ("urf", ("0", "-90", "-90"))):
+        r = run(*axes(v), "--print-config", prog=prog)
+        assert r.returncode == 0, r.stderr
+        k = keys_of(r.stdout)
+        got = (k["tx.mount_theta_deg"], k["tx.mount_gamma_deg"], k["tx.mount_psi_deg"])
+        assert got == want and k["tx.orientation"] == "nominal", (v, got)
+        printed = tmp_path / f"{v}.conf"
+        printed.write_text(r.stdout)
+        again = run("--config", printed, "--print-config", prog=prog)
+        assert again.returncode == 0 and again.stdout == r.stdout
+    assert keys_of(run("--print-config", prog=prog).stdout)["tx.orientation"] == "search"
+    for v in ("lfu", "ffu", "rf", "rfux", "xyz"):
+        r = run(*axes(v), "--print-config", prog=prog)
+        assert r.returncode == 2 and "tx.axes: expected" in r.stderr, (v, r.stderr)
+
+
 def test_the_whole_is_checked_and_the_rule_named(tmp_path):
     conf = tmp_path / "bad.conf"
     conf.write_text("rate_hz = 5\n")

@@ -96,7 +96,7 @@ def test_imu_csv_and_runner_errors(tmp_path):
     assert "transfer alignment:" in ok.stdout and "gyro bias" in ok.stdout
     header = (tmp_path / "est.csv").read_text().splitlines()[0]
     assert header.startswith("t,dtheta_arcsec,dgamma_arcsec,dpsi_arcsec,sigma_dtheta_arcsec")
-    assert header.endswith("sigma_ba_x_mg,sigma_ba_y_mg,sigma_ba_z_mg")
+    assert header.endswith("sigma_ba_x_mg,sigma_ba_y_mg,sigma_ba_z_mg,unoriented")
     r = run("--ins1", tmp_path / "ins1.csv", "--imu2", tmp_path / "imu2.csv", "--ins2",
             tmp_path / "ins1.csv", "--out", tmp_path / "x.csv")
     assert r.returncode == 2 and "--imu2 goes with --ins1" in r.stderr
@@ -160,11 +160,12 @@ def test_from_a_capture_through_the_bus_layer(tmp_path):
                         tmp_path / "s.state", "-q"], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     blob = (tmp_path / "s.state").read_bytes()
-    # header, 150 reals (31 settings, q, dt, r, two biases, 14 variances, 91 factor entries),
-    # 17 counters, the tag and the time shift; the change watch (12 reals, 5 words, and 12 reals
-    # and 5 words for each of the 4 changes kept); CRC
-    assert blob[:4] == b"TATX" and blob[4] == 3
-    assert len(blob) == 8 + (150 + 12 + 12 * 4) * blob[6] + 4 * (21 + 5 + 5 * 4) + 4
+    # header, 153 reals (34 settings, q, dt, r, two biases, 14 variances, 91 factor entries),
+    # tx.orientation, 18 counters, the tag and the time shift; the change watch (12 reals, 5
+    # words, and 12 reals and 5 words for each of the 4 changes kept); the orientation (the
+    # start's and the found quaternions, its sigma, its state); CRC
+    assert blob[:4] == b"TATX" and blob[4] == 4
+    assert len(blob) == 8 + (153 + 12 + 12 * 4 + 9) * blob[6] + 4 * (1 + 22 + 5 + 5 * 4 + 1) + 4
     r = subprocess.run([exe, "--ins1", tmp_path / "ins1.csv", "--imu2", tmp_path / "imu2.csv",
                         "--out", tmp_path / "c2.csv", "--state-out", tmp_path / "c.state", "-q"],
                        capture_output=True, text=True)

@@ -9,7 +9,8 @@ of docs/conventions.md (time_offset_ms ... sigma_lever_z_m) and conv_time, conv_
 time_unaligned, as twinalign's estimate CSV has them (at the bus's resolution), and last
 inconsistent: TA_Status's Inconsistent bit as last received before the row (0 before any), with
 TA_Timing's Change_Pending (a jump being told apart: inconsistent too), and with TA_Timing
-mount_changes and ins_jumps (its saturating counts of changes in service). The time
+mount_changes and ins_jumps (its saturating counts of changes in service) and unoriented
+(transfer alignment: the slave's orientation not yet found). The time
 is TA_EstimatePsi's Time_Tag_ms (the INS1 time tag of the estimate; millisecond resolution).
 Gaps in a message's 4-bit rolling counter are counted as lost frames and reported.
 """
@@ -104,7 +105,8 @@ def _finish(res, got):
                     "sigma_lever_x_m": ls["Sigma_Lever_X"], "sigma_lever_y_m": ls["Sigma_Lever_Y"],
                     "sigma_lever_z_m": ls["Sigma_Lever_Z"], "conv_time": tm["Conv_Time"],
                     "conv_lever": tm["Conv_Lever"], "time_unaligned": tm["Time_Unaligned"],
-                    "mount_changes": tm["Mount_Changes"], "ins_jumps": tm["INS_Jumps"]})
+                    "mount_changes": tm["Mount_Changes"], "ins_jumps": tm["INS_Jumps"],
+                    "unoriented": tm.get("Unoriented", 0)})
         row["inconsistent"] |= tm["Change_Pending"]
     res.rows.append(row)
 
@@ -112,7 +114,7 @@ def _finish(res, got):
 def write_csv(rows, fp):
     timing = any("time_offset_ms" in r for r in rows)
     fp.write(HEADER + ("," + ",".join(TIMING_COLUMNS) if timing else "") + ",inconsistent" +
-             (",mount_changes,ins_jumps" if timing else "") + "\n")
+             (",mount_changes,ins_jumps,unoriented" if timing else "") + "\n")
     for r in rows:
         line = (f"{r['t']:.3f},{r['dtheta_arcsec']:.2f},{r['dgamma_arcsec']:.2f},"
                 f"{r['dpsi_arcsec']:.2f},{r['sigma_dtheta_arcsec']:.2f},"
@@ -127,7 +129,7 @@ def write_csv(rows, fp):
                 line += ",nan" * 8 + ",0,0,0"
         line += f",{r['inconsistent']}"
         if timing:
-            line += f",{r.get('mount_changes', 0)},{r.get('ins_jumps', 0)}"
+            line += f",{r.get('mount_changes', 0)},{r.get('ins_jumps', 0)},{r.get('unoriented', 0)}"
         fp.write(line + "\n")
 
 

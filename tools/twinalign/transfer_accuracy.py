@@ -6,6 +6,8 @@ scenario with a transfer section), run build/twinalign-double and build/twinalig
 error per axis at given times (worst and RMS over the seeds), the NEES at the end (mean of
 (error / sigma)^2 over the seeds, with its 95 % band), the gyro and accelerometer biases'
 errors in sigmas (the truth: the drawn constants), the time offset's and the converged flags.
+The misalignment's error is the rotation between the estimate and the truth about b1's axes
+(what the sigmas are of), so that a slave in any orientation (--turn) is scored alike.
 """
 
 import argparse
@@ -21,6 +23,11 @@ import numpy as np
 
 from . import estimate, scenario, transfer_sim
 from .accuracy import ROOT, nees_band, runner
+from .rotation import dcm_to_misalignment, dcm_to_rotvec, misalignment_to_dcm
+
+# --turn's named orientations of the slave, as C_turn (b2 turned by it from the scenario's)
+TURNS = {"yaw90": (0.0, 0.0, 90.0), "roll180": (0.0, 180.0, 0.0), "pitch90": (90.0, 0.0, 0.0)}
+ARCSEC = 180.0 / np.pi * 3600.0
 
 TIMES = (30.0, 60.0, 100.0)
 G0 = 9.80665
@@ -34,10 +41,35 @@ def _simulate(job):
     return str(out)
 
 
-def simulate_all(doc, seeds, work, jobs=2):
+def turned(doc, turn, seed):
+    """doc with the slave turned: C_b2^b1 = C_turn C_mis; turn one of TURNS, "random" (uniform
+    over the sphere, drawn per seed) or None (as it is)."""
+    if turn is None:
+        return doc
+    if turn == "random":
+        q = np.random.default_rng([7, seed]).normal(size=4)
+        c_turn = _quat_dcm(q / np.linalg.norm(q))
+    else:
+        c_turn = misalignment_to_dcm(*np.radians(TURNS[turn]))
+    m = doc["misalignment_deg"]
+    c = c_turn @ misalignment_to_dcm(*np.radians([m["dtheta"], m["dgamma"], m["dpsi"]]))
+    doc = copy.deepcopy(doc)
+    doc["misalignment_deg"] = dict(zip(("dtheta", "dgamma", "dpsi"),
+                                       (float(v) for v in np.degrees(dcm_to_misalignment(c)))))
+    return doc
+
+
+def _quat_dcm(q):
+    w, x, y, z = q
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+
+
+def simulate_all(doc, seeds, work, jobs=2, turn=None):
     tag = f"{doc.get('name', 'scenario')}-{doc['transfer']['master_rate_hz']:g}hz-" \
-          f"{doc['transfer']['master_latency_s'] * 1e3:g}ms"
-    todo = [(doc, s, str(Path(work) / f"{tag}-seed{s}")) for s in seeds]
+          f"{doc['transfer']['master_latency_s'] * 1e3:g}ms" + (f"-{turn}" if turn else "")
+    todo = [(turned(doc, turn, s), s, str(Path(work) / f"{tag}-seed{s}")) for s in seeds]
     if jobs > 1 and len(todo) > 1:
         with ProcessPoolExecutor(max_workers=jobs) as ex:
             return [Path(p) for p in ex.map(_simulate, todo)]
@@ -57,11 +89,18 @@ def at(est, t):
     return max(0, int(np.searchsorted(est["t"], t, side="right")) - 1)
 
 
+def rotation_error(est, truth_doc):
+    """Per row, the rotation vector [arcsec] from the estimate's C_b2^b1 to the truth's, in b1
+    (mu = log(C_true C_est^T): the filter's misalignment error, whose sigmas the rows report)."""
+    c_true = misalignment_to_dcm(*(np.array([truth_doc["misalignment_arcsec"][a]
+                                             for a in estimate.AXES]) / ARCSEC))
+    ang = np.column_stack([est[f"{a}_arcsec"] for a in estimate.AXES]) / ARCSEC
+    return np.array([dcm_to_rotvec(c_true @ misalignment_to_dcm(*a).T) for a in ang]) * ARCSEC
+
+
 def score_seed(est, truth_doc, times=TIMES):
-    truth = np.array([truth_doc["misalignment_arcsec"][a] for a in estimate.AXES])
-    ang = np.column_stack([est[f"{a}_arcsec"] for a in estimate.AXES])
     sig = np.column_stack([est[f"sigma_{a}_arcsec"] for a in estimate.AXES])
-    err = ang - truth
+    err = rotation_error(est, truth_doc)
     e = truth_doc["ins2"]["imu_errors"]
     bg_true = np.array(e["gyro_bias_dph"])
     ba_true = np.array(e["accel_bias_ug"]) / 1000.0
@@ -84,12 +123,24 @@ def score_seed(est, truth_doc, times=TIMES):
         # no change in these drives: any count is a false alarm
         "mount_changes": int(est["mount_changes"][-1]) if "mount_changes" in est else 0,
         "ins_jumps": int(est["ins_jumps"][-1]) if "ins_jumps" in est else 0,
+        "unoriented": int(est["unoriented"][-1]) if "unoriented" in est else 0,
+        # the first row with an axis converged: its error then, in its sigmas
+        "z_first_conv": _z_first_conv(est, err, sig),
     }
 
 
-def evaluate(doc, seeds, scalars=("double", "float"), work=None, jobs=2, extra=()):
+def _z_first_conv(est, err, sig):
+    conv = np.asarray(est["converged"]).astype(int)
+    z = []
+    for k in range(3):
+        rows = np.nonzero(conv & (1 << k))[0]
+        z.append(float(abs(err[rows[0], k] / sig[rows[0], k])) if len(rows) else 0.0)
+    return z
+
+
+def evaluate(doc, seeds, scalars=("double", "float"), work=None, jobs=2, extra=(), turn=None):
     work = Path(work or tempfile.mkdtemp(prefix="twinalign-tx-"))
-    dirs = simulate_all(doc, seeds, work, jobs)
+    dirs = simulate_all(doc, seeds, work, jobs, turn)
     out = {}
     for scalar in scalars:
         runs = []
@@ -122,6 +173,8 @@ def summary(runs, times=TIMES):
     res["healthy"] = int(all(r["healthy"] for r in runs))
     res["false_mount_changes"] = sum(r["mount_changes"] > 0 for r in runs)
     res["false_ins_jumps"] = sum(r["ins_jumps"] > 0 for r in runs)
+    res["unoriented"] = sum(r["unoriented"] for r in runs)
+    res["worst_z_first_conv"] = np.max([r["z_first_conv"] for r in runs], axis=0).tolist()
     return res
 
 
@@ -145,6 +198,9 @@ def fmt(name, doc, results, times=TIMES):
         lines.append(f"  false alarms (no change in these drives): a mounting change on "
                      f"{s['false_mount_changes']} of {s['seeds']} seeds, a jump on "
                      f"{s['false_ins_jumps']} of {s['seeds']}")
+        lines.append(f"  orientation not found on {s['unoriented']} of {s['seeds']} seeds; "
+                     f"worst |err|/sigma at an axis's first converged row "
+                     f"{' '.join(f'{v:.2f}' for v in s['worst_z_first_conv'])}")
     return "\n".join(lines)
 
 
@@ -173,6 +229,9 @@ def main(argv=None):
     p.add_argument("--jobs", type=int, default=2)
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="a configuration key for every run (e.g. tx.lever_sigma_m=0)")
+    p.add_argument("--turn", choices=sorted(TURNS) + ["random"],
+                   help="the slave turned on top of the scenario's misalignment: yaw90, roll180 "
+                        "(upside down), pitch90, or random (uniform over the sphere, per seed)")
     a = p.parse_args(argv)
     if a.seeds < 1:
         p.error("--seeds must be >= 1")
@@ -182,9 +241,9 @@ def main(argv=None):
         print(f"twinalign-transfer-accuracy: {e}", file=sys.stderr)
         return 2
     extra = [x for kv in a.set for x in ("--set", kv)]
-    runs = evaluate(doc, range(1, a.seeds + 1), work=a.work, jobs=a.jobs, extra=extra)
+    runs = evaluate(doc, range(1, a.seeds + 1), work=a.work, jobs=a.jobs, extra=extra, turn=a.turn)
     res = {k: summary(v) for k, v in runs.items()}
-    print(fmt(doc.get("name", a.scenario), doc, res))
+    print(fmt(doc.get("name", a.scenario) + (f", slave turned {a.turn}" if a.turn else ""), doc, res))
     if a.json:
         Path(a.json).write_text(json.dumps(res, indent=2) + "\n")
     return 0

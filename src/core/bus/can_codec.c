@@ -288,6 +288,7 @@ int ta_codec_encode_out(int msg, const ta_out_values *v, uint8_t counter, uint8_
         m.time_estimated = v->time_estimated ? 1u : 0u;
         m.lever_estimated = v->lever_estimated ? 1u : 0u;
         m.change_pending = (v->flags & TA_FLAG_CHANGE_PENDING) ? 1u : 0u;
+        m.unoriented = (v->flags & TA_FLAG_UNORIENTED) ? 1u : 0u;
         m.mount_changes = (uint8_t)min_u32(v->mount_changes, 255u);
         m.ins_jumps = (uint8_t)min_u32(v->ins_jumps, 255u);
         (void)ta_can_ta_timing_pack(data, &m, 8);

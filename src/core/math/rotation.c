@@ -24,9 +24,17 @@ void ta_dcm_to_euler(const ta_mat3 *c, ta_real *psi, ta_real *theta, ta_real *ga
 {
     /* theta from atan2 of its sine over its cosine (sqrt(C31^2 + C33^2) = cos theta >= 0) rather
      * than asin(C32): no clamp, full precision near +-90 deg, and no asin in a firmware */
-    *theta = ta_atan2(c->m[2][1], ta_sqrt(c->m[2][0] * c->m[2][0] + c->m[2][2] * c->m[2][2]));
+    const ta_real ct2 = c->m[2][0] * c->m[2][0] + c->m[2][2] * c->m[2][2];
+    *theta = ta_atan2(c->m[2][1], ta_sqrt(ct2));
     *gamma = ta_atan2(-c->m[2][0], c->m[2][2]);
-    *psi = ta_atan2(-c->m[0][1], c->m[1][1]);
+    if (ct2 > TA_R(0.01)) {
+        *psi = ta_atan2(-c->m[0][1], c->m[1][1]);
+    } else {
+        /* near theta = +-90 deg (a slave mounted on its nose) C12 and C22 vanish with cos theta;
+         * psi from C Ry(gamma)^T's first column, (cos psi, sin psi, 0), which never does */
+        const ta_real cg = ta_cos(*gamma), sg = ta_sin(*gamma);
+        *psi = ta_atan2(c->m[1][0] * cg + c->m[1][2] * sg, c->m[0][0] * cg + c->m[0][2] * sg);
+    }
 }
 
 void ta_mat3_mul(const ta_mat3 *a, const ta_mat3 *b, ta_mat3 *c)

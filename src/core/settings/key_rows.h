@@ -164,6 +164,14 @@
          "INS1's own heading error, 1 sigma [deg], 0 = exact (an aided master's: 0.5)")
     TXKEY("master_heading_tau_s", master_heading_tau_s, "s", 60, 1, 1e5,
          "its correlation time [s]")
+    TXKEY("mount_theta_deg", mount_deg[0], "deg", 0, -90, 90,
+         "the slave's nominal mounting, C_b2^b1 as the estimate's Euler angles: dtheta [deg]")
+    TXKEY("mount_gamma_deg", mount_deg[1], "deg", 0, -180, 180, "nominal mounting: dgamma [deg]")
+    TXKEY("mount_psi_deg", mount_deg[2], "deg", 0, -180, 180, "nominal mounting: dpsi [deg]")
+    XKEY("tx.orientation", TA_KEY_ENUM, 0, 0, X(orientation), "", 0, 0, 0, TA_TX_ORIENT_SEARCH,
+         TA_TX_ORIENT_SEARCH, TA_TX_ORIENT_NOMINAL, "search|nominal",
+         "search: the slave's orientation found from the data first; nominal: the tx.mount_* "
+         "angles trusted to within tx.init_mis_sigma_deg")
 
 #undef REAL
 #undef TXKEY

@@ -56,7 +56,8 @@ int ta_tx_change_suspect(ta_tx *f, int quiet)
 {
     ta_watch_values v;
     int settled;
-    if (f->chg.state != 0 || !values(f, &v, &settled) || !settled || !ta_watch_supported(f->nis)) {
+    if (f->chg.state != 0 || f->orient.state == TA_TX_ORIENT_SEARCHING || !values(f, &v, &settled) ||
+        !settled || !ta_watch_supported(f->nis)) {
         return 0;
     }
     ta_watch_open(&f->chg, f->t_fused_us, &v, quiet);

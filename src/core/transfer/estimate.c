@@ -95,11 +95,23 @@ int ta_tx_estimate(const ta_tx *f, ta_estimate *out)
         const ta_real pt = ta_tx_var(f, TA_TX_DT);
         out->sigma_time_offset = f->cfg.time_offset_sigma_ms > 0 ? ta_sqrt(pt > 0 ? pt : 0) : 0;
     }
-    {   /* the clocks not found (the coarse search undecided, or dt not converged) this long:
-           the streams could not be aligned, and nothing can be trusted */
+    {   /* the clocks not found (the coarse search undecided, or dt not converged), or the
+           slave's orientation not, this long: the streams could not be aligned, and nothing can
+           be trusted */
         const int estimated = f->cfg.time_offset_sigma_ms > 0;
         const int conv_time = out->sigma_time_offset < f->cfg.converged_time_offset_ms * TA_R(1e-3);
-        if (estimated && (f->coarse.state != TA_COARSE_FOUND || !conv_time) && f->have_first &&
+        const int unoriented = f->orient.state == TA_TX_ORIENT_SEARCHING;
+        if (unoriented) {   /* a mounting not yet seen in the data: nothing on top of it, and
+                               no sigma that the fine filter's linearisation about the nominal
+                               would give (a slave turned 90 deg read 3 deg) */
+            out->flags |= TA_FLAG_UNORIENTED;
+            trusted = 0;
+            for (i = 0; i < 3; ++i) {
+                out->sigma[i] = TA_PI;
+            }
+        }
+        if (((estimated && (f->coarse.state != TA_COARSE_FOUND || !conv_time)) || unoriented) &&
+            f->have_first &&
             ta_us_real(f->t_fused_us - f->t_first_us) * TA_R(1e-6) > f->cfg.unaligned_after_s) {
             out->flags |= TA_FLAG_TIME_UNALIGNED;
             trusted = 0;
@@ -148,6 +160,10 @@ int ta_tx_biases(const ta_tx *f, ta_real bg[3], ta_real sigma_bg[3], ta_real ba[
         ba[i] = f->ba[i];
         sigma_bg[i] = ta_sqrt((pg > 0 ? pg : 0) + ta_tx_sq(f->cfg.master_gyro_bias_dph * DPH));
         sigma_ba[i] = ta_sqrt((pa > 0 ? pa : 0) + ta_tx_sq(f->cfg.master_accel_bias_ug * UG));
+        if (f->orient.state == TA_TX_ORIENT_SEARCHING) {   /* fitted to a slave maybe turned */
+            sigma_bg[i] = 1;
+            sigma_ba[i] = 10;
+        }
     }
     return TA_OK;
 }

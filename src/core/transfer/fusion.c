@@ -51,6 +51,9 @@ void ta_tx_start_slave(ta_tx *f, const ta_ins_sample *m, const ta_real dang[3])
     memcpy(p.q, f->q, sizeof p.q);
     memcpy(p.v, f->v, sizeof p.v);
     memcpy(p.w_n, w_n, sizeof p.w_n);
+    for (i = 0; i < 3; ++i) {
+        p.w_raw[i] = dang[i] * f->cfg.imu_rate_hz;
+    }
     ta_tx_hist_push(f, &p);
 }
 

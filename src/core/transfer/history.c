@@ -54,6 +54,7 @@ int ta_tx_hist_interp(const ta_tx *f, int64_t t, ta_tx_point *out)
                 out->w_n[i] = (1 - u) * lo->w_n[i] + u * hi->w_n[i];
                 out->a_n[i] = (1 - u) * lo->a_n[i] + u * hi->a_n[i];
                 out->f_n[i] = (1 - u) * lo->f_n[i] + u * hi->f_n[i];
+                out->w_raw[i] = (1 - u) * lo->w_raw[i] + u * hi->w_raw[i];
             }
             out->t_us = t;
             return 0;

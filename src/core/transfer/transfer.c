@@ -90,6 +90,12 @@ int ta_tx_init(ta_tx *f, const ta_tx_config *cfg)
     if (cfg->time_offset_sigma_ms > 0) {
         ta_coarse_start_bins(&f->coarse, TX_COARSE_BIN_US);
     }
+    {   /* the nominal mounting: the estimate's Euler form (conventions.md) */
+        ta_mat3 c;
+        ta_euler_to_dcm(cfg->mount_deg[2] * DEG, cfg->mount_deg[0] * DEG, cfg->mount_deg[1] * DEG, &c);
+        ta_dcm_to_quat(&c, f->q_start);
+    }
+    ta_tx_orient_reset(f);
     start_filter(f);
     return TA_OK;
 }
@@ -101,7 +107,8 @@ static void start_filter(ta_tx *f)
     const ta_tx_config *c = &f->cfg;
     int i;
     memset((char *)f + offsetof(ta_tx, x), 0, sizeof *f - offsetof(ta_tx, x));
-    f->q[0] = f->q_mis[0] = 1;
+    f->q[0] = 1;
+    memcpy(f->q_mis, f->q_start, sizeof f->q_mis);
     f->dt = 0;                    /* what remains of the time offset beyond shift_us */
     ta_nis_reset(&f->nis[0]);
     ta_nis_reset(&f->nis[1]);
@@ -181,28 +188,55 @@ static void restart_if_broken(ta_tx *f, uint32_t fused_before)
     }
 }
 
+/* The calibration from its priors on the time base shift (the slave from the next INS1
+ * record), the counters and the streams' places kept. */
+static void restart_calibration(ta_tx *f, int64_t shift)
+{
+    const ta_tx_counters c = f->count;
+    const int64_t t_imu = f->t_imu_us + f->shift_us, t_master = f->t_master_us;
+    const int have_imu = f->have_imu, have_master = f->have_master;
+    start_filter(f);
+    f->count = c;
+    f->shift_us = shift;
+    f->have_first = 0;
+    f->t_imu_us = t_imu - shift;    /* the last sample's tag on the time base */
+    f->have_imu = have_imu;
+    f->t_master_us = t_master;
+    f->have_master = have_master;
+}
+
 /* The coarse search found the IMU's clock: if it is not the time base in use, the calibration
  * restarts on it (what was learnt against the wrong one would mislead: a lever arm and a
- * misalignment fitted to 650 ms of lag), the counters and the streams' places kept. */
+ * misalignment fitted to 650 ms of lag). The orientation's pairs are dropped only when the base
+ * itself moves: a fine filter whose dt wandered off (on a slave whose orientation is not yet
+ * known it does) is restarted, but the pairs were taken on the right base. */
 static void realign(ta_tx *f)
 {
     const int64_t found = -f->coarse.offset_us;   /* INS1's signal at t is the IMU's at t + dt */
     const int64_t now = f->shift_us + ta_span_us(f->dt * TA_R(1e6));
-    const ta_tx_counters c = f->count;
-    const int64_t t_imu = f->t_imu_us + f->shift_us, t_master = f->t_master_us;
-    const int have_imu = f->have_imu, have_master = f->have_master;
+    const int base_moves = found - f->shift_us > TX_COARSE_APPLY_US ||
+                           f->shift_us - found > TX_COARSE_APPLY_US;
     if (found - now <= TX_COARSE_APPLY_US && now - found <= TX_COARSE_APPLY_US) {
         return;
     }
-    start_filter(f);
-    f->count = c;
+    restart_calibration(f, found);
     f->count.realigned++;
-    f->shift_us = found;
-    f->have_first = 0;
-    f->t_imu_us = t_imu - found;    /* the last sample's tag on the new time base */
-    f->have_imu = have_imu;
-    f->t_master_us = t_master;
-    f->have_master = have_master;
+    if (base_moves) {
+        ta_tx_orient_reset(f);
+    }
+}
+
+/* The coarse stage found the slave's orientation beyond the fine filter's reach: the
+ * calibration restarts from it (what was learnt about the wrong one would mislead). */
+static void reorient(ta_tx *f)
+{
+    ta_tx_orient_solve(f);
+    if (f->orient.restart) {
+        f->orient.restart = 0;
+        memcpy(f->q_start, f->orient.q, sizeof f->q_start);
+        restart_calibration(f, f->shift_us);
+        f->count.reoriented++;
+    }
 }
 
 /* INS1's rotation rate, its magnitude (whatever the mounting), from this record and the last,
@@ -258,6 +292,7 @@ static void serve_pending(ta_tx *f)
         if (ts > f->t_imu_us) {
             break;
         }
+        ta_tx_orient_record(f, f->pend[0].t_us, &f->pend[0].s);
         if (ta_tx_hist_interp(f, ts, &f->sp) == 0) {    /* in f: an ECU's stack stays small */
             ta_tx_fuse(f, f->pend[0].t_us, &f->pend[0].s, &f->sp,
                  ta_us_real(f->t_imu_us - ts) * TA_R(1e-6));
@@ -304,6 +339,7 @@ int ta_tx_master(ta_tx *f, int64_t t_us, const ta_ins_sample *m)
         const uint32_t fused = f->count.fused;
         serve_pending(f);
         restart_if_broken(f, fused);
+        reorient(f);
     }
     return TA_OK;
 }
@@ -396,11 +432,13 @@ int ta_tx_imu(ta_tx *f, const ta_imu_sample *raw)
         p->w_n[i] = mo.w_nb_n[i];
         p->a_n[i] = (f->v[i] - v0[i]) / T;
         p->f_n[i] = mo.f_n[i];
+        p->w_raw[i] = s->dang[i] / T;
     }
     {
         const uint32_t fused = f->count.fused;
         serve_pending(f);
         restart_if_broken(f, fused);
+        reorient(f);
     }
     return TA_OK;
 }

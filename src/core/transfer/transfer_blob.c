@@ -23,20 +23,23 @@
 #include "math/rotation.h"
 #include "twinalign/transfer.h"
 
-#define TX_BLOB_VERSION 3u
+#define TX_BLOB_VERSION 4u
 #define HEADER TA_BLOB_HEADER
 #define FIRST TA_TX_BG                 /* the kept block of the factors: states FIRST .. NX-1 */
 #define NX TA_TX_NX
-#define N_CFG 31                       /* the configuration's reals (walk_config) */
+#define N_CFG 34                       /* the configuration's reals (walk_config) */
 #define N_REALS (N_CFG + 4 + 1 + 3 + 3 + 3 + (NX - FIRST) + (NX - FIRST) * (NX - FIRST - 1) / 2 + \
-                 12 + 12 * TA_CHANGES_KEPT)
-#define N_WORDS (17 + 2 + 2 + 5 + 5 * TA_CHANGES_KEPT) /* counters, tag, time shift, change watch */
+                 12 + 12 * TA_CHANGES_KEPT + 4 + 4 + 1)
+#define N_WORDS (18 + 2 + 2 + 5 + 5 * TA_CHANGES_KEPT + 1 + 1) /* counters, tag, time shift,
+                                                                   change watch, orientation */
 #define D_MAX TA_R(1e6)                /* beyond every state's var_max (transfer.c) */
 #define U_MAX TA_R(1e9)
 #define TX_SHIFT_MAX_US INT64_C(2000000) /* beyond the coarse search and the prior's range */
 
-/* every field of ta_tx_config is a real and in walk_config's list: a new field fails here */
-typedef char ta_tx_config_fields_listed[sizeof(ta_tx_config) == N_CFG * sizeof(ta_real) ? 1 : -1];
+/* every field of ta_tx_config but the last (orientation, an int) is a real and in walk_config's
+ * list: a new field fails here */
+typedef char ta_tx_config_fields_listed[offsetof(ta_tx_config, orientation) == N_CFG * sizeof(ta_real) &&
+                                        sizeof(ta_tx_config) <= (N_CFG + 2) * sizeof(ta_real) ? 1 : -1];
 
 #define CFG(field) offsetof(ta_tx_config, field)
 static const size_t CFG_AT[N_CFG] = {
@@ -49,7 +52,7 @@ static const size_t CFG_AT[N_CFG] = {
     CFG(converged_time_offset_ms), CFG(converged_lever_m), CFG(gate_sigma), CFG(max_gap_s),
     CFG(max_speed_mps), CFG(consistency_window_s),
     CFG(noise_learn_max), CFG(unaligned_after_s), CFG(master_heading_sigma_deg),
-    CFG(master_heading_tau_s)};
+    CFG(master_heading_tau_s), CFG(mount_deg[0]), CFG(mount_deg[1]), CFG(mount_deg[2])};
 
 static ta_real *cfg_field(ta_tx_config *c, int i)
 {
@@ -63,6 +66,7 @@ static ta_real cfg_value(const ta_tx_config *c, int i)
 
 static void walk_config(io_t *io, ta_tx_config *c)
 {
+    uint32_t orientation = (uint32_t)c->orientation;
     int i;
     for (i = 0; i < N_CFG; ++i) {
         ta_real *v = cfg_field(c, i);
@@ -70,6 +74,10 @@ static void walk_config(io_t *io, ta_tx_config *c)
         if (io->mode == IO_CHECK) {
             *v = x;                /* checked whole afterwards (ta_tx_config_valid) */
         }
+    }
+    orientation = ta_io_u32(io, &orientation, TA_TX_ORIENT_NOMINAL);
+    if (io->mode != IO_SAVE) {
+        c->orientation = (int)orientation;
     }
 }
 
@@ -88,12 +96,13 @@ static void io_bounded(io_t *io, ta_real *v, int n, ta_real lim)
 /* The learnt part of f; cfg is walked into *cfg (its own copy in check mode). */
 static void walk(io_t *io, ta_tx *f, ta_tx_config *cfg)
 {
-    uint32_t *const w[17] = {&f->count.imu, &f->count.imu_used, &f->count.master,
+    uint32_t *const w[18] = {&f->count.imu, &f->count.imu_used, &f->count.master,
                              &f->count.fused, &f->count.too_old, &f->count.overflow,
                              &f->count.rejected, &f->count.gaps, &f->count.gated,
                              &f->count.bounded, &f->count.restarts, &f->count.updates,
                              &f->count.inconsistent, &f->count.reopened, &f->count.realigned,
-                             &f->count.mount_changes, &f->count.ins_jumps};
+                             &f->count.mount_changes, &f->count.ins_jumps,
+                             &f->count.reoriented};
     ta_real norm = 0;
     int64_t t_fused;
     int i, j;
@@ -135,6 +144,28 @@ static void walk(io_t *io, ta_tx *f, ta_tx_config *cfg)
     }
     /* version 3: a change being told apart, the changes found (change.c) */
     ta_io_watch(io, &f->chg, t_fused);
+    /* version 4: the mounting a calibration starts from, the coarse stage's outcome (orient.c):
+     * a slave found mounted sideways is not searched for again at every start */
+    norm = 0;
+    for (i = 0; i < 4; ++i) {
+        const ta_real q = ta_io_real(io, &f->q_start[i], FINITE);
+        norm += q * q;
+    }
+    for (i = 0; i < 4; ++i) {
+        const ta_real q = ta_io_real(io, &f->orient.q[i], FINITE);
+        norm += q * q;
+    }
+    if (io->mode == IO_CHECK && !(norm > TA_R(1.996) && norm < TA_R(2.004))) {
+        io->bad = 1;
+    }
+    io_bounded(io, &f->orient.sigma, 1, TA_PI);
+    {
+        uint32_t st = (uint32_t)f->orient.state;
+        st = ta_io_u32(io, &st, TA_TX_ORIENT_GIVEN);
+        if (io->mode == IO_LOAD) {
+            f->orient.state = (int)st;
+        }
+    }
 }
 
 size_t ta_tx_blob_size(void)
@@ -198,5 +229,5 @@ int ta_tx_config_equal(const ta_tx_config *a, const ta_tx_config *b)
             return 0;
         }
     }
-    return 1;
+    return a->orientation == b->orientation;
 }

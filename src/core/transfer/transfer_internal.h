@@ -73,4 +73,20 @@ void ta_tx_feedback(ta_tx *f);
 void ta_tx_reopen_mounting(ta_tx *f);
 void ta_tx_reopen_slave_errors(ta_tx *f);
 
+/* The coarse stage of the slave's orientation (orient.c; transfer.h, ta_tx_orient). */
+
+/** The stage anew (searching, or not run with tx.orientation = nominal). O(1). */
+void ta_tx_orient_reset(ta_tx *f);
+
+/** INS1's record m (tag t1), which the slave has reached: paired with the slave at the middle of
+ * the interval since the last one (f->sp as scratch); a solve made due at most once a second.
+ * O(TA_TX_HIST). */
+void ta_tx_orient_record(ta_tx *f, int64_t t1, const ta_ins_sample *m);
+
+/** The solve made due, if one is (called after the records are served, so that its frame is not
+ * on the fusion's): decides, and sets orient.restart when the orientation found is beyond the
+ * reach of the mounting the calibration started from. O(1): two 4x4 and one 3x3 Jacobi
+ * decompositions. */
+void ta_tx_orient_solve(ta_tx *f);
+
 #endif

@@ -2850,6 +2850,7 @@ int ta_can_ta_timing_pack(
     dst_p[5] |= pack_left_shift_u8(src_p->time_estimated, 3u, 0x08u);
     dst_p[5] |= pack_left_shift_u8(src_p->lever_estimated, 4u, 0x10u);
     dst_p[5] |= pack_left_shift_u8(src_p->change_pending, 5u, 0x20u);
+    dst_p[5] |= pack_left_shift_u8(src_p->unoriented, 6u, 0x40u);
     dst_p[6] |= pack_left_shift_u8(src_p->mount_changes, 0u, 0xffu);
     dst_p[7] |= pack_left_shift_u8(src_p->ins_jumps, 0u, 0xffu);
 
@@ -2885,6 +2886,7 @@ int ta_can_ta_timing_unpack(
     dst_p->time_estimated = unpack_right_shift_u8(src_p[5], 3u, 0x08u);
     dst_p->lever_estimated = unpack_right_shift_u8(src_p[5], 4u, 0x10u);
     dst_p->change_pending = unpack_right_shift_u8(src_p[5], 5u, 0x20u);
+    dst_p->unoriented = unpack_right_shift_u8(src_p[5], 6u, 0x40u);
     dst_p->mount_changes = unpack_right_shift_u8(src_p[6], 0u, 0xffu);
     dst_p->ins_jumps = unpack_right_shift_u8(src_p[7], 0u, 0xffu);
 
@@ -3033,6 +3035,21 @@ double ta_can_ta_timing_change_pending_decode(uint8_t value)
 }
 
 bool ta_can_ta_timing_change_pending_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+uint8_t ta_can_ta_timing_unoriented_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_timing_unoriented_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_timing_unoriented_is_in_range(uint8_t value)
 {
     return (value <= 1u);
 }

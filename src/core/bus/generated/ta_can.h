@@ -265,6 +265,7 @@ extern "C" {
 #define TA_CAN_TA_TIMING_TIME_ESTIMATED_NAME "Time_Estimated"
 #define TA_CAN_TA_TIMING_LEVER_ESTIMATED_NAME "Lever_Estimated"
 #define TA_CAN_TA_TIMING_CHANGE_PENDING_NAME "Change_Pending"
+#define TA_CAN_TA_TIMING_UNORIENTED_NAME "Unoriented"
 #define TA_CAN_TA_TIMING_MOUNT_CHANGES_NAME "Mount_Changes"
 #define TA_CAN_TA_TIMING_INS_JUMPS_NAME "INS_Jumps"
 #define TA_CAN_TA_LEVER_ROLLING_COUNTER_NAME "Rolling_Counter"
@@ -1156,6 +1157,15 @@ struct ta_can_ta_timing_t {
      * Offset: 0
      */
     uint8_t change_pending;
+
+    /**
+     * transfer alignment: the slave's orientation is not yet found from the data (the coarse stage searches): nothing reads converged, the sigmas read their maximum
+     *
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t unoriented;
 
     /**
      * changes of INS2's mounting or lever arm found since the calibration began (saturates)
@@ -4537,6 +4547,33 @@ double ta_can_ta_timing_change_pending_decode(uint8_t value);
  * @return true if in range, false otherwise.
  */
 bool ta_can_ta_timing_change_pending_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_timing_unoriented_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_timing_unoriented_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_timing_unoriented_is_in_range(uint8_t value);
 
 /**
  * Encode given signal by applying scaling and offset.
