@@ -142,7 +142,8 @@ enum {
 
 /** The coarse stage's outcome (ta_tx_orient.state). */
 enum {
-    TA_TX_ORIENT_SEARCHING = 0, /**< not decided: too little rotation on a settled time base */
+    TA_TX_ORIENT_SEARCHING = 0, /**< not decided: the time base not settled, too little rotation,
+                                     or rates that do not fit one */
     TA_TX_ORIENT_FOUND = 1,     /**< decided: q holds the slave's orientation */
     TA_TX_ORIENT_GIVEN = 2      /**< not run: tx.orientation = nominal (or a restored state) */
 };
@@ -151,21 +152,25 @@ enum {
  * The coarse stage of the slave's orientation (transfer/orient.c). Why: the fine filter is
  * linearised about its mounting and takes errors of a few degrees (its prior,
  * init_mis_sigma_deg); a slave mounted sideways or upside down is 90-180 deg from any nominal.
- * Pairs of INS1's rotation rate and specific force (b1, from consecutive records) and the
- * slave's raw ones (b2, the IMU's increments before any bias estimate, at the middle of the
- * record's interval) are summed; each group is centred, so a constant gyro or accelerometer bias
- * cancels; the rotation C_b2^b1 that best maps one set onto the other is Wahba's problem, solved
- * by Davenport's q-method (math/wahba.h), each group weighted by its residual's variance. Its
- * predicted error covariance (the inverse of the information the pairs carry about a small
- * rotation) says when the rotation seen so far fixes all three axes: one axis of rotation and a
- * level drive leave the rotation about it open, and that shows as a small eigenvalue. The stage
- * decides once the time base is settled (the coarse time search found or the offset held), at
- * least TX_ORIENT_MIN_PAIRS pairs are in, the rates fit a rigid rotation (residual below a third
- * of their spread) and the worst axis's predicted 1-sigma is a sixth of init_mis_sigma_deg. If the
- * mounting the calibration started from is then further than twice init_mis_sigma_deg from it, the
- * calibration restarts from it (counted reoriented): the fine filter ran outside its
- * linearisation meanwhile, whatever its mounting came to. Memory: the sums below; O(1) per record, O(1) per solve
- * (a 4x4 and a 3x3 Jacobi eigen-decomposition, at most once per second of records).
+ * Pairs of INS1's rotation rate and specific force (b1, from records at least 90 ms apart: a
+ * faster master's are joined) and the slave's raw ones (b2, the IMU's increments before any bias
+ * estimate, at the middle of the pair's interval) are summed; each group is centred, so a
+ * constant gyro or accelerometer bias cancels; the rotation C_b2^b1 that best maps one set onto
+ * the other is Wahba's problem, solved by Davenport's q-method (math/wahba.h), each group
+ * weighted by its residual's variance. Its predicted error covariance (the inverse of the
+ * information the pairs carry about a small rotation, each group's inflated by
+ * (1 + rho) / (1 - rho) for the lag-one correlation rho of its residuals: a lever arm's or a
+ * lag's error is smooth, and counted as independent made the prediction 10-20 times too small)
+ * says when the rotation seen so far fixes all three axes: one axis of rotation and a level
+ * drive leave the rotation about it open, and that shows as a small eigenvalue. The stage
+ * decides once the time base is settled (the coarse time search found, or the offset held; when
+ * the search moves the base the pairs are dropped), at least TX_ORIENT_MIN_PAIRS pairs are in,
+ * the rates fit a rigid rotation (residual below a third of their spread) and the worst axis's
+ * predicted 1-sigma is a sixth of init_mis_sigma_deg. If the mounting the calibration started
+ * from is then further than twice init_mis_sigma_deg from it, the calibration restarts from it
+ * (counted reoriented): the fine filter ran outside its linearisation meanwhile, whatever its
+ * mounting came to. Memory: the sums below; O(1) per record, O(1) per solve (two 4x4 and a 3x3
+ * Jacobi eigen-decomposition, at most once per second of records).
  */
 typedef struct {
     int64_t t1_prev_us;       /* INS1's previous record served: its tag (attitude, velocity below) */
@@ -177,6 +182,10 @@ typedef struct {
     ta_real s12[2][3][3];     /* sums of a b^T (a INS1's, b the slave's) */
     ta_real s22[2][3][3];     /* sums of b b^T */
     ta_real s11[2];           /* sums of |a|^2 */
+    ta_real l12[2][3][3], l21[2][3][3]; /* lag-one sums: a_k b_(k-1)^T and a_(k-1) b_k^T */
+    ta_real l11[2], l22[2];   /* a_k . a_(k-1), b_k . b_(k-1) */
+    ta_real a_prev[2][3], b_prev[2][3]; /* the last pair's vectors */
+    ta_real n_lag;            /* lag-one products taken (pairs that follow a pair) */
     ta_real q[4];             /* the orientation found, C_b2^b1 (scalar first) */
     ta_real sigma;            /* its predicted 1-sigma, worst axis [rad] */
     ta_real fit;              /* the rates' residual over their spread (rms ratio) at the last solve */
@@ -186,6 +195,7 @@ typedef struct {
     int restart;              /* found far from the calibration's start: restart from q */
     int solve_due;            /* a solve to make once the records are served */
     int have_prev;            /* t1_prev_us, c1_prev and v1_prev hold a record */
+    int paired;               /* the last record made a pair (the next one's lag-one products) */
 } ta_tx_orient;
 
 /** One IMU sample: increments over (t_prev, t_us], INS2's body axes (right, forward, up). */

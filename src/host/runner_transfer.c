@@ -125,7 +125,8 @@ void print_transfer_estimate(const ta_tx *f, const ta_settings *s)
                (double)sigma * 57.29577951308232, (double)f->orient.fit,
                (unsigned long)f->count.reoriented);
     } else {
-        printf("orientation: NOT found (too little rotation on a settled time base: predicted "
+        printf("orientation: NOT found (the time base not settled, too little rotation, or rates "
+               "that do not fit one: predicted "
                "sigma %.2f deg); nothing reads converged\n",
                (double)f->orient.sigma * 57.29577951308232);
     }

@@ -173,7 +173,7 @@ static void test_found_in_any_orientation(void **state)
         run(&f, &mount, 1, 60, NULL);
         assert_int_equal(f.orient.state, TA_TX_ORIENT_FOUND);
         assert_true(angle_to(f.orient.q, &mount) < 0.5);
-        assert_true(f.orient.sigma < (ta_real)(0.1 * DEG) && f.orient.fit < (ta_real)0.33);
+        assert_true(f.orient.sigma < (ta_real)(0.5 * DEG) && f.orient.fit < (ta_real)0.33);
         /* restarted from it when turned beyond the fine filter's reach, not otherwise */
         assert_int_equal(f.count.reoriented, k < 4 ? 1u : 0u);
         ta_tx_estimate(&f, &e);
@@ -184,7 +184,7 @@ static void test_found_in_any_orientation(void **state)
             ta_mat3 got;
             ta_real q[4];
             assert_int_equal(ta_tx_orientation(&f, a, &sigma), TA_TX_ORIENT_FOUND);
-            assert_true(sigma > 0 && sigma < (ta_real)(0.1 * DEG));
+            assert_true(sigma > 0 && sigma < (ta_real)(0.5 * DEG));
             ta_euler_to_dcm(a[2], a[0], a[1], &got);
             ta_dcm_to_quat(&got, q);
             assert_true(angle_to(q, &mount) < 0.5);

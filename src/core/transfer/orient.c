@@ -14,14 +14,15 @@
 #define TX_ORIENT_SOLVE_US 1000000   /* a solve at most once per second of records */
 #define TX_ORIENT_MARGIN 6           /* decided when every axis's predicted 1-sigma is this many
                                         times below the fine filter's prior (init_mis_sigma_deg;
-                                        0.5 deg by default). The prediction treats the residuals as
-                                        white: a lag the time search leaves (up to 50 ms) and the
-                                        lever arm make them correlated, and on car_swing the
-                                        result is 0.55 deg off at a predicted 0.09; on a drone's
-                                        noisy master 0.1 deg off at 0.48 */
+                                        0.5 deg by default) */
 #define TX_ORIENT_MAX_FIT TA_R(0.33) /* the rates' rms residual over their spread: above it the
                                         two streams do not turn as one rigid body */
 #define TX_ORIENT_MAX_STEP_US 500000 /* no rate across a longer step between records */
+#define TX_ORIENT_PAIR_US 90000      /* a pair spans at least this (a 10 Hz master's records;
+                                        a faster one's are joined): the residuals of pairs closer
+                                        in time are correlated (lag, lever arm), and counted as
+                                        independent they made the predicted sigma 20 times too
+                                        small at 200 Hz (a 6 deg error at a predicted 0.3) */
 #define TX_ORIENT_REACH 2            /* a calibration that started within this many of its prior's
                                         sigmas of the orientation found goes on (car_swing's 2.7
                                         deg at 3 deg: its second-order terms are 1 % of it);
@@ -35,7 +36,8 @@ void ta_tx_orient_reset(ta_tx *f)
                                                                  : TA_TX_ORIENT_SEARCHING;
 }
 
-static void add_pair(ta_tx_orient *o, int g, const ta_real a[3], const ta_real b[3])
+/* lag: the pair follows the last one (its products with it are summed too) */
+static void add_pair(ta_tx_orient *o, int g, const ta_real a[3], const ta_real b[3], int lag)
 {
     int i, j;
     for (i = 0; i < 3; ++i) {
@@ -45,8 +47,46 @@ static void add_pair(ta_tx_orient *o, int g, const ta_real a[3], const ta_real b
         for (j = 0; j < 3; ++j) {
             o->s12[g][i][j] += a[i] * b[j];
             o->s22[g][i][j] += b[i] * b[j];
+            if (lag) {
+                o->l12[g][i][j] += a[i] * o->b_prev[g][j];
+                o->l21[g][i][j] += o->a_prev[g][i] * b[j];
+            }
+        }
+        if (lag) {
+            o->l11[g] += a[i] * o->a_prev[g][i];
+            o->l22[g] += b[i] * o->b_prev[g][i];
         }
     }
+    memcpy(o->a_prev[g], a, sizeof o->a_prev[g]);
+    memcpy(o->b_prev[g], b, sizeof o->b_prev[g]);
+}
+
+/* How much a pair's residual repeats in the next (their lag-one correlation, from the lag-one
+ * sums about the means, as an AR(1)): the predicted variance is (1 + rho) / (1 - rho) times
+ * what independent pairs would give. A smooth error (a lever arm's centripetal term, a lag)
+ * has rho near 1, white noise 0; a negative rho (noise differenced twice) is taken as 0. */
+static ta_real inflation(const ta_tx_orient *o, int g, const ta_mat3 *r, ta_real ss)
+{
+    const ta_real inv = 1 / o->n, nl = o->n_lag;
+    ta_real m1[3], m2[3], lag, rho;
+    int i, j;
+    if (!(nl > 0) || !(ss > 0)) {
+        return 1;
+    }
+    for (i = 0; i < 3; ++i) {
+        m1[i] = o->s1[g][i] * inv;
+        m2[i] = o->s2[g][i] * inv;
+    }
+    lag = o->l11[g] + o->l22[g] - nl * (m1[0] * m1[0] + m1[1] * m1[1] + m1[2] * m1[2]) -
+          nl * (m2[0] * m2[0] + m2[1] * m2[1] + m2[2] * m2[2]);
+    for (i = 0; i < 3; ++i) {
+        for (j = 0; j < 3; ++j) {
+            lag -= r->m[i][j] * (o->l12[g][i][j] + o->l21[g][i][j] - 2 * nl * m1[i] * m2[j]);
+        }
+    }
+    rho = (lag / nl) / (ss / o->n);
+    rho = rho < 0 ? 0 : (rho > TA_R(0.99) ? TA_R(0.99) : rho);
+    return (1 + rho) / (1 - rho);
 }
 
 /* Group g's centred sums: B = sum (a - a_mean)(b - b_mean)^T, A2 the same of b, and the spread
@@ -84,7 +124,7 @@ void ta_tx_orient_solve(ta_tx *f)
     ta_tx_orient *o = &f->orient;
     /* one group's centred sums at a time, made again where needed (18 products): an ECU's
      * stack holds the frame, the bus layer's on top of it */
-    ta_real b[3][3], a2[3][3], tr1[2], w[2], bw[3][3], q[4], var[2], info[4][4];
+    ta_real b[3][3], a2[3][3], tr1[2], w[2], bw[3][3], q[4], var[2], ss[2], info[4][4];
     ta_mat3 r;
     ta_real lmin;
     int g, i, j, k, pass;
@@ -114,10 +154,9 @@ void ta_tx_orient_solve(ta_tx *f)
         (void)ta_wahba((const ta_real(*)[3])bw, q);
         ta_quat_to_dcm(q, &r);
         for (g = 0; g < 2; ++g) {   /* second pass: by the residual's variance per component */
-            ta_real ss;
             (void)centred(o, g, b, a2);
-            ss = residual(&r, (const ta_real(*)[3])b, (const ta_real(*)[3])a2, tr1[g]);
-            var[g] = ss / (3 * o->n);
+            ss[g] = residual(&r, (const ta_real(*)[3])b, (const ta_real(*)[3])a2, tr1[g]);
+            var[g] = ss[g] / (3 * o->n);
             w[g] = var[g] > 0 && tr1[g] > 0 ? 1 / var[g] : 0;
         }
     }
@@ -126,16 +165,17 @@ void ta_tx_orient_solve(ta_tx *f)
      * [Rb x]^T [Rb x] / var = (tr(A2) I - R A2 R^T) / var */
     memset(info, 0, sizeof info);
     for (g = 0; g < 2; ++g) {
-        ta_real tr;
+        ta_real tr, wi;
         (void)centred(o, g, b, a2);
         tr = a2[0][0] + a2[1][1] + a2[2][2];
+        wi = w[g] / inflation(o, g, &r, ss[g]);   /* the information, not the fit's weight */
         for (i = 0; i < 3; ++i) {
             ta_real ra[3];   /* row i of R A2 */
             for (j = 0; j < 3; ++j) {
                 ra[j] = r.m[i][0] * a2[0][j] + r.m[i][1] * a2[1][j] + r.m[i][2] * a2[2][j];
             }
             for (j = 0; j < 3; ++j) {
-                info[i][j] += w[g] * ((i == j ? tr : 0) -
+                info[i][j] += wi * ((i == j ? tr : 0) -
                                       (ra[0] * r.m[j][0] + ra[1] * r.m[j][1] + ra[2] * r.m[j][2]));
             }
         }
@@ -174,6 +214,9 @@ void ta_tx_orient_record(ta_tx *f, int64_t t1, const ta_ins_sample *m)
     if (o->state != TA_TX_ORIENT_SEARCHING) {
         return;
     }
+    if (o->have_prev && t1 - o->t1_prev_us < TX_ORIENT_PAIR_US) {
+        return;   /* joined to the next record's pair */
+    }
     ta_attitude_dcm(m, &c1);
     if (o->have_prev && t1 - o->t1_prev_us <= TX_ORIENT_MAX_STEP_US &&
         ta_tx_hist_interp(f, o->t1_prev_us + (t1 - o->t1_prev_us) / 2, &f->sp) == 0) {
@@ -203,14 +246,22 @@ void ta_tx_orient_record(ta_tx *f, int64_t t1, const ta_ins_sample *m)
             fb[i] = c2.m[0][i] * f->sp.f_n[0] + c2.m[1][i] * f->sp.f_n[1] +
                     c2.m[2][i] * f->sp.f_n[2] + f->ba[i];
         }
-        add_pair(o, 0, w1, f->sp.w_raw);
-        add_pair(o, 1, f1, fb);
+        add_pair(o, 0, w1, f->sp.w_raw, o->paired);
+        add_pair(o, 1, f1, fb, o->paired);
+        o->n_lag += o->paired ? 1 : 0;
         o->n += 1;
+        o->paired = 1;
+    } else {
+        o->paired = 0;
     }
     memcpy(o->c1_prev, c1.m, sizeof o->c1_prev);
     memcpy(o->v1_prev, m->vel, sizeof o->v1_prev);
     o->t1_prev_us = t1;
     o->have_prev = 1;
+    /* on the time base settled: deciding before the coarse time search does (the fit test
+     * refuses streams far apart in time, a moved base drops the pairs) found car_swing's turned
+     * slaves 12 s sooner, but restarted the calibration mid-manoeuvre, and on the aircraft
+     * drive that left dpsi overconfident (NEES 3.3 over 10 seeds, against 2.0) */
     if (o->n >= TX_ORIENT_MIN_PAIRS && t1 >= o->t_solve_us &&
         (f->cfg.time_offset_sigma_ms == 0 || f->coarse.state == TA_COARSE_FOUND)) {
         o->t_solve_us = t1 + TX_ORIENT_SOLVE_US;
