@@ -9,18 +9,15 @@ import sys
 
 def inclusive(path):
     """{function: (inclusive instructions, calls)} from a callgrind out file (cfn/calls lines)."""
-    names, calls, incl, self_cost = {}, {}, {}, {}
-    fn = cfn = None
-    pending = None
+    names, calls, incl = {}, {}, {}
+    cfn = pending = None
     for line in open(path):
         m = re.match(r"(c?fn)=\((\d+)\)(?: (.*))?", line)
         if m:
             kind, ident, name = m.groups()
             if name:
                 names[ident] = name.strip()
-            if kind == "fn":
-                fn = names.get(ident)
-            else:
+            if kind == "cfn":    # a fn= line only names its function (the id map)
                 cfn = names.get(ident)
             continue
         m = re.match(r"calls=(\d+)", line)
@@ -32,8 +29,6 @@ def inclusive(path):
             calls[cfn] = calls.get(cfn, 0) + pending
             incl[cfn] = incl.get(cfn, 0) + int(m.group(1))
             pending = None
-        elif m and fn is not None:
-            self_cost[fn] = self_cost.get(fn, 0) + int(m.group(1))
     return {k: (incl[k], calls[k]) for k in incl}
 
 

@@ -11,6 +11,7 @@
 #include "twinalign/twinalign.h"
 
 #define ARCSEC_PER_RAD 206264.80624709636
+#define DEG_PER_RAD 57.29577951308232
 
 extern const char *const prog;
 

@@ -120,15 +120,15 @@ void print_transfer_estimate(const ta_tx *f, const ta_settings *s)
         (void)ta_tx_orientation(f, a, &sigma);
         printf("orientation: found at %.1f s, dtheta %.2f dgamma %.2f dpsi %.2f deg (predicted "
                "sigma %.3f deg, fit %.3f); the calibration restarted from it %lu times\n",
-               (double)f->orient.t_found_us * 1e-6, (double)a[0] * 57.29577951308232,
-               (double)a[1] * 57.29577951308232, (double)a[2] * 57.29577951308232,
-               (double)sigma * 57.29577951308232, (double)f->orient.fit,
+               (double)f->orient.t_found_us * 1e-6, (double)a[0] * DEG_PER_RAD,
+               (double)a[1] * DEG_PER_RAD, (double)a[2] * DEG_PER_RAD,
+               (double)sigma * DEG_PER_RAD, (double)f->orient.fit,
                (unsigned long)f->count.reoriented);
     } else {
         printf("orientation: NOT found (the time base not settled, too little rotation, or rates "
                "that do not fit one: predicted "
                "sigma %.2f deg); nothing reads converged\n",
-               (double)f->orient.sigma * 57.29577951308232);
+               (double)f->orient.sigma * DEG_PER_RAD);
     }
 }
 

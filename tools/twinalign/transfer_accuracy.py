@@ -23,7 +23,7 @@ import numpy as np
 
 from . import estimate, scenario, transfer_sim
 from .accuracy import ROOT, nees_band, runner
-from .rotation import dcm_to_misalignment, dcm_to_rotvec, misalignment_to_dcm
+from .rotation import dcm_to_misalignment, dcm_to_rotvec, misalignment_to_dcm, quat_to_dcm
 
 # --turn's named orientations of the slave, as C_turn (b2 turned by it from the scenario's)
 TURNS = {"yaw90": (0.0, 0.0, 90.0), "roll180": (0.0, 180.0, 0.0), "pitch90": (90.0, 0.0, 0.0)}
@@ -48,7 +48,7 @@ def turned(doc, turn, seed):
         return doc
     if turn == "random":
         q = np.random.default_rng([7, seed]).normal(size=4)
-        c_turn = _quat_dcm(q / np.linalg.norm(q))
+        c_turn = quat_to_dcm(q / np.linalg.norm(q))
     else:
         c_turn = misalignment_to_dcm(*np.radians(TURNS[turn]))
     m = doc["misalignment_deg"]
@@ -57,13 +57,6 @@ def turned(doc, turn, seed):
     doc["misalignment_deg"] = dict(zip(("dtheta", "dgamma", "dpsi"),
                                        (float(v) for v in np.degrees(dcm_to_misalignment(c)))))
     return doc
-
-
-def _quat_dcm(q):
-    w, x, y, z = q
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
 
 
 def simulate_all(doc, seeds, work, jobs=2, turn=None):
