@@ -21,8 +21,8 @@ target_compile_options(ta_size_probe_tx PRIVATE ${TA_WARNINGS})
 target_link_options(ta_size_probe_tx PRIVATE ${TA_LINK} -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/size_probe_tx.map)
 
 # The firmware size table (docs/guide-ecu.md): the dual-INS firmware on CAN (firmware_dual.c)
-# alone, with each compiled-in vendor profile attached for INS2, and with the transfer filter
-# attached; a transfer-alignment firmware without the bus (firmware_transfer.c); then the probes
+# alone, with each compiled-in vendor profile attached for INS2, with the transfer filter
+# attached, with the guide attached; a transfer-alignment firmware without the bus (firmware_transfer.c); then the probes
 # keeping every transfer function and every public function.
 set(TA_FIRMWARE_ARGS)
 set(TA_FIRMWARE_TARGETS)
@@ -41,6 +41,7 @@ foreach(p ${TA_PROFILES})
   ta_firmware(dual+${p} TA_FW_VENDOR2=ta_vendor_${p} TA_FW_PROFILE2=TA_PROFILE_${P})
 endforeach()
 ta_firmware(dual+transfer TA_FW_TRANSFER=1)
+ta_firmware(dual+guide TA_FW_GUIDE=1)
 add_executable(ta_fw_transfer firmware_transfer.c $<TARGET_OBJECTS:ta_board>)
 target_link_libraries(ta_fw_transfer PRIVATE ${TA_LIB} m)
 target_compile_options(ta_fw_transfer PRIVATE ${TA_WARNINGS})
@@ -60,7 +61,8 @@ add_custom_target(ecu_checks ALL
           --header ${PROJECT_SOURCE_DIR}/include/twinalign/bus.h
           --header ${PROJECT_SOURCE_DIR}/include/twinalign/keys.h
           --header ${PROJECT_SOURCE_DIR}/include/twinalign/pair.h
-          --header ${PROJECT_SOURCE_DIR}/include/twinalign/transfer.h --name ${TA_SCALAR}
+          --header ${PROJECT_SOURCE_DIR}/include/twinalign/transfer.h
+          --header ${PROJECT_SOURCE_DIR}/include/twinalign/guide.h --name ${TA_SCALAR}
           --map ${CMAKE_CURRENT_BINARY_DIR}/size_probe.map
           --tx-map ${CMAKE_CURRENT_BINARY_DIR}/size_probe_tx.map ${TA_FIRMWARE_ARGS}
   VERBATIM)
@@ -78,7 +80,7 @@ target_compile_definitions(cmocka_target PRIVATE HAVE_INTTYPES_H HAVE_STRINGS_H 
 target_compile_options(cmocka_target PRIVATE -std=gnu99 -w)
 
 set(TA_ECU_TESTS test_rotation test_numeric test_model test_ud test_filter test_bus test_keys test_pair
-    test_transfer test_orient)
+    test_transfer test_orient test_guide)
 if(TA_PROFILES STREQUAL "sbg;xsens;oxts")
   list(APPEND TA_ECU_TESTS test_vendor)     # it tests every profile
 endif()

@@ -32,8 +32,8 @@ EXTERNAL_ALLOWANCE = 256    # bytes assumed for a call into libm/libgcc (not ana
 # a firmware attaches.
 PLUGGED = [
     (r"bus/bus\.c$", r"bus/transfer_feed\.c:imu$|bus/vendor_groups\.c:groups_(take|expire)$"),
-    (r"bus/epoch\.c$", r"bus/transfer_feed\.c:master$"),
-    (r"bus/outputs\.c$", r"bus/transfer_feed\.c:(estimate|attitude)$"),
+    (r"bus/epoch\.c$", r"bus/transfer_feed\.c:master$|bus/guide_feed\.c:step$"),
+    (r"bus/outputs\.c$", r"bus/transfer_feed\.c:(estimate|attitude)$|bus/guide_feed\.c:values$"),
     (r"bus/vendor_groups\.c$", r"vendor/(sbg|xsens|oxts)\.c:(decode|validity)$"),
 ]
 
@@ -141,6 +141,9 @@ def main():
     whole = int(m.group(1), 16) if m else 0
     m = re.search(r"^\w+ (\w+) \w ta_probe_tx$", probe, re.M)
     tx = int(m.group(1), 16) if m else 0
+    m = re.search(r"^\w+ (\w+) \w ta_probe_guide$", probe, re.M)
+    guide = int(m.group(1), 16) if m else 0
+    print(f"{args.name}: RAM of the guide (ta_guide, include/twinalign/guide.h): {guide} bytes")
     print(f"{args.name}: flash {text + data} bytes (text+rodata {text}, data {data}); "
           f"RAM {data + bss + filt} bytes with the filter alone (data {data}, bss {bss}, "
           f"ta_filter {filt}), {data + bss + whole} with the bus layer (ta_bus {whole})")

@@ -3,7 +3,8 @@
  * what a firmware that calibrates two INSs off the bus calls, and nothing else. Frames come from
  * a volatile mailbox (a CAN controller's receive buffer stands in), the state blob goes to a
  * flash page. TA_FW_VENDOR1 / TA_FW_VENDOR2 name a vendor profile to attach for INS1 / INS2
- * (ta_vendor_sbg, ...); TA_FW_TRANSFER attaches the transfer filter (INS2 a raw IMU). Built
+ * (ta_vendor_sbg, ...); TA_FW_TRANSFER attaches the transfer filter (INS2 a raw IMU), TA_FW_GUIDE
+ * the guide (the next manoeuvre on the bus, TA_Guidance). Built
  * and linked by ecu/CMakeLists.txt with --gc-sections, never run.
  */
 #include <stdint.h>
@@ -12,6 +13,9 @@
 #include "twinalign/twinalign.h"
 #if defined(TA_FW_TRANSFER)
 #include "twinalign/transfer.h"
+#endif
+#if defined(TA_FW_GUIDE)
+#include "twinalign/guide.h"
 #endif
 
 volatile ta_can_frame ta_fw_mailbox;   /* the CAN controller's receive buffer */
@@ -23,6 +27,9 @@ static ta_bus bus;
 static uint8_t flash_page[8192];
 #if defined(TA_FW_TRANSFER)
 static ta_tx tx;
+#endif
+#if defined(TA_FW_GUIDE)
+static ta_guide guide;
 #endif
 
 static void transmit(const ta_can_frame *f, int n)
@@ -68,6 +75,15 @@ int main(void)
         ta_tx_config xc;
         ta_tx_config_default(&xc);
         if (ta_bus_attach_transfer(&bus, &tx, &xc) != TA_OK) {
+            return 1;
+        }
+    }
+#endif
+#if defined(TA_FW_GUIDE)
+    {
+        ta_guide_config gc;
+        ta_guide_config_default(&gc);
+        if (ta_bus_attach_guide(&bus, &guide, &gc) != TA_OK) {
             return 1;
         }
     }

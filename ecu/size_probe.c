@@ -5,6 +5,7 @@
  * ecu/check_lib.py reads the map and fails if a public function is missing here.
  */
 #include "twinalign/bus.h"
+#include "twinalign/guide.h"
 #include "twinalign/keys.h"
 #include "twinalign/pair.h"
 #include "twinalign/transfer.h"
@@ -38,6 +39,8 @@ volatile ta_any_fn ta_size_probe_keep[] = {
     (ta_any_fn)ta_tx_save,        (ta_any_fn)ta_tx_restore,   (ta_any_fn)ta_tx_config_equal,
     (ta_any_fn)ta_tx_config_grade, (ta_any_fn)ta_tx_time_shift, (ta_any_fn)ta_tx_get_changes,
     (ta_any_fn)ta_tx_config_axes, (ta_any_fn)ta_tx_orientation,
+    (ta_any_fn)ta_guide_config_default, (ta_any_fn)ta_guide_init, (ta_any_fn)ta_guide_step,
+    (ta_any_fn)ta_guide_get,      (ta_any_fn)ta_manoeuvre_name, (ta_any_fn)ta_bus_attach_guide,
 };
 
 int main(void)

@@ -41,7 +41,7 @@
  * and resumes through its gap handling (TA_GAP) when both are back: never an interpolation
  * across the silence.
  *
- * Outputs (IDs out_base + 0..8, the DBC's 0x180..0x188 by default): every out_period_us of
+ * Outputs (IDs out_base + 0..9, the DBC's 0x180..0x189 by default): every out_period_us of
  * INS time (the time tags of the epochs stepped) TA_Estimate, TA_EstimatePsi, TA_Sigma,
  * (once an epoch has been paired) TA_CompAttitude and TA_CompRoll, then TA_Timing, TA_Lever
  * and TA_LeverSigma (time offset, lever arm, their sigmas and flags), returned by the call that
@@ -103,10 +103,10 @@ typedef struct {
 #define TA_BUS_MSGS 6          /**< messages per INS (Time .. Longitude) */
 #define TA_IMU_MSG_A 8         /**< INS2 a raw IMU (ins2_profile imu): IMU2_A at ins2_base + 8 */
 #define TA_IMU_MSG_B 9         /**< IMU2_B at ins2_base + 9 */
-#define TA_BUS_OUT_MSGS 9      /**< output messages (TA_Estimate .. TA_LeverSigma) */
+#define TA_BUS_OUT_MSGS 10     /**< output messages (TA_Estimate .. TA_Guidance) */
 #define TA_BUS_SLOTS 4         /**< epochs being assembled per INS */
 #define TA_BUS_PAIR_QUEUE TA_PAIR_QUEUE /**< INS1 epochs waiting for INS2 (pair.h) */
-#define TA_BUS_MAX_OUT 9       /**< frames one call returns at most */
+#define TA_BUS_MAX_OUT 10      /**< frames one call returns at most */
 
 /** What an INS speaks on the bus (bus.insN_profile). */
 typedef enum {
@@ -136,7 +136,7 @@ typedef struct {
     uint32_t id_offset[2];      /**< added to every ID of that INS's profile; default 0 */
     int clock[2];               /**< ta_clock of INS1 / INS2; default own */
     uint32_t status_max_age_us; /**< a vendor's solution status is trusted this long; 2000000 */
-    uint32_t out_base;          /**< first ID of the nine outputs; 0x180 */
+    uint32_t out_base;          /**< first ID of the ten outputs; 0x180 */
     int extended;               /**< nonzero: all IDs are 29-bit; default 0 (11-bit) */
     uint32_t epoch_timeout_us;  /**< incomplete epoch dropped after; default 20000 */
     uint32_t stream_timeout_us; /**< stream not alive after this silence (or three of its epoch
@@ -265,6 +265,8 @@ typedef struct {
     void *hook_user;
     ta_tx *tx;                 /* transfer alignment (INS2 profile imu): the host's filter */
     const struct ta_bus_tx_plug_s *tx_plug;  /* its code, plugged in by ta_bus_attach_transfer */
+    struct ta_guide_s *guide;  /* the guide (ta_bus_attach_guide): the host's */
+    const struct ta_bus_guide_plug_s *guide_plug; /* its code, plugged in with it */
     const struct ta_bus_vendor_s *vendor[2]; /* a vendor INS's decoder (ta_bus_attach_vendor) */
     const struct ta_bus_groups_plug_s *groups; /* the vendor group assembly, with the first */
     struct {                   /* the IMU sample being assembled, and its time line */
@@ -303,6 +305,18 @@ enum {
  * refuses, or bus.ins2_profile not imu). O(n^2) in the states.
  */
 ta_status ta_bus_attach_transfer(ta_bus *b, ta_tx *tx, const ta_tx_config *cfg);
+
+/**
+ * The guide (twinalign/guide.h) on the bus: ta_guide_init(g, cfg) here; then after every epoch
+ * the dual-INS filter steps, ta_guide_step(g, &b->filter, epoch), and with every TA_Status a
+ * TA_Guidance frame (out_base + 9: the next manoeuvre, the predicted seconds to converge each
+ * angle). Without it TA_Guidance is not sent. Not with transfer alignment (bus.ins2_profile
+ * imu): TA_ERR_ARG, as for NULL or a configuration ta_guide_init refuses. b keeps the pointer:
+ * g must outlive b's use. O(1).
+ */
+struct ta_guide_s;
+struct ta_guide_config_s;
+ta_status ta_bus_attach_guide(ta_bus *b, struct ta_guide_s *g, const struct ta_guide_config_s *cfg);
 
 /**
  * A vendor profile's decoder (src/core/vendor/<name>.c and its generated codec). The bus layer

@@ -1,7 +1,7 @@
 # The portable core: compiled once per scalar type (tests run both), plus the alias
 # twinalign::core for the type the programs use (TA_SCALAR).
 # The portable core, one folder ("room") per subsystem; the rooms depend on each other in this
-# order and never back: math, vendor, settings, filter, time, state, transfer, bus.
+# order and never back: math, vendor, settings, filter, time, state, transfer, guide, bus.
 set(TA_CORE_SOURCES
   # math: rotations, the earth model, UD factors, INS samples interpolated, finiteness, the
   # consistency monitor's NIS test, the test of a jump in the data (change.c), Wahba's problem
@@ -25,11 +25,15 @@ set(TA_CORE_SOURCES
   transfer/transfer.c transfer/covariance.c transfer/history.c transfer/fusion.c
   transfer/estimate.c transfer/strapdown.c transfer/transfer_blob.c transfer/change.c
   transfer/orient.c
+  # guide: the next manoeuvre the dual-INS filter's data need (its covariance run forward under
+  # each candidate) and the predicted times to converge (guide.c; the prediction, predict.c)
+  guide/guide.c guide/predict.c
   # bus: CAN frames in and out: routing and liveness (bus.c), the contract's assembly, vendor
   # groups, an epoch paired and stepped, the outputs, the receive IDs, the attach calls of the
-  # optional parts (transfer filter, vendor profiles); the twinalign contract's codec
+  # optional parts (transfer filter, guide, vendor profiles); the twinalign contract's codec
   bus/bus.c bus/assembly.c bus/vendor_groups.c bus/epoch.c bus/outputs.c bus/rx_ids.c
-  bus/transfer_feed.c bus/attach_profiles.c bus/can_codec.c bus/generated/ta_can.c
+  bus/transfer_feed.c bus/guide_feed.c bus/attach_profiles.c bus/can_codec.c
+  bus/generated/ta_can.c
 )
 
 # The vendor INS profiles compiled in (dbc/vendor/): each adds its mapping and its generated

@@ -2,7 +2,7 @@
 # portable core and are the only place with I/O. Built per scalar type so tests run both;
 # `twinalign` is the one of TA_SCALAR, `twinalign-float` / `twinalign-double` are both.
 foreach(scalar float double)
-  add_library(twinalign_host_${scalar} STATIC ins_csv.c config_file.c candump.c persist.c)
+  add_library(twinalign_host_${scalar} STATIC ins_csv.c config_file.c guide_keys.c candump.c persist.c)
   target_link_libraries(twinalign_host_${scalar} PUBLIC twinalign_core_${scalar})
   target_include_directories(twinalign_host_${scalar} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(twinalign_host_${scalar} PRIVATE ${TA_WARNINGS})

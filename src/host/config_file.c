@@ -10,7 +10,7 @@
 int ta_config_has_key(const char *key)
 {
     return ta_key_find(key, NULL) != NULL || strcmp(key, "tx.slave_grade") == 0 ||
-           strcmp(key, "tx.axes") == 0;
+           strcmp(key, "tx.axes") == 0 || ta_guide_key_known(key);
 }
 
 int ta_config_equal(const ta_config *a, const ta_config *b)
@@ -23,6 +23,7 @@ void ta_settings_default(ta_settings *s)
     ta_config_default(&s->filter);
     ta_bus_config_default(&s->bus);
     ta_tx_config_default(&s->tx);
+    ta_guide_config_default(&s->guide);
     s->tx_grade = -1;
     s->tx_explicit = 0;
 }
@@ -196,6 +197,9 @@ int ta_settings_set(ta_settings *s, const char *key, const char *value, char *er
     if (strcmp(key, "tx.axes") == 0) {
         return set_axes(s, value, err, errlen);
     }
+    if (ta_guide_key_known(key)) {
+        return ta_guide_key_set(&s->guide, key, value, err, errlen);
+    }
     k = ta_key_find(key, &ins);
     for (i = 0; i < 6; ++i) {
         if (strcmp(key, GRADE_KEYS[i]) == 0) {
@@ -250,6 +254,9 @@ int ta_settings_check(const ta_settings *s, char *err, size_t errlen)
     }
     if (why == NULL) {
         why = ta_tx_config_problem(&s->tx);
+    }
+    if (why == NULL) {
+        why = ta_guide_config_problem(&s->guide);
     }
     if (why == NULL) {
         return 0;
@@ -455,4 +462,5 @@ void ta_settings_print(const ta_settings *s, void *stdio_file)
         fprintf(fp, "tx.slave_grade = %s    # the slave's grade: the six tx bias and noise keys "
                 "above, those not set on their own\n", ta_settings_grade_name(s));
     }
+    ta_guide_keys_print(&s->guide, fp);
 }

@@ -11,6 +11,7 @@
 #include <stddef.h>
 
 #include "twinalign/bus.h"
+#include "twinalign/guide.h"
 #include "twinalign/keys.h"
 #include "twinalign/transfer.h"
 #include "twinalign/twinalign.h"
@@ -20,9 +21,18 @@ typedef struct {
     ta_config filter;
     ta_bus_config bus;
     ta_tx_config tx;
+    ta_guide_config guide; /* the guide's manoeuvres (defaults: a car) */
     int tx_grade;          /* tx.slave_grade as set (a ta_tx_grade), -1: none */
     unsigned tx_explicit;  /* which of the grade's six keys were set on their own (they win) */
 } ta_settings;
+
+/** The guide's keys (guide.*, guide_keys.c): known, set one from text (0, or -1 with err),
+ * the rule between them (NULL, or what is wrong), printed as key = value lines. */
+int ta_guide_key_known(const char *key);
+int ta_guide_key_set(ta_guide_config *g, const char *key, const char *value, char *err,
+                     size_t errlen);
+const char *ta_guide_config_problem(const ta_guide_config *g);
+void ta_guide_keys_print(const ta_guide_config *g, void *stdio_file);
 
 /** Defaults of all three (ta_config_default, ta_bus_config_default, ta_tx_config_default). */
 void ta_settings_default(ta_settings *s);

@@ -18,6 +18,7 @@ extern const char *const prog;
 /* What the command line asked for. */
 typedef struct {
     const char *in1, *in2, *imu2, *out, *model, *config, *log, *out_log, *state_out, *state_in, *show_state;
+    const char *guidance;  /* --guidance FILE: the guide's cycles */
     const char *sets[64];
     int nsets, lenient, quiet, print_config, rate_set;
     double rate; /* estimate rows per second, CSV mode */
@@ -53,6 +54,23 @@ FILE *open_estimate(out_file *o, const char *out);
 
 /* One estimate row, with its line's end. */
 void write_row(FILE *fp, const ta_estimate *e);
+
+/* The guidance columns (docs/conventions.md) after the common ones, and a row with them. */
+#define GUIDE_COLUMNS ",next_manoeuvre,eta_dtheta_s,eta_dgamma_s,eta_dpsi_s"
+void write_guided_row(FILE *fp, const ta_estimate *e, const ta_guide *g);
+
+/* --guidance FILE: a row per guide cycle (the manoeuvre asked, each quantity's best, the
+ * predicted times and the gains each manoeuvre was predicted to bring). */
+typedef struct {
+    out_file of;
+    FILE *fp;
+    uint32_t cycles;
+} guide_trace;
+int guide_trace_open(guide_trace *t, const char *path);   /* 0, or 1 with a message */
+void guide_trace_row(guide_trace *t, int64_t t_us, const ta_guide *g); /* if a cycle ended */
+int guide_trace_close(guide_trace *t, int ok);
+/* The summary's guidance line. */
+void print_guidance(const ta_guide *g, const ta_estimate *e);
 
 /* The summary's last lines: model, health, the three angles, time offset and lever arm. */
 void print_consistency(const ta_estimate *e);

@@ -11,15 +11,18 @@
 
 #include "ins_csv.h"
 #include "runner.h"
+#include "twinalign/guide.h"
 #include "twinalign/pair.h"
 
 typedef struct {
     ta_filter f;
+    ta_guide guide;
     ta_pair pair;
     ta_csv_reader r1, r2;
     int eof2, have2;
     int64_t last2_t;       /* time tag of the newest INS2 row pushed */
     FILE *fo;
+    guide_trace trace;
     int64_t period_us, next_out;
     int have_out;
     unsigned long n1, rejected, gaps;
@@ -59,10 +62,12 @@ static void step_pairs(csv_run *r)
             continue;
         }
         r->gaps += st == TA_GAP;
+        (void)ta_guide_step(&r->guide, &r->f, &e);
+        guide_trace_row(&r->trace, e.t_us, &r->guide);
         if (!r->have_out || r->period_us == 0 || e.t_us >= r->next_out) {
             ta_estimate est;
             ta_get_estimate(&r->f, &est);
-            write_row(r->fo, &est);
+            write_guided_row(r->fo, &est, &r->guide);
             r->next_out = (r->have_out ? r->next_out : e.t_us) + r->period_us;
             if (r->period_us > 0 && r->next_out <= e.t_us) { /* after a gap: the next due time */
                 r->next_out += ((e.t_us - r->next_out) / r->period_us + 1) * r->period_us;
@@ -82,6 +87,7 @@ static void print_csv_summary(const csv_run *r, const ta_settings *s, const ta_e
            (unsigned long)est->count.gated);
     print_estimate(s, est);
     print_changes(&r->f, est);
+    print_guidance(&r->guide, est);
 }
 
 /* Every INS1 row, with INS2 fed ahead of it, through the pairing and the filter. Returns 0, or
@@ -116,7 +122,7 @@ int run_csv(const ta_settings *s, const runner_opts *o)
     ta_estimate est;
     int rc;
     memset(&r, 0, sizeof r);
-    if (ta_init(&r.f, &s->filter) != TA_OK ||
+    if (ta_init(&r.f, &s->filter) != TA_OK || ta_guide_init(&r.guide, &s->guide) != TA_OK ||
         ta_pair_init(&r.pair, s->bus.pair_max_span_us) != TA_OK ||
         ta_pair_time_config(&r.pair, &s->filter) != TA_OK) {
         fprintf(stderr, "%s: invalid configuration\n", prog);
@@ -137,7 +143,11 @@ int run_csv(const ta_settings *s, const runner_opts *o)
         ta_csv_close(&r.r1);
         return 1;
     }
-    if ((r.fo = open_estimate(&est_out, o->out)) == NULL) {
+    if ((r.fo = open_estimate_with(&est_out, o->out, GUIDE_COLUMNS)) == NULL) {
+        return 1;
+    }
+    if (guide_trace_open(&r.trace, o->guidance) != 0) {
+        (void)out_close(&est_out, 0);
         return 1;
     }
     r.period_us = o->rate > 0 ? (int64_t)llround(1e6 / o->rate) : 0;
@@ -147,7 +157,7 @@ int run_csv(const ta_settings *s, const runner_opts *o)
     ta_get_estimate(&r.f, &est);
     if (rc == 0 && r.have_out && est.t_us != 0 && r.period_us > 0 &&
         r.next_out - r.period_us != est.t_us) {
-        write_row(r.fo, &est);   /* the final estimate always ends the file */
+        write_guided_row(r.fo, &est, &r.guide);   /* the final estimate always ends the file */
     }
     if (rc == 0 && ta_pair_counts(&r.pair)->paired == 0) {
         fprintf(stderr, "%s: no INS1 epoch has an INS2 epoch at or around its time: "
@@ -170,6 +180,9 @@ int run_csv(const ta_settings *s, const runner_opts *o)
         rc = save_final(&r.f, o->state_out);
     }
     if (out_close(&est_out, rc == 0) != 0) {
+        rc = 1;
+    }
+    if (guide_trace_close(&r.trace, rc == 0) != 0) {
         rc = 1;
     }
     return rc;

@@ -64,20 +64,24 @@ typedef struct {
     int every;      /* a row per filter step (--rate 0) */
     unsigned long steps, step_errors, gaps;
     const ta_tx *tx; /* transfer alignment (bus.ins2_profile = imu): its rows */
+    const ta_guide *guide; /* the dual-INS filter's guide: its columns */
+    guide_trace trace;
     uint32_t fused_seen;
 } log_rows;
 
 static void on_step(void *user, const ta_filter *f, const ta_epoch *e, ta_status st)
 {
     log_rows *r = (log_rows *)user;
-    (void)e;
     ++r->steps;
+    if (r->guide != NULL && st >= 0) {
+        guide_trace_row(&r->trace, e->t_us, r->guide);
+    }
     r->step_errors += st < 0;
     r->gaps += st == TA_GAP;
     if (r->every && r->fo != NULL && st >= 0) {
         ta_estimate est;
         ta_get_estimate(f, &est);
-        write_row(r->fo, &est);
+        write_guided_row(r->fo, &est, r->guide);
     }
 }
 
@@ -101,7 +105,7 @@ static int handle_out(const ta_bus *b, const ta_can_frame *out, int n, int64_t t
                 continue;
             }
             ta_get_estimate(&b->filter, &est);
-            write_row(rows->fo, &est);
+            write_guided_row(rows->fo, &est, rows->guide);
         }
     }
     return 0;
@@ -110,6 +114,7 @@ static int handle_out(const ta_bus *b, const ta_can_frame *out, int n, int64_t t
 typedef struct {
     ta_bus bus;
     ta_tx tx;          /* transfer alignment: the bus's filter for an IMU INS2 */
+    ta_guide guide;    /* otherwise the guide */
     line_reader rd;
     out_file est, olog;
     FILE *fi, *flog;
@@ -190,6 +195,7 @@ static void print_log_summary(const log_run *r, const ta_settings *s, const ta_e
     print_estimate(s, est);
     if (r->rows.tx == NULL) {
         print_changes(&r->bus.filter, est);
+        print_guidance(&r->guide, est);
     }
 }
 
@@ -270,6 +276,12 @@ int run_log(const ta_settings *s, const runner_opts *o)
             return 2;
         }
         r.rows.tx = &r.tx;
+    } else {
+        if (ta_bus_attach_guide(&r.bus, &r.guide, &s->guide) != TA_OK) {
+            fprintf(stderr, "%s: invalid guide configuration\n", prog);
+            return 2;
+        }
+        r.rows.guide = &r.guide;
     }
     if (r.rows.tx != NULL ? resume_state_transfer(&r.tx, o->state_in) != 0
                           : resume_state(&r.bus.filter, o->state_in) != 0) {
@@ -281,13 +293,26 @@ int run_log(const ta_settings *s, const runner_opts *o)
     r.rows.every = s->bus.out_period_us == 0;
     ta_bus_set_hook(&r.bus, on_step, &r.rows);
     if (o->out != NULL &&
-        (r.rows.fo = open_estimate_with(&r.est, o->out, r.rows.tx != NULL ? TRANSFER_COLUMNS : ""))
+        (r.rows.fo = open_estimate_with(&r.est, o->out,
+                                        r.rows.tx != NULL ? TRANSFER_COLUMNS : GUIDE_COLUMNS))
             == NULL) {
         return 1;
     }
     if (o->out_log != NULL && (r.flog = out_open(&r.olog, o->out_log)) == NULL) {
         fprintf(stderr, "%s: %s: cannot write: %s\n", prog, o->out_log, strerror(errno));
         out_close(&r.est, 0);
+        return 1;
+    }
+    if (r.rows.tx != NULL && o->guidance != NULL) {
+        fprintf(stderr, "%s: --guidance: transfer alignment (bus.ins2_profile = imu) has no "
+                "guide\n", prog);
+        out_close(&r.est, 0);
+        out_close(&r.olog, 0);
+        return 2;
+    }
+    if (guide_trace_open(&r.rows.trace, o->guidance) != 0) {
+        out_close(&r.est, 0);
+        out_close(&r.olog, 0);
         return 1;
     }
     r.rd.fp = r.fi;
@@ -314,7 +339,8 @@ int run_log(const ta_settings *s, const runner_opts *o)
         rc = finish_log(&r, s, o);
     }
     /* outputs are kept only for a run that succeeded */
-    if (out_close(&r.olog, rc == 0) != 0 || out_close(&r.est, rc == 0) != 0) {
+    if (out_close(&r.olog, rc == 0) != 0 || out_close(&r.est, rc == 0) != 0 ||
+        guide_trace_close(&r.rows.trace, rc == 0) != 0) {
         rc = 1;
     }
     return rc;

@@ -40,6 +40,9 @@ static void usage(FILE *fp)
             "                     one is found, counted in mount_changes, and estimated anew)\n"
             "  --show-state FILE  print what a state file holds (either filter's: estimate,\n"
             "                     counters, the changes of the mounting it found) and exit\n"
+            "  --guidance FILE    a CSV row per guidance cycle: the manoeuvre asked, each\n"
+            "                     quantity's best one, the predicted times to converge, and the\n"
+            "                     share of the missing information each manoeuvre would bring\n"
             "  --model dcm|paper  attitude measurement model (default dcm)\n"
             "  --config FILE      filter configuration, 'key = value' lines\n"
             "  --set KEY=VALUE    one configuration key (repeatable; after --config)\n"
@@ -54,7 +57,8 @@ static void usage(FILE *fp)
             "time_offset_ms,sigma_time_offset_ms,lever_x_m,lever_y_m,lever_z_m,sigma_lever_x_m,\n"
             "sigma_lever_y_m,sigma_lever_z_m,conv_time,conv_lever,time_unaligned,inconsistent,\n"
             "nis_vel,nis_att,gated_pct_vel,gated_pct_att,noise_vel_mps,noise_att_arcsec,\n"
-            "mount_changes,ins_jumps\n"
+            "mount_changes,ins_jumps (dual INS, also: next_manoeuvre,eta_dtheta_s,eta_dgamma_s,\n"
+            "eta_dpsi_s: what the data need next, seconds to converge at the recent motion)\n"
             "(converged: bit 0 dtheta, 1 dgamma, 2 dpsi; a sigma of 0: held at its configured value). Outputs are written under NAME.tmp and\n"
             "renamed when the run succeeds: a failed run leaves none. Exit status: 0 ok; 1 input\n"
             "error, or no epoch paired or accepted; 2 usage or configuration error.\n"
@@ -78,6 +82,7 @@ static int parse_cli(int argc, char **argv, runner_opts *o)
         {"lenient", no_argument, 0, 'n'},  {"state-out", required_argument, 0, 'S'},
         {"state-in", required_argument, 0, 'R'},
         {"show-state", required_argument, 0, 'W'},
+        {"guidance", required_argument, 0, 'G'},
         {"quiet", no_argument, 0, 'q'},      {"help", no_argument, 0, 'h'},
         {0, 0, 0, 0}};
     int c;
@@ -116,6 +121,7 @@ static int parse_cli(int argc, char **argv, runner_opts *o)
         case 'S': o->state_out = optarg; break;
         case 'R': o->state_in = optarg; break;
         case 'W': o->show_state = optarg; break;
+        case 'G': o->guidance = optarg; break;
         case 'q': o->quiet = 1; break;
         case 'h': usage(stdout); return 0;
         default: usage(stderr); return 2;
@@ -219,6 +225,10 @@ int main(int argc, char **argv)
         }
         if (same_file(o.out, "--out", o.imu2, "--imu2") ||
             same_file(o.state_out, "--state-out", o.imu2, "--imu2")) {
+            return 2;
+        }
+        if (o.guidance != NULL) {
+            fprintf(stderr, "%s: --guidance: transfer alignment (--imu2) has no guide\n", prog);
             return 2;
         }
         return run_transfer(&settings, o.in1, o.imu2, o.out, o.state_out, o.state_in, o.rate, o.quiet);

@@ -37,6 +37,109 @@ void write_row(FILE *fp, const ta_estimate *e)
     fputc('\n', fp);
 }
 
+void write_guided_row(FILE *fp, const ta_estimate *e, const ta_guide *g)
+{
+    ta_guidance o;
+    int i;
+    write_fields(fp, e);
+    (void)ta_guide_get(g, e->flags, &o);
+    fprintf(fp, ",%s", ta_manoeuvre_name(o.next));
+    for (i = 0; i < 3; ++i) {
+        fprintf(fp, ",%.0f", (double)o.eta_s[i]);
+    }
+    fputc('\n', fp);
+}
+
+static const char *const QUANTITY[TA_GUIDE_QUANTITIES] = {
+    "dtheta", "dgamma", "dpsi", "time_offset", "lever_x", "lever_y", "lever_z"};
+
+int guide_trace_open(guide_trace *t, const char *path)
+{
+    int m, q;
+    memset(t, 0, sizeof *t);
+    if (path == NULL) {
+        return 0;
+    }
+    if ((t->fp = out_open(&t->of, path)) == NULL) {
+        fprintf(stderr, "%s: %s: cannot write: %s\n", prog, path, strerror(errno));
+        return 1;
+    }
+    fprintf(t->fp, "t,next_manoeuvre");
+    for (q = 0; q < TA_GUIDE_QUANTITIES; ++q) {
+        fprintf(t->fp, ",best_%s", QUANTITY[q]);
+    }
+    for (q = 0; q < TA_GUIDE_QUANTITIES; ++q) {
+        fprintf(t->fp, ",eta_%s_s", QUANTITY[q]);
+    }
+    for (q = 0; q < TA_GUIDE_QUANTITIES; ++q) {
+        fprintf(t->fp, ",eta_asked_%s_s", QUANTITY[q]);
+    }
+    for (m = 1; m <= TA_GUIDE_MANOEUVRES; ++m) {
+        for (q = 0; q < TA_GUIDE_QUANTITIES; ++q) {
+            fprintf(t->fp, ",gain_%s_%s", ta_manoeuvre_name((uint32_t)m), QUANTITY[q]);
+        }
+    }
+    fputc('\n', t->fp);
+    return 0;
+}
+
+void guide_trace_row(guide_trace *t, int64_t t_us, const ta_guide *g)
+{
+    ta_guidance o;
+    int m, q;
+    (void)ta_guide_get(g, 0, &o);
+    if (t->fp == NULL || o.cycles == t->cycles) {
+        return;
+    }
+    t->cycles = o.cycles;
+    fprintf(t->fp, "%.6f,%s", (double)t_us * 1e-6, ta_manoeuvre_name(o.next));
+    for (q = 0; q < TA_GUIDE_QUANTITIES; ++q) {
+        fprintf(t->fp, ",%s", ta_manoeuvre_name(o.best[q]));
+    }
+    for (q = 0; q < TA_GUIDE_QUANTITIES; ++q) {
+        fprintf(t->fp, ",%.0f", (double)o.eta_s[q]);
+    }
+    for (q = 0; q < TA_GUIDE_QUANTITIES; ++q) {
+        fprintf(t->fp, ",%.1f", (double)o.eta_asked_s[q]);
+    }
+    for (m = 0; m < TA_GUIDE_MANOEUVRES; ++m) {
+        for (q = 0; q < TA_GUIDE_QUANTITIES; ++q) {
+            fprintf(t->fp, ",%.4f", (double)o.gain[m][q]);
+        }
+    }
+    fputc('\n', t->fp);
+}
+
+int guide_trace_close(guide_trace *t, int ok)
+{
+    return t->fp == NULL ? 0 : out_close(&t->of, ok);
+}
+
+void print_guidance(const ta_guide *g, const ta_estimate *e)
+{
+    ta_guidance o;
+    int q;
+    (void)ta_guide_get(g, e->flags, &o);
+    printf("guidance: next %s", ta_manoeuvre_name(o.next));
+    for (q = 0; q < 3; ++q) {
+        if (o.eta_s[q] == 0) {
+            printf("; %s converged", QUANTITY[q]);
+        } else {
+            if (o.best[q] == TA_MAN_DRIVE) {
+                printf("; %s: no manoeuvre helps more than driving on", QUANTITY[q]);
+            } else {
+                printf("; %s needs %s", QUANTITY[q], ta_manoeuvre_name(o.best[q]));
+            }
+            if (o.eta_s[q] < 0) {
+                printf(" (never at the recent motion)");
+            } else {
+                printf(" (about %.0f s at the recent motion)", (double)o.eta_s[q]);
+            }
+        }
+    }
+    printf("\n");
+}
+
 int save_final(const ta_filter *f, const char *path)
 {
     char err[512];

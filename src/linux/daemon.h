@@ -46,6 +46,7 @@ typedef struct {
     uint32_t worst_latency_us;  /* over the whole run, for the log */
     ta_can_frame out[TA_BUS_MAX_OUT];
     ta_tx tx;                   /* transfer alignment (bus.ins2_profile = imu): the bus's filter */
+    ta_guide guide;             /* otherwise the guide (ta_bus_attach_guide) */
 } daemon_state;
 
 extern const char *daemon_prog;
@@ -65,5 +66,7 @@ void daemon_check_state_dir(void);
 void daemon_on_step(void *user, const ta_filter *f, const ta_epoch *e, ta_status st);
 void daemon_log_status(const char *head);
 void daemon_log_changes(void);
+/* The guide's next manoeuvre, told when it changes. */
+void daemon_log_guidance(void);
 
 #endif

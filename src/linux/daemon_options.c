@@ -254,6 +254,11 @@ int daemon_configure(int argc, char **argv, int *reset)
                 daemon_prog, ta_tx_config_problem(&D.s.tx));
         return 2;
     }
+    if (D.s.bus.profile[1] != TA_PROFILE_IMU &&
+        ta_bus_attach_guide(&D.bus, &D.guide, &D.s.guide) != TA_OK) {
+        fprintf(stderr, "%s: the guide's configuration is not valid\n", daemon_prog);
+        return 2;
+    }
     ta_bus_set_hook(&D.bus, daemon_on_step, NULL);
     return -1;
 }

@@ -62,6 +62,42 @@ void daemon_log_changes(void)
     jumps = ins_jumps;
 }
 
+/* The guide's words for an operator: the manoeuvre asked, what each angle lacks. */
+void daemon_log_guidance(void)
+{
+    static const char *const axis[3] = {"dtheta", "dgamma", "dpsi"};
+    static uint32_t last_next = TA_MAN_NONE;
+    static int told;
+    char what[256];
+    size_t n = 0;
+    ta_guidance g;
+    ta_estimate e;
+    int i;
+    if (D.bus.guide == NULL) {
+        return;
+    }
+    ta_get_estimate(&D.bus.filter, &e);
+    if (ta_guide_get(&D.guide, e.flags, &g) != TA_OK || g.cycles == 0 ||
+        (told && g.next == last_next)) {
+        return;
+    }
+    told = 1;
+    last_next = g.next;
+    what[0] = '\0';
+    for (i = 0; i < 3 && n < sizeof what; ++i) {
+        const int k = g.eta_s[i] == 0   ? snprintf(what + n, sizeof what - n, "; %s converged", axis[i])
+                      : g.eta_s[i] < 0  ? snprintf(what + n, sizeof what - n,
+                                                   "; %s: %s (never at the recent motion)", axis[i],
+                                                   ta_manoeuvre_name(g.best[i]))
+                                        : snprintf(what + n, sizeof what - n,
+                                                   "; %s: %s (about %.0f s at the recent motion)",
+                                                   axis[i], ta_manoeuvre_name(g.best[i]),
+                                                   (double)g.eta_s[i]);
+        n += k > 0 ? (size_t)k : 0;
+    }
+    ta_log(TA_LOG_NOTICE, "guidance: next %s%s", ta_manoeuvre_name(g.next), what);
+}
+
 void daemon_on_step(void *user, const ta_filter *f, const ta_epoch *e, ta_status st)
 {
     (void)user;
@@ -85,6 +121,13 @@ static const char *consistency(uint32_t flags)
 static double gated_pct(uint32_t gated, uint32_t updates)
 {
     return updates > 0 ? 100.0 * gated / updates : 0.0;
+}
+
+static const char *next_manoeuvre(uint32_t flags)
+{
+    ta_guidance g;
+    return D.bus.guide != NULL && ta_guide_get(&D.guide, flags, &g) == TA_OK && g.cycles > 0
+               ? ta_manoeuvre_name(g.next) : "not yet known";
 }
 
 void daemon_log_status(const char *head)
@@ -129,7 +172,7 @@ void daemon_log_status(const char *head)
            "unpaired %lu, clock restarts %lu, no clock %lu; steps %lu, gated %lu, rejected %lu; missed %lu, "
            "overruns %lu, worst latency %u us; error frames %lu, reconnects %lu, saves %lu; "
            "output frames lost %lu, send errors %lu; time offset %.3f ms (sigma %.3f), lever arm "
-           "%.3f %.3f %.3f m (sigma %.3f %.3f %.3f)",
+           "%.3f %.3f %.3f m (sigma %.3f %.3f %.3f); next manoeuvre %s",
            head, (double)e.angle[0] * ARCSEC_PER_RAD, (double)e.angle[1] * ARCSEC_PER_RAD,
            (double)e.angle[2] * ARCSEC_PER_RAD, (double)e.sigma[0] * ARCSEC_PER_RAD,
            (double)e.sigma[1] * ARCSEC_PER_RAD, (double)e.sigma[2] * ARCSEC_PER_RAD,
@@ -150,5 +193,5 @@ void daemon_log_status(const char *head)
            D.saves, D.tx_lost, D.tx_errors, (double)e.time_offset * 1e3,
            (double)e.sigma_time_offset * 1e3, (double)e.lever[0], (double)e.lever[1],
            (double)e.lever[2], (double)e.sigma_lever[0], (double)e.sigma_lever[1],
-           (double)e.sigma_lever[2]);
+           (double)e.sigma_lever[2], next_manoeuvre(e.flags));
 }

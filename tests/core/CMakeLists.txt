@@ -11,6 +11,7 @@ set(TA_CORE_TESTS
   test_pair
   test_transfer
   test_orient
+  test_guide
 )
 if(TA_PROFILES STREQUAL "sbg;xsens;oxts")
   list(APPEND TA_CORE_TESTS test_vendor)     # it tests every profile

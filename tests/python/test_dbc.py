@@ -36,7 +36,7 @@ def test_loads_without_warnings_in_cantools_and_canmatrix():
     finally:
         logging.getLogger().removeHandler(handler)
     assert log.getvalue() == ""
-    assert len(dbs[""].frames) == 23
+    assert len(dbs[""].frames) == 24
 
 
 def test_resolution(db):

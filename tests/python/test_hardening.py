@@ -27,11 +27,15 @@ def run(*args, prog=RUNNER, timeout=60):
                           timeout=timeout)
 
 
+MANOEUVRES = ("none", "turn", "accelerate", "climb", "roll", "drive")
+
+
 def rows(path):
-    """The estimate CSV as an array (every column numeric)."""
+    """The estimate CSV as an array (every column numeric; next_manoeuvre by its DBC value)."""
     lines = Path(path).read_text().splitlines()
     assert lines[0].startswith("t,dtheta_arcsec")
-    return np.array([[float(x) for x in l.split(",")] for l in lines[1:]])
+    return np.array([[float(MANOEUVRES.index(x)) if x in MANOEUVRES else float(x)
+                      for x in l.split(",")] for l in lines[1:]])
 
 
 def assert_never_confident_nan(a):

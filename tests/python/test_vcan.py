@@ -9,7 +9,8 @@ r4: twinalign-replay and python-can's logger on the same bus.
 r5: the 600 s capture with faults at 3x. r6: two SBG units at 1x. r7: an Xsens INS1 and an
     OxTS INS2 at 1x. r8: transfer alignment, INS2 a raw MEMS IMU, at 1x; r8b: the daemon
     started again on r8's state file, 20 s of the drive. r9: the daemon inside its systemd unit's
-    sandbox (tests/sandbox/unit-sandbox), --realtime, stopped and resumed.
+    sandbox (tests/sandbox/unit-sandbox), --realtime, stopped and resumed. r10: twinalign-monitor
+    watching the daemon live under tmux, 120 s of the drive at 3x.
 """
 
 import json
@@ -139,6 +140,16 @@ def test_r1_accuracy_offline_equality_nothing_lost(runs):
     assert all(v["Model"] == 0 and v["Resumed"] == 0 for v in sts)
     assert any(v["INS1_Alive"] and v["INS2_Alive"] and v["Healthy"] for v in sts)
     assert sts[-1]["INS1_Alive"] == 0 and sts[-1]["INS2_Alive"] == 0
+    # the guidance on the bus (TA_Guidance, with every status) says what the offline run says
+    off = estimate.read(data / "offline300_all.csv")
+    index = {int(round(t * 1000)): i for i, t in enumerate(off["t"])}
+    pairs = [(r["next_manoeuvre"], off["next_manoeuvre"][index[int(round(r["t"] * 1000))]])
+             for r in res.rows if int(round(r["t"] * 1000)) in index]
+    agree = sum(a == b for a, b in pairs)
+    print(f"r1: next manoeuvre live as offline in {agree} of {len(pairs)} outputs (TA_Guidance "
+          f"is sent at 1 Hz: it lags a change by up to a second)")
+    assert len(pairs) >= 1000 and agree >= 0.95 * len(pairs)
+    assert res.rows[-1]["next_manoeuvre"] == off["next_manoeuvre"][-1]
 
 
 
@@ -426,3 +437,33 @@ def test_r9_daemon_inside_its_unit_sandbox(runs):
     err = last_estimate(res) - truth(data)
     print(f"r9: {len(res.rows)} estimate groups, the resumed estimate {err} arcsec from the truth")
     assert len(res.rows) >= 1000 and np.all(np.abs(err) <= 1.0)
+
+
+def test_r10_monitor_live_under_tmux(runs):
+    """The monitor on vcan0 as a person sees it (tmux in the VM): at the end of the traffic its
+    screen shows the daemon's last estimate (the recording's, to its 0.01 arcsec resolution),
+    which the offline run of the same capture gives too, the next manoeuvre, the streams; q
+    quits and leaves the export summary. It never sent a frame (the recording has no frame on
+    an ID outside the INSs' and twinalign's)."""
+    data, out = runs
+    n = notes(out, "r10")
+    assert n["tmux_exit"] == 0 and n["player_exit"] == 0 and n["daemon_exit"] == 0
+    screen = (out / "r10.screen").read_text()
+    print(screen)
+    res = can2est.read(out / "r10.rec.log")
+    last = res.rows[-1]
+    off = estimate.read(data / "offline120.csv")
+    for a in ("dtheta", "dgamma", "dpsi"):
+        line = next(l for l in screen.splitlines() if l.strip().startswith(a + " "))
+        value, sigma = (float(x.rstrip('"')) for x in line.split()[1:3])
+        assert value == pytest.approx(last[f"{a}_arcsec"], abs=0.006)
+        assert sigma == pytest.approx(last[f"sigma_{a}_arcsec"], abs=0.006)
+        assert abs(value - off[f"{a}_arcsec"][-1]) <= 0.02
+    assert f"next manoeuvre: {last['next_manoeuvre']}" in screen.lower()
+    assert "streams: INS1" in screen and "lost (rolling counters)" in screen
+    after = (out / "r10.after").read_text()
+    assert '"t_s"' in after and "dtheta_arcsec" in after
+    import can
+    ids = {m.arbitration_id for m in can.LogReader(str(out / "r10.rec.log"))}
+    assert ids <= set(range(0x100, 0x106)) | set(range(0x110, 0x116)) | set(range(0x180, 0x18A))
+

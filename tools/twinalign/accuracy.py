@@ -4,6 +4,11 @@ For each seed: simulate (twinalign-sim's engine), run the C runner (build/twinal
 build/twinalign-double) with each attitude model, and score the estimate CSV against the truth.
 Reports per-axis RMS error over the seeds at given times, the time after which the error stays
 within 5 and 1 arcsec, and the NEES (mean of (error / sigma)^2; 1 for a consistent filter).
+
+--guided: per seed, the paper drive against a guided drive (twinalign/guided.py: a simulated
+driver doing what the calibration's guidance asks): the time from which every angle stays within
+1 arcsec of the truth with its sigma below 1 arcsec, the manoeuvres asked, and the guidance's
+predicted seconds to converge against what then happened.
 """
 
 import argparse
@@ -221,6 +226,65 @@ def fmt_table(results, title):
     return "\n".join(lines)
 
 
+def time_to_1as(est, truth):
+    """The first time from which every angle's error stays within 1 arcsec and its sigma is
+    below 1 arcsec (inf if never)."""
+    t, e, s = estimate.errors(est, truth)
+    bad = np.nonzero(np.any((np.abs(e) > 1.0) | (s >= 1.0), axis=1))[0]
+    if len(bad) == 0:
+        return float(t[0])
+    return float("inf") if bad[-1] == len(t) - 1 else float(t[bad[-1] + 1])
+
+
+def _guided_job(job):
+    from . import guided
+    seed, work, scalar = job
+    r = guided.guided_drive(runner(scalar), Path(work) / f"guided-seed{seed}", seed)
+    est = estimate.read(r["dir"] / "est.csv")
+    truth = estimate.truth_angles(r["dir"] / "truth.json")
+    return {"seed": seed, "guided_1as_s": time_to_1as(est, truth), "done_s": r["done_s"],
+            "asked": [(t, a) for t, a, _ in r["timeline"]],
+            "eta": guided.eta_check(r["timeline"], r["dir"] / "est.csv")}
+
+
+def evaluate_guided(seeds, work=None, jobs=2, scalar="double"):
+    """Per seed: the paper drive's and the guided drive's time to 1 arcsec, the manoeuvres
+    asked, the predicted against the actual seconds to converge."""
+    work = Path(work or tempfile.mkdtemp(prefix="twinalign-guided-"))
+    doc = json.loads(scenario.preset_text("paper"))
+    dirs = simulate_all(doc, seeds, work, jobs)
+    paper = [time_to_1as(run_one(d, "dcm", scalar), estimate.truth_angles(d / "truth.json"))
+             for d in dirs]
+    todo = [(s, str(work), scalar) for s in seeds]
+    if jobs > 1 and len(todo) > 1:
+        with ProcessPoolExecutor(max_workers=jobs) as ex:
+            out = list(ex.map(_guided_job, todo))
+    else:
+        out = [_guided_job(j) for j in todo]
+    for o, p in zip(out, paper):
+        o["paper_1as_s"] = p
+    return out
+
+
+def fmt_guided(rows):
+    lines = ["seed | paper drive: 1\" on every axis [s] | guided: 1\" [s], all converged [s] | "
+             "manoeuvres asked (t: what)"]
+    for r in rows:
+        done = f"{r['done_s']:.0f}" if r["done_s"] is not None else "-"
+        lines.append(f"{r['seed']:4d} | {r['paper_1as_s']:8.1f} | {r['guided_1as_s']:8.1f} {done:>5s} | "
+                     + ", ".join(f"{t:.0f}: {a}" for t, a in r["asked"]))
+    eta = [e for r in rows for e in r["eta"]]
+    within = [e for e in eta if e[4] is not None and 0.5 <= e[4] / e[3] <= 2.0]
+    lines.append(f"predicted seconds to converge an angle by the manoeuvre asked, against what "
+                 f"then happened: {len(within)} of {len(eta)} within a factor of 2")
+    for t, a, ax, pred, act in eta:
+        lines.append(f"  t {t:5.0f} {a:10s} {ax:6s} predicted {pred:5.1f} s, took "
+                     + ("never" if act is None else f"{act:5.1f} s"))
+    shorter = sum(r["guided_1as_s"] < r["paper_1as_s"] for r in rows)
+    lines.append(f"guided shorter than the paper drive on {shorter} of {len(rows)} seeds")
+    return "\n".join(lines)
+
+
 def large_misalignment_doc(base="paper", angles=(1.2, -2.5, 3.0)):
     doc = json.loads(scenario.preset_text(base))
     doc["name"] = f"{base}-large"
@@ -242,7 +306,15 @@ def main(argv=None):
     p.add_argument("--profile", metavar="P1[,P2]",
                    help="run through CAN captures in these profiles (twinalign-ins2can: "
                         f"{', '.join(vendor.PROFILES)}; one name for both INSs) instead of the CSVs")
+    p.add_argument("--guided", action="store_true",
+                   help="the paper drive against a guided drive, per seed (and nothing else)")
     args = p.parse_args(argv)
+    if args.guided:
+        rows = evaluate_guided(list(range(1, args.seeds + 1)), work=args.work, jobs=args.jobs)
+        print(fmt_guided(rows))
+        if args.json:
+            args.json.write_text(json.dumps(rows, indent=1, default=float))
+        return 0
     profiles = None
     if args.profile:
         profiles = tuple(args.profile.split(","))

@@ -10,7 +10,9 @@ time_unaligned, as twinalign's estimate CSV has them (at the bus's resolution), 
 inconsistent: TA_Status's Inconsistent bit as last received before the row (0 before any), with
 TA_Timing's Change_Pending (a jump being told apart: inconsistent too), and with TA_Timing
 mount_changes and ins_jumps (its saturating counts of changes in service) and unoriented
-(transfer alignment: the slave's orientation not yet found). The time
+(transfer alignment: the slave's orientation not yet found), and, when the capture carries
+TA_Guidance, next_manoeuvre,eta_dtheta_s,eta_dgamma_s,eta_dpsi_s as last received before the
+row (drive and -1 before the first prediction, as twinalign's rows have them). The time
 is TA_EstimatePsi's Time_Tag_ms (the INS1 time tag of the estimate; millisecond resolution).
 Gaps in a message's 4-bit rolling counter are counted as lost frames and reported.
 """
@@ -24,7 +26,9 @@ import can
 from . import bus
 
 NAMES = ("TA_Estimate", "TA_EstimatePsi", "TA_Sigma", "TA_Status", "TA_CompAttitude", "TA_CompRoll",
-         "TA_Timing", "TA_Lever", "TA_LeverSigma")
+         "TA_Timing", "TA_Lever", "TA_LeverSigma", "TA_Guidance")
+GUIDE_COLUMNS = ("next_manoeuvre", "eta_dtheta_s", "eta_dgamma_s", "eta_dpsi_s")
+MANOEUVRES = ("none", "turn", "accelerate", "climb", "roll", "drive")
 BASE = ("TA_Estimate", "TA_EstimatePsi", "TA_Sigma")
 TIMING = ("TA_Timing", "TA_Lever", "TA_LeverSigma")
 HEADER = ("t,dtheta_arcsec,dgamma_arcsec,dpsi_arcsec,sigma_dtheta_arcsec,sigma_dgamma_arcsec,"
@@ -44,47 +48,72 @@ class Outputs:
         self.lost = {n: 0 for n in NAMES}
         self.inconsistent = 0   # TA_Status's Inconsistent bit, as last received
         self.frames = {n: 0 for n in NAMES}
+        self.guidance = None    # TA_Guidance as last received (None: none in the capture)
+
+
+class Decoder:
+    """The output frames of one twinalign unit (base ID out_base), fed one python-can Message at
+    a time: rows, status and the rest accumulate in .res (an Outputs); .latest holds each
+    message's last decoded signals (what a live view shows)."""
+
+    def __init__(self, out_base=0x180, extended=False, db=None):
+        db = db or bus.load()
+        self.msgs = {out_base + i: db.get_message_by_name(n) for i, n in enumerate(NAMES)}
+        self.extended = extended
+        self.res = Outputs()
+        self.latest = {}
+        self.last_rc = {}
+        self.pending = {}
+        self.comp_att = None
+
+    def feed(self, m):
+        """Take one message; returns the name of the twinalign message it was, or None."""
+        res = self.res
+        if m.is_error_frame or m.is_remote_frame or bool(m.is_extended_id) != self.extended:
+            return None
+        spec = self.msgs.get(m.arbitration_id)
+        if spec is None or len(m.data) != 8:
+            return None
+        v = spec.decode(bytes(m.data), decode_choices=False)
+        name = spec.name
+        rc = v["Rolling_Counter"]
+        if name in self.last_rc and rc != (self.last_rc[name] + 1) % 16:
+            res.lost[name] += (rc - self.last_rc[name] - 1) % 16
+        self.last_rc[name] = rc
+        res.frames[name] += 1
+        self.latest[name] = (m.timestamp, v)
+        if name == "TA_Status":
+            res.status.append((m.timestamp, v))
+            res.inconsistent = v["Inconsistent"]
+        elif name == "TA_Guidance":
+            res.guidance = v
+        elif name == "TA_CompAttitude":
+            self.comp_att = (rc, v)
+        elif name == "TA_CompRoll":
+            if self.comp_att is not None and self.comp_att[0] == rc:
+                res.comp.append((m.timestamp, self.comp_att[1]["Heading"],
+                                 self.comp_att[1]["Pitch"], v["Roll"]))
+        else:
+            if name == "TA_Estimate":      # a new group: the ones before it are complete
+                for k in [k for k in self.pending if k != rc]:
+                    _finish(res, self.pending.pop(k))
+            self.pending.setdefault(rc, {})[name] = v
+        return name
+
+    def close(self):
+        """The groups still open are complete: finish them. Returns .res."""
+        for k in list(self.pending):
+            _finish(self.res, self.pending.pop(k))
+        return self.res
 
 
 def read(path, out_base=0x180, extended=False):
     """Decode the output frames of capture `path`; returns an Outputs."""
-    db = bus.load()
-    msgs = {out_base + i: db.get_message_by_name(n) for i, n in enumerate(NAMES)}
-    res = Outputs()
-    last_rc = {}
-    pending = {}
-    comp_att = None
+    dec = Decoder(out_base, extended)
     with can.LogReader(str(path)) as reader:
         for m in reader:
-            if m.is_error_frame or m.is_remote_frame or bool(m.is_extended_id) != extended:
-                continue
-            spec = msgs.get(m.arbitration_id)
-            if spec is None or len(m.data) != 8:
-                continue
-            v = spec.decode(bytes(m.data), decode_choices=False)
-            name = spec.name
-            rc = v["Rolling_Counter"]
-            if name in last_rc and rc != (last_rc[name] + 1) % 16:
-                res.lost[name] += (rc - last_rc[name] - 1) % 16
-            last_rc[name] = rc
-            res.frames[name] += 1
-            if name == "TA_Status":
-                res.status.append((m.timestamp, v))
-                res.inconsistent = v["Inconsistent"]
-            elif name == "TA_CompAttitude":
-                comp_att = (rc, v)
-            elif name == "TA_CompRoll":
-                if comp_att is not None and comp_att[0] == rc:
-                    res.comp.append((m.timestamp, comp_att[1]["Heading"], comp_att[1]["Pitch"],
-                                     v["Roll"]))
-            else:
-                if name == "TA_Estimate":      # a new group: the ones before it are complete
-                    for k in [k for k in pending if k != rc]:
-                        _finish(res, pending.pop(k))
-                pending.setdefault(rc, {})[name] = v
-    for k in list(pending):
-        _finish(res, pending.pop(k))
-    return res
+            dec.feed(m)
+    return dec.close()
 
 
 def _finish(res, got):
@@ -108,13 +137,21 @@ def _finish(res, got):
                     "mount_changes": tm["Mount_Changes"], "ins_jumps": tm["INS_Jumps"],
                     "unoriented": tm.get("Unoriented", 0)})
         row["inconsistent"] |= tm["Change_Pending"]
+    if res.guidance is not None:
+        g = res.guidance
+        row.update({"next_manoeuvre": MANOEUVRES[g["Next_Manoeuvre"]] if g["Guidance_Valid"]
+                    else "drive", "eta_dtheta_s": g["Eta_DTheta"] if g["Guidance_Valid"] else -1,
+                    "eta_dgamma_s": g["Eta_DGamma"] if g["Guidance_Valid"] else -1,
+                    "eta_dpsi_s": g["Eta_DPsi"] if g["Guidance_Valid"] else -1})
     res.rows.append(row)
 
 
 def write_csv(rows, fp):
     timing = any("time_offset_ms" in r for r in rows)
+    guided = any("next_manoeuvre" in r for r in rows)
     fp.write(HEADER + ("," + ",".join(TIMING_COLUMNS) if timing else "") + ",inconsistent" +
-             (",mount_changes,ins_jumps,unoriented" if timing else "") + "\n")
+             (",mount_changes,ins_jumps,unoriented" if timing else "") +
+             ("," + ",".join(GUIDE_COLUMNS) if guided else "") + "\n")
     for r in rows:
         line = (f"{r['t']:.3f},{r['dtheta_arcsec']:.2f},{r['dgamma_arcsec']:.2f},"
                 f"{r['dpsi_arcsec']:.2f},{r['sigma_dtheta_arcsec']:.2f},"
@@ -130,6 +167,9 @@ def write_csv(rows, fp):
         line += f",{r['inconsistent']}"
         if timing:
             line += f",{r.get('mount_changes', 0)},{r.get('ins_jumps', 0)},{r.get('unoriented', 0)}"
+        if guided:
+            line += (f",{r.get('next_manoeuvre', 'drive')},{r.get('eta_dtheta_s', -1)},"
+                     f"{r.get('eta_dgamma_s', -1)},{r.get('eta_dpsi_s', -1)}")
         fp.write(line + "\n")
 
 

@@ -13,19 +13,33 @@ AXES = ("dtheta", "dgamma", "dpsi")
 FIRST_COLUMNS = ["t"] + [f"{a}_arcsec" for a in AXES] + [f"sigma_{a}_arcsec" for a in AXES]
 
 
+# text columns (docs/conventions.md, guidance): kept as arrays of str
+TEXT_COLUMNS = ("next_manoeuvre",)
+
+
 def read(path):
-    """Estimate CSV -> dict of column arrays (every column, the seven first ones checked)."""
+    """Estimate CSV -> dict of column arrays (every column, the seven first ones checked);
+    numbers as floats, the text columns (next_manoeuvre) as str."""
     with open(path, newline="") as f:
         rows = list(csv.reader(f))
     if not rows or rows[0][:7] != FIRST_COLUMNS:
         raise ValueError(f"{path}:1: header must start with {','.join(FIRST_COLUMNS)}")
     header = rows[0]
-    try:
-        data = np.array([[float(x) for x in r] for r in rows[1:]], dtype=float)
-    except ValueError as e:
-        raise ValueError(f"{path}: not a number: {e}") from None
-    data = data.reshape(-1, len(header))
-    return {name: data[:, i] for i, name in enumerate(header)}
+    body = rows[1:]
+    for k, r in enumerate(body, start=2):
+        if len(r) != len(header):
+            raise ValueError(f"{path}:{k}: {len(r)} fields, the header has {len(header)}")
+    out = {}
+    for i, name in enumerate(header):
+        col = [r[i] for r in body]
+        if name in TEXT_COLUMNS:
+            out[name] = np.array(col, dtype=str)
+            continue
+        try:
+            out[name] = np.array([float(x) for x in col], dtype=float)
+        except ValueError as e:
+            raise ValueError(f"{path}: not a number: {e}") from None
+    return out
 
 
 def truth_angles(truth_path):

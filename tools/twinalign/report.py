@@ -8,8 +8,10 @@ the lever arm with +-1 sigma, and their truth, when the estimate has them), bias
 alignment, `twinalign --imu2`: the slave IMU's gyro and accelerometer bias estimates with +-1
 sigma and the truth's constants), changes.png (when the drive had changes in service or the
 run counted any: the error against the truth in force with +-1 sigma, the simulated changes and
-jumps and when the run found or absorbed them), and index.md / index.html. With changes in the
-truth, the table's truth is the one in force at the end.
+jumps and when the run found or absorbed them), guidance.png (when the estimate has the
+guidance columns: each angle's sigma against the manoeuvre the guidance asked, and, with the INS
+CSVs, what was driven: heading rate, acceleration, pitch and roll), and index.md / index.html. With
+changes in the truth, the table's truth is the one in force at the end.
 """
 
 import argparse
@@ -201,6 +203,69 @@ def figure_changes(est, tdoc, path):
     return path
 
 
+GUIDE_COLOURS = {"turn": "C1", "accelerate": "C2", "climb": "C4", "roll": "C5", "drive": "0.85",
+                 "none": "white"}
+
+
+def asked_spans(t, asked):
+    """[(t0, t1, manoeuvre)] of the runs of equal next_manoeuvre."""
+    spans, k0 = [], 0
+    for k in range(1, len(t) + 1):
+        if k == len(t) or asked[k] != asked[k0]:
+            spans.append((float(t[k0]), float(t[min(k, len(t) - 1)]), str(asked[k0])))
+            k0 = k
+    return spans
+
+
+def figure_guidance(est, ins1, path):
+    """The manoeuvres asked (shaded) against each angle's sigma, and what was driven."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    t = est["t"]
+    n = 3 if ins1 is not None else 1
+    fig, axs = plt.subplots(n, 1, figsize=(9, 3 + 2 * n), sharex=True, squeeze=False)
+    axs = axs[:, 0]
+    seen = set()
+    for t0, t1, what in asked_spans(t, est["next_manoeuvre"]):
+        for ax in axs:
+            ax.axvspan(t0, t1, color=GUIDE_COLOURS.get(what, "0.5"), alpha=0.3, lw=0,
+                       label=f"asked: {what}" if what not in seen and ax is axs[0] else None)
+        seen.add(what)
+    for k, a in enumerate(estimate.AXES):
+        axs[0].semilogy(t, np.maximum(est[f"sigma_{a}_arcsec"], 1e-3), f"C{k}" if k else "k",
+                        lw=1.2, label=f"sigma {a}")
+    axs[0].axhline(1.0, color="k", ls=":", lw=0.8)
+    axs[0].set_ylabel("sigma [arcsec]")
+    axs[0].legend(loc="upper right", fontsize=7, ncol=2)
+    axs[0].set_title("The manoeuvres asked (shaded) and the sigmas")
+    if ins1 is not None:
+        a = ins_csv.read(ins1)
+        ti, step = a["t"], 20
+        sel = slice(0, len(ti), step)
+        hdg = np.unwrap(np.radians(a["heading_deg"]))
+        hdg_rate = np.degrees(np.gradient(hdg, ti))
+        speed = np.hypot(a["vel_e"], a["vel_n"])
+        accel = np.gradient(speed, ti)
+        axs[1].plot(ti[sel], hdg_rate[sel], "C1", lw=1, label="heading rate [deg/s]")
+        axs[1].plot(ti[sel], accel[sel], "C2", lw=1, label="acceleration [m/s^2]")
+        axs[1].legend(loc="upper right", fontsize=7)
+        axs[1].set_ylabel("driven")
+        axs[2].plot(ti[sel], a["pitch_deg"][sel], "C4", lw=1, label="pitch [deg]")
+        axs[2].plot(ti[sel], a["roll_deg"][sel], "C5", lw=1, label="roll [deg]")
+        axs[2].legend(loc="upper right", fontsize=7)
+        axs[2].set_ylabel("driven")
+    for ax in axs:
+        ax.grid(True, alpha=0.3)
+    axs[-1].set_xlabel("time [s]")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110, metadata={"Software": None})
+    plt.close(fig)
+    return path
+
+
 def write_page(out, rows, figures, title):
     md = [f"# {title}", "", "| axis | estimate [arcsec] | sigma [arcsec] | truth [arcsec] | error [arcsec] | converged |",
           "|---|---|---|---|---|---|"]
@@ -256,6 +321,8 @@ def main(argv=None):
             figures.append(figure_time_lever(est, args.truth, args.out / "time_lever.png"))
         if "bg_x_dph" in est:
             figures.append(figure_biases(est, args.truth, args.out / "biases.png"))
+        if "next_manoeuvre" in est:
+            figures.append(figure_guidance(est, args.ins1, args.out / "guidance.png"))
     except (OSError, ValueError, KeyError) as e:
         print(f"twinalign-report: error: {e}", file=sys.stderr)
         return 1

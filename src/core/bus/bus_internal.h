@@ -34,6 +34,15 @@ struct ta_bus_tx_plug_s {
     ta_status (*attitude)(const ta_bus *b, ta_real *roll, ta_real *pitch, ta_real *heading);
 };
 
+/** The guide's part of the bus layer (guide_feed.c), plugged in by ta_bus_attach_guide. */
+struct ta_bus_guide_plug_s {
+    /** After the dual-INS filter stepped e (accepted). */
+    void (*step)(ta_bus *b, const ta_epoch *e);
+    /** The guidance at the estimate's flags: next manoeuvre, whether any cycle completed,
+     * the angles' times [s]. */
+    void (*values)(const ta_bus *b, uint32_t flags, uint32_t *next, int *valid, ta_real eta[3]);
+};
+
 /** A vendor unit's group assembly (vendor_groups.c), plugged in by ta_bus_attach_vendor. */
 struct ta_bus_groups_plug_s {
     /** A frame for vendor INS ins: 1 if it is the INS's (taken or counted), 0 if not. */

@@ -319,6 +319,21 @@ int ta_codec_encode_out(int msg, const ta_out_values *v, uint8_t counter, uint8_
         (void)ta_can_ta_lever_sigma_pack(data, &m, 8);
         return s;
     }
+    case TA_OUT_GUIDANCE: {
+        struct ta_can_ta_guidance_t m;
+        int32_t c;
+        m.rolling_counter = counter;
+        m.next_manoeuvre = (uint8_t)(v->next_manoeuvre <= 5u ? v->next_manoeuvre : 5u);
+        m.guidance_valid = v->guidance_valid ? 1u : 0u;
+        s += sat(v->eta[0], 1, -1, 32767, &a);
+        s += sat(v->eta[1], 1, -1, 32767, &b);
+        s += sat(v->eta[2], 1, -1, 32767, &c);
+        m.eta_d_theta = (int16_t)a;
+        m.eta_d_gamma = (int16_t)b;
+        m.eta_d_psi = (int16_t)c;
+        (void)ta_can_ta_guidance_pack(data, &m, 8);
+        return s;
+    }
     default:
         return 1;
     }

@@ -54,7 +54,7 @@ int ta_codec_decode_imu(int msg, const uint8_t data[8], ta_imu_part *out);
  * saturated to their range (0 normally). O(1). */
 int ta_codec_encode_imu(int msg, const ta_imu_part *in, uint8_t data[8]);
 
-/** Everything the nine output messages carry. */
+/** Everything the ten output messages carry. */
 typedef struct {
     ta_real angle[3], sigma[3];  /* [rad] */
     int64_t t_us;
@@ -68,11 +68,14 @@ typedef struct {
     ta_real lever[3], sigma_lever[3];         /* [m] */
     int time_estimated, lever_estimated;
     uint32_t mount_changes, ins_jumps;        /* counts since the calibration began */
+    uint32_t next_manoeuvre;                  /* the guide's (ta_manoeuvre) */
+    int guidance_valid;
+    ta_real eta[3];                           /* [s]: 0 converged, -1 never */
 } ta_out_values;
 
 /** Output message indices (ID = out_base + index). */
 enum { TA_OUT_ESTIMATE, TA_OUT_ESTIMATE_PSI, TA_OUT_SIGMA, TA_OUT_STATUS, TA_OUT_COMP_ATTITUDE,
-       TA_OUT_COMP_ROLL, TA_OUT_TIMING, TA_OUT_LEVER, TA_OUT_LEVER_SIGMA };
+       TA_OUT_COMP_ROLL, TA_OUT_TIMING, TA_OUT_LEVER, TA_OUT_LEVER_SIGMA, TA_OUT_GUIDANCE };
 
 /** Encode output message msg (TA_OUT_*) with the given 4-bit rolling counter. Returns the
  * number of values saturated to their range (0 normally). O(1). */

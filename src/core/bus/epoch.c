@@ -51,6 +51,9 @@ static void pair_and_step(ta_bus *b)
         } else {
             b->comp_ins2 = e->ins2;
             b->have_comp = 1;
+            if (b->guide_plug != NULL) {
+                b->guide_plug->step(b, e);
+            }
             ta_bus_schedule(b, e->t_us);
         }
         if (b->hook != NULL) {

@@ -108,6 +108,10 @@ int ta_bus_emit(ta_bus *b, int64_t now, ta_can_frame *out)
         v.latency_us = b->worst_latency_us;
         v.host_flags = b->host_flags;
         n += put(b, TA_OUT_STATUS, &v, out + n);
+        if (b->guide_plug != NULL) {
+            b->guide_plug->values(b, v.flags, &v.next_manoeuvre, &v.guidance_valid, v.eta);
+            n += put(b, TA_OUT_GUIDANCE, &v, out + n);
+        }
         b->host_flags &= TA_BUS_HOST_RESUMED;
         b->worst_latency_us = 0;
         if (now >= b->next_status_us) { /* a status for news keeps the 1 Hz schedule */

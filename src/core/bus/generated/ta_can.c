@@ -3350,3 +3350,162 @@ bool ta_can_ta_lever_sigma_sigma_lever_z_is_in_range(uint32_t value)
 {
     return (value <= 262143u);
 }
+
+int ta_can_ta_guidance_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ta_guidance_t *src_p,
+    size_t size)
+{
+    uint16_t eta_d_gamma;
+    uint16_t eta_d_psi;
+    uint16_t eta_d_theta;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    memset(&dst_p[0], 0, 8);
+
+    dst_p[0] |= pack_left_shift_u8(src_p->rolling_counter, 0u, 0x0fu);
+    dst_p[0] |= pack_left_shift_u8(src_p->next_manoeuvre, 4u, 0x70u);
+    dst_p[0] |= pack_left_shift_u8(src_p->guidance_valid, 7u, 0x80u);
+    eta_d_theta = (uint16_t)src_p->eta_d_theta;
+    dst_p[1] |= pack_left_shift_u16(eta_d_theta, 0u, 0xffu);
+    dst_p[2] |= pack_right_shift_u16(eta_d_theta, 8u, 0xffu);
+    eta_d_gamma = (uint16_t)src_p->eta_d_gamma;
+    dst_p[3] |= pack_left_shift_u16(eta_d_gamma, 0u, 0xffu);
+    dst_p[4] |= pack_right_shift_u16(eta_d_gamma, 8u, 0xffu);
+    eta_d_psi = (uint16_t)src_p->eta_d_psi;
+    dst_p[5] |= pack_left_shift_u16(eta_d_psi, 0u, 0xffu);
+    dst_p[6] |= pack_right_shift_u16(eta_d_psi, 8u, 0xffu);
+
+    return (8);
+}
+
+int ta_can_ta_guidance_unpack(
+    struct ta_can_ta_guidance_t *dst_p,
+    const uint8_t *src_p,
+    size_t size)
+{
+    uint16_t eta_d_gamma;
+    uint16_t eta_d_psi;
+    uint16_t eta_d_theta;
+
+    if (size < 8u) {
+        return (-EINVAL);
+    }
+
+    dst_p->rolling_counter = unpack_right_shift_u8(src_p[0], 0u, 0x0fu);
+    dst_p->next_manoeuvre = unpack_right_shift_u8(src_p[0], 4u, 0x70u);
+    dst_p->guidance_valid = unpack_right_shift_u8(src_p[0], 7u, 0x80u);
+    eta_d_theta = unpack_right_shift_u16(src_p[1], 0u, 0xffu);
+    eta_d_theta |= unpack_left_shift_u16(src_p[2], 8u, 0xffu);
+    dst_p->eta_d_theta = (int16_t)eta_d_theta;
+    eta_d_gamma = unpack_right_shift_u16(src_p[3], 0u, 0xffu);
+    eta_d_gamma |= unpack_left_shift_u16(src_p[4], 8u, 0xffu);
+    dst_p->eta_d_gamma = (int16_t)eta_d_gamma;
+    eta_d_psi = unpack_right_shift_u16(src_p[5], 0u, 0xffu);
+    eta_d_psi |= unpack_left_shift_u16(src_p[6], 8u, 0xffu);
+    dst_p->eta_d_psi = (int16_t)eta_d_psi;
+
+    return (0);
+}
+
+int ta_can_ta_guidance_init(struct ta_can_ta_guidance_t *msg_p)
+{
+    if (msg_p == NULL) return -1;
+
+    memset(msg_p, 0, sizeof(struct ta_can_ta_guidance_t));
+
+    return 0;
+}
+
+uint8_t ta_can_ta_guidance_rolling_counter_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_guidance_rolling_counter_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_guidance_rolling_counter_is_in_range(uint8_t value)
+{
+    return (value <= 15u);
+}
+
+uint8_t ta_can_ta_guidance_next_manoeuvre_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_guidance_next_manoeuvre_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_guidance_next_manoeuvre_is_in_range(uint8_t value)
+{
+    return (value <= 5u);
+}
+
+uint8_t ta_can_ta_guidance_guidance_valid_encode(double value)
+{
+    return (uint8_t)(round(value));
+}
+
+double ta_can_ta_guidance_guidance_valid_decode(uint8_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_guidance_guidance_valid_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+int16_t ta_can_ta_guidance_eta_d_theta_encode(double value)
+{
+    return (int16_t)(round(value));
+}
+
+double ta_can_ta_guidance_eta_d_theta_decode(int16_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_guidance_eta_d_theta_is_in_range(int16_t value)
+{
+    return (value >= -1);
+}
+
+int16_t ta_can_ta_guidance_eta_d_gamma_encode(double value)
+{
+    return (int16_t)(round(value));
+}
+
+double ta_can_ta_guidance_eta_d_gamma_decode(int16_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_guidance_eta_d_gamma_is_in_range(int16_t value)
+{
+    return (value >= -1);
+}
+
+int16_t ta_can_ta_guidance_eta_d_psi_encode(double value)
+{
+    return (int16_t)(round(value));
+}
+
+double ta_can_ta_guidance_eta_d_psi_decode(int16_t value)
+{
+    return ((double)value);
+}
+
+bool ta_can_ta_guidance_eta_d_psi_is_in_range(int16_t value)
+{
+    return (value >= -1);
+}

@@ -67,6 +67,7 @@ extern "C" {
 #define TA_CAN_TA_TIMING_FRAME_ID (0x186u)
 #define TA_CAN_TA_LEVER_FRAME_ID (0x187u)
 #define TA_CAN_TA_LEVER_SIGMA_FRAME_ID (0x188u)
+#define TA_CAN_TA_GUIDANCE_FRAME_ID (0x189u)
 
 /* Frame lengths in bytes. */
 #define TA_CAN_INS1_TIME_LENGTH (8u)
@@ -92,6 +93,7 @@ extern "C" {
 #define TA_CAN_TA_TIMING_LENGTH (8u)
 #define TA_CAN_TA_LEVER_LENGTH (8u)
 #define TA_CAN_TA_LEVER_SIGMA_LENGTH (8u)
+#define TA_CAN_TA_GUIDANCE_LENGTH (8u)
 
 /* Extended or standard frame types. */
 #define TA_CAN_INS1_TIME_IS_EXTENDED (0)
@@ -117,6 +119,7 @@ extern "C" {
 #define TA_CAN_TA_TIMING_IS_EXTENDED (0)
 #define TA_CAN_TA_LEVER_IS_EXTENDED (0)
 #define TA_CAN_TA_LEVER_SIGMA_IS_EXTENDED (0)
+#define TA_CAN_TA_GUIDANCE_IS_EXTENDED (0)
 
 /* Frame cycle times in milliseconds. */
 #define TA_CAN_INS1_TIME_CYCLE_TIME_MS (5u)
@@ -142,9 +145,15 @@ extern "C" {
 #define TA_CAN_TA_TIMING_CYCLE_TIME_MS (100u)
 #define TA_CAN_TA_LEVER_CYCLE_TIME_MS (100u)
 #define TA_CAN_TA_LEVER_SIGMA_CYCLE_TIME_MS (100u)
+#define TA_CAN_TA_GUIDANCE_CYCLE_TIME_MS (1000u)
 
 /* Signal choices. */
-
+#define TA_CAN_TA_GUIDANCE_NEXT_MANOEUVRE_NONE_CHOICE (0u)
+#define TA_CAN_TA_GUIDANCE_NEXT_MANOEUVRE_TURN_CHOICE (1u)
+#define TA_CAN_TA_GUIDANCE_NEXT_MANOEUVRE_ACCELERATE_CHOICE (2u)
+#define TA_CAN_TA_GUIDANCE_NEXT_MANOEUVRE_CLIMB_CHOICE (3u)
+#define TA_CAN_TA_GUIDANCE_NEXT_MANOEUVRE_ROLL_CHOICE (4u)
+#define TA_CAN_TA_GUIDANCE_NEXT_MANOEUVRE_DRIVE_CHOICE (5u)
 
 /* Frame Names. */
 #define TA_CAN_INS1_TIME_NAME "INS1_Time"
@@ -170,6 +179,7 @@ extern "C" {
 #define TA_CAN_TA_TIMING_NAME "TA_Timing"
 #define TA_CAN_TA_LEVER_NAME "TA_Lever"
 #define TA_CAN_TA_LEVER_SIGMA_NAME "TA_LeverSigma"
+#define TA_CAN_TA_GUIDANCE_NAME "TA_Guidance"
 
 /* Signal Names. */
 #define TA_CAN_INS1_TIME_EPOCH_COUNTER_NAME "Epoch_Counter"
@@ -276,6 +286,12 @@ extern "C" {
 #define TA_CAN_TA_LEVER_SIGMA_SIGMA_LEVER_X_NAME "Sigma_Lever_X"
 #define TA_CAN_TA_LEVER_SIGMA_SIGMA_LEVER_Y_NAME "Sigma_Lever_Y"
 #define TA_CAN_TA_LEVER_SIGMA_SIGMA_LEVER_Z_NAME "Sigma_Lever_Z"
+#define TA_CAN_TA_GUIDANCE_ROLLING_COUNTER_NAME "Rolling_Counter"
+#define TA_CAN_TA_GUIDANCE_NEXT_MANOEUVRE_NAME "Next_Manoeuvre"
+#define TA_CAN_TA_GUIDANCE_GUIDANCE_VALID_NAME "Guidance_Valid"
+#define TA_CAN_TA_GUIDANCE_ETA_D_THETA_NAME "Eta_DTheta"
+#define TA_CAN_TA_GUIDANCE_ETA_D_GAMMA_NAME "Eta_DGamma"
+#define TA_CAN_TA_GUIDANCE_ETA_D_PSI_NAME "Eta_DPsi"
 
 /**
  * Signals in message INS1_Time.
@@ -1258,6 +1274,63 @@ struct ta_can_ta_lever_sigma_t {
      * Offset: 0
      */
     uint32_t sigma_lever_z;
+};
+
+/**
+ * Signals in message TA_Guidance.
+ *
+ * twinalign: what the data need next (the dual-INS filter's covariance run forward under each manoeuvre, include/twinalign/guide.h) and the seconds each angle would take to converge at the recent motion
+ *
+ * All signal values are as on the CAN bus.
+ */
+struct ta_can_ta_guidance_t {
+    /**
+     * Range: 0..15 (0..15 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t rolling_counter;
+
+    /**
+     * none once every estimated quantity has converged; drive: no manoeuvre does clearly better than driving on
+     *
+     * Range: 0..5 (0..5 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t next_manoeuvre;
+
+    /**
+     * 0 until the first prediction (transfer alignment has none: 0 throughout)
+     *
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t guidance_valid;
+
+    /**
+     * 0 converged, -1 never at the recent motion; saturates
+     *
+     * Range: -1..32767 (-1..32767 s)
+     * Scale: 1
+     * Offset: 0
+     */
+    int16_t eta_d_theta;
+
+    /**
+     * Range: -1..32767 (-1..32767 s)
+     * Scale: 1
+     * Offset: 0
+     */
+    int16_t eta_d_gamma;
+
+    /**
+     * Range: -1..32767 (-1..32767 s)
+     * Scale: 1
+     * Offset: 0
+     */
+    int16_t eta_d_psi;
 };
 
 /**
@@ -4918,6 +4991,205 @@ double ta_can_ta_lever_sigma_sigma_lever_z_decode(uint32_t value);
  * @return true if in range, false otherwise.
  */
 bool ta_can_ta_lever_sigma_sigma_lever_z_is_in_range(uint32_t value);
+
+/**
+ * Pack message TA_Guidance.
+ *
+ * @param[out] dst_p Buffer to pack the message into.
+ * @param[in] src_p Data to pack.
+ * @param[in] size Size of dst_p.
+ *
+ * @return Size of packed data, or negative error code.
+ */
+int ta_can_ta_guidance_pack(
+    uint8_t *dst_p,
+    const struct ta_can_ta_guidance_t *src_p,
+    size_t size);
+
+/**
+ * Unpack message TA_Guidance.
+ *
+ * @param[out] dst_p Object to unpack the message into.
+ * @param[in] src_p Message to unpack.
+ * @param[in] size Size of src_p.
+ *
+ * @return zero(0) or negative error code.
+ */
+int ta_can_ta_guidance_unpack(
+    struct ta_can_ta_guidance_t *dst_p,
+    const uint8_t *src_p,
+    size_t size);
+
+/**
+ * Init message fields to default values from TA_Guidance.
+ *
+ * @param[in] msg_p Message to init.
+ *
+ * @return zero(0) on success or (-1) in case of nullptr argument.
+ */
+int ta_can_ta_guidance_init(struct ta_can_ta_guidance_t *msg_p);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_guidance_rolling_counter_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_guidance_rolling_counter_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_guidance_rolling_counter_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_guidance_next_manoeuvre_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_guidance_next_manoeuvre_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_guidance_next_manoeuvre_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t ta_can_ta_guidance_guidance_valid_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_guidance_guidance_valid_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_guidance_guidance_valid_is_in_range(uint8_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int16_t ta_can_ta_guidance_eta_d_theta_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_guidance_eta_d_theta_decode(int16_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_guidance_eta_d_theta_is_in_range(int16_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int16_t ta_can_ta_guidance_eta_d_gamma_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_guidance_eta_d_gamma_decode(int16_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_guidance_eta_d_gamma_is_in_range(int16_t value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int16_t ta_can_ta_guidance_eta_d_psi_encode(double value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+double ta_can_ta_guidance_eta_d_psi_decode(int16_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool ta_can_ta_guidance_eta_d_psi_is_in_range(int16_t value);
 
 
 #ifdef __cplusplus
