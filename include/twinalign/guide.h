@@ -21,7 +21,9 @@
  *    if estimated) scores, per manoeuvre, the fraction of the information it is missing (to
  *    reach its converged sigma) that the manoeuvre would bring: the manoeuvre with the largest
  *    sum is asked; "drive" (carry on) when none does clearly better than driving straight on;
- *    "none" once everything estimated reads converged.
+ *    "none" once everything estimated reads converged. The relative gyro drifts and
+ *    accelerometer biases have no converged sigma: for each, the manoeuvre that removes most of
+ *    its variance is said (best_bias), but the choice is not made for them.
  * The predicted time to converge each angle is the information it still lacks (1/sigma_c^2 -
  * 1/sigma^2) over the rate it gained it at in the recent motion (an average over about the last
  * minute of epoch time, sampled each second): 0 when converged, -1 when that rate is not
@@ -57,6 +59,10 @@ typedef enum {
 #define TA_GUIDE_MANOEUVRES 5
 /** Quantities it scores: dtheta, dgamma, dpsi, time offset, lever arm x, y, z. */
 #define TA_GUIDE_QUANTITIES 7
+/** The relative biases it says a manoeuvre for: gyro drift x, y, z, accelerometer bias x, y, z
+ * (INS2's minus INS1's, in b1: the filter's eps and nab). They have no converged sigma: they are
+ * not scored and the next manoeuvre is not chosen for them. */
+#define TA_GUIDE_BIASES 6
 
 /** The candidate manoeuvres' sizes and the prediction's horizon. */
 typedef struct ta_guide_config_s {
@@ -96,10 +102,14 @@ typedef struct {
                                  horizon_s, [0, 1], or, if it would converge, 1 plus the share
                                  of the horizon left when it did, (1, 2); 0 for a quantity not
                                  asking */
+    uint32_t best_bias[TA_GUIDE_BIASES]; /**< the manoeuvre that shrinks each bias's variance
+                                 most (TA_MAN_DRIVE when none does clearly better) */
+    ta_real bias_gain[TA_GUIDE_MANOEUVRES][TA_GUIDE_BIASES]; /**< the share of each bias's
+                                 variance each manoeuvre removes over horizon_s, [0, 1] */
     uint32_t cycles;       /**< cycles completed; 0: next and best are from no prediction yet */
 } ta_guidance;
 
-/** The guide (opaque: fields may change). 3,4 KB in float, 6.6 KB in double (x86-64). */
+/** The guide (opaque: fields may change). 4,024 B in float, 7,760 B in double (Cortex-M). */
 typedef struct ta_guide_s {
     ta_guide_config cfg;
     ta_guidance out;
@@ -111,10 +121,12 @@ typedef struct ta_guide_s {
     int64_t next_cycle_us;
     ta_real lat, alt, speed, heading, pitch, roll; /* the motion the manoeuvre starts from */
     ta_real sig0[TA_GUIDE_QUANTITIES];             /* the manoeuvre's starting sigmas */
+    ta_real bias0[TA_GUIDE_BIASES];                /* and the biases' variances */
     uint16_t arrived[TA_GUIDE_QUANTITIES];         /* the step each reached its converged
                                                       sigma at (1-based; 0: not yet) */
     uint16_t arrived_at[TA_GUIDE_MANOEUVRES][TA_GUIDE_QUANTITIES]; /* the same, per manoeuvre */
     ta_real gain[TA_GUIDE_MANOEUVRES][TA_GUIDE_QUANTITIES];
+    ta_real bias_gain[TA_GUIDE_MANOEUVRES][TA_GUIDE_BIASES];
     ta_real p[TA_NX][TA_NX];    /* the predicted covariance */
     ta_real rows[TA_NY][TA_NX]; /* F's dynamic rows, then Phi's times P */
     ta_sparse F;                /* F as nonzeros (ta_error_dynamics writes both) */

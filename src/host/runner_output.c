@@ -52,6 +52,8 @@ void write_guided_row(FILE *fp, const ta_estimate *e, const ta_guide *g)
 
 static const char *const QUANTITY[TA_GUIDE_QUANTITIES] = {
     "dtheta", "dgamma", "dpsi", "time_offset", "lever_x", "lever_y", "lever_z"};
+static const char *const BIAS[TA_GUIDE_BIASES] = {"gyro_x", "gyro_y", "gyro_z",
+                                                  "accel_x", "accel_y", "accel_z"};
 
 int guide_trace_open(guide_trace *t, const char *path)
 {
@@ -77,6 +79,14 @@ int guide_trace_open(guide_trace *t, const char *path)
     for (m = 1; m <= TA_GUIDE_MANOEUVRES; ++m) {
         for (q = 0; q < TA_GUIDE_QUANTITIES; ++q) {
             fprintf(t->fp, ",gain_%s_%s", ta_manoeuvre_name((uint32_t)m), QUANTITY[q]);
+        }
+    }
+    for (q = 0; q < TA_GUIDE_BIASES; ++q) {
+        fprintf(t->fp, ",best_%s", BIAS[q]);
+    }
+    for (m = 1; m <= TA_GUIDE_MANOEUVRES; ++m) {
+        for (q = 0; q < TA_GUIDE_BIASES; ++q) {
+            fprintf(t->fp, ",gain_%s_%s", ta_manoeuvre_name((uint32_t)m), BIAS[q]);
         }
     }
     fputc('\n', t->fp);
@@ -105,6 +115,14 @@ void guide_trace_row(guide_trace *t, int64_t t_us, const ta_guide *g)
     for (m = 0; m < TA_GUIDE_MANOEUVRES; ++m) {
         for (q = 0; q < TA_GUIDE_QUANTITIES; ++q) {
             fprintf(t->fp, ",%.4f", (double)o.gain[m][q]);
+        }
+    }
+    for (q = 0; q < TA_GUIDE_BIASES; ++q) {
+        fprintf(t->fp, ",%s", ta_manoeuvre_name(o.best_bias[q]));
+    }
+    for (m = 0; m < TA_GUIDE_MANOEUVRES; ++m) {
+        for (q = 0; q < TA_GUIDE_BIASES; ++q) {
+            fprintf(t->fp, ",%.4f", (double)o.bias_gain[m][q]);
         }
     }
     fputc('\n', t->fp);

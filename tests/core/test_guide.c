@@ -175,6 +175,11 @@ static void test_straight_asks_a_turn_and_the_turn_does_it(void **state)
         }
     }
     assert_true(o.gain[TA_MAN_TURN - 1][0] > 1);        /* the turn would converge it */
+    /* the horizontal accelerometer biases hide in the tilt until the body turns */
+    assert_int_equal(o.best_bias[3], TA_MAN_TURN);
+    assert_int_equal(o.best_bias[4], TA_MAN_TURN);
+    assert_true(o.bias_gain[TA_MAN_TURN - 1][3] > TA_R(0.5) &&
+                o.bias_gain[TA_MAN_DRIVE - 1][3] < TA_R(0.1));
     assert_true(o.gain[TA_MAN_DRIVE - 1][0] < TA_R(0.1)); /* driving on would not */
     predicted = (double)o.eta_asked_s[0];
     assert_true(predicted > 0 && predicted <= (double)guide.cfg.horizon_s);

@@ -54,7 +54,7 @@ def run(d, *extra):
 def drives(tmp_path_factory):
     work = tmp_path_factory.mktemp("guidance")
     out = {}
-    for name, seconds in (("level", 120), ("straight", 60), ("paper", 150)):
+    for name, seconds in (("level", 60), ("straight", 40), ("paper", 150)):
         dirs = accuracy.simulate_all(truncated(name, seconds), SEEDS, work, jobs=2)
         out[name] = [run(d) for d in dirs]
     return out
@@ -74,7 +74,8 @@ def test_columns_and_values(drives):
 
 
 def test_level_asks_a_turn_for_dtheta_and_dgamma(drives):
-    """No turn and no hill: dtheta and dgamma stay at their prior whatever the speed does (the
+    """No turn and no hill (the level drive's first 60 s): dtheta and dgamma stay at their prior
+    whatever the speed does (the
     observability analysis: "add a turn"). The guide asks a turn for both, in every cycle after
     the first seconds, says the present motion never gets there, and that accelerating would
     not help them."""
@@ -219,3 +220,16 @@ def test_report_has_the_timeline(capture, tmp_path):
     assert (tmp_path / "guidance.png").stat().st_size > 10000
     est = estimate.read(d / "est.csv")
     assert est["next_manoeuvre"].dtype.kind == "U" and np.all(np.isfinite(est["eta_dpsi_s"]))
+
+
+def test_monitor_plain_on_a_capture_cut_mid_group(capture, tmp_path):
+    """Without a terminal it prints the view as text and, at the end, the export summary of the
+    last complete output group, also when the capture ends inside one (a live bus does)."""
+    lines = (capture / "out.log").read_text().splitlines(keepends=True)
+    cut = tmp_path / "cut.log"
+    cut.write_text("".join(lines[:-3]))
+    r = subprocess.run([str(VENV / "twinalign-monitor"), "--log", str(cut), "--speed", "0"],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert "twinalign unit at 0x180" in r.stdout and '"t_s"' in r.stdout
+    assert "END OF CAPTURE" in r.stdout

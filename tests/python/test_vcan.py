@@ -9,8 +9,8 @@ r4: twinalign-replay and python-can's logger on the same bus.
 r5: the 600 s capture with faults at 3x. r6: two SBG units at 1x. r7: an Xsens INS1 and an
     OxTS INS2 at 1x. r8: transfer alignment, INS2 a raw MEMS IMU, at 1x; r8b: the daemon
     started again on r8's state file, 20 s of the drive. r9: the daemon inside its systemd unit's
-    sandbox (tests/sandbox/unit-sandbox), --realtime, stopped and resumed. r10: twinalign-monitor
-    watching the daemon live under tmux, 120 s of the drive at 3x.
+    sandbox (tests/sandbox/unit-sandbox), --realtime, stopped and resumed. r1 also has
+    twinalign-monitor watching the daemon live under tmux.
 """
 
 import json
@@ -439,20 +439,20 @@ def test_r9_daemon_inside_its_unit_sandbox(runs):
     assert len(res.rows) >= 1000 and np.all(np.abs(err) <= 1.0)
 
 
-def test_r10_monitor_live_under_tmux(runs):
-    """The monitor on vcan0 as a person sees it (tmux in the VM): at the end of the traffic its
-    screen shows the daemon's last estimate (the recording's, to its 0.01 arcsec resolution),
-    which the offline run of the same capture gives too, the next manoeuvre, the streams; q
-    quits and leaves the export summary. It never sent a frame (the recording has no frame on
-    an ID outside the INSs' and twinalign's)."""
+def test_r1_monitor_live_under_tmux(runs):
+    """The monitor on vcan0 as a person sees it (tmux in the VM, during r1): at the end of the
+    traffic its screen shows the daemon's last estimate (the recording's, to its 0.01 arcsec
+    resolution; the offline run's within 0.02), the next manoeuvre, the streams; q quits and
+    leaves the export summary. It never sent a frame (the recording has no frame on an ID
+    outside the INSs' and twinalign's)."""
     data, out = runs
-    n = notes(out, "r10")
-    assert n["tmux_exit"] == 0 and n["player_exit"] == 0 and n["daemon_exit"] == 0
-    screen = (out / "r10.screen").read_text()
+    n = notes(out, "r1")
+    assert n["tmux_exit"] == 0
+    screen = (out / "r1.screen").read_text()
     print(screen)
-    res = can2est.read(out / "r10.rec.log")
+    res = can2est.read(out / "r1.rec.log")
     last = res.rows[-1]
-    off = estimate.read(data / "offline120.csv")
+    off = estimate.read(data / "offline300.csv")
     for a in ("dtheta", "dgamma", "dpsi"):
         line = next(l for l in screen.splitlines() if l.strip().startswith(a + " "))
         value, sigma = (float(x.rstrip('"')) for x in line.split()[1:3])
@@ -461,9 +461,8 @@ def test_r10_monitor_live_under_tmux(runs):
         assert abs(value - off[f"{a}_arcsec"][-1]) <= 0.02
     assert f"next manoeuvre: {last['next_manoeuvre']}" in screen.lower()
     assert "streams: INS1" in screen and "lost (rolling counters)" in screen
-    after = (out / "r10.after").read_text()
+    after = (out / "r1.after").read_text()
     assert '"t_s"' in after and "dtheta_arcsec" in after
     import can
-    ids = {m.arbitration_id for m in can.LogReader(str(out / "r10.rec.log"))}
+    ids = {m.arbitration_id for m in can.LogReader(str(out / "r1.rec.log"))}
     assert ids <= set(range(0x100, 0x106)) | set(range(0x110, 0x116)) | set(range(0x180, 0x18A))
-

@@ -80,7 +80,6 @@ def main(out):
     write(out / "cap70_ref.log", [r for r in fault if not (45.0 <= r[0] < 46.0)])
     offline(out / "cap70_ref.log", out / "offline70.csv")
     offline(out / "cap4.log", out / "offline4.csv")
-    offline(out / "cap120_x3.log", out / "offline120.csv")      # r10: the monitor
     if not (out / "cap600_faults.log").exists():
         msgs = list(can.LogReader(str(out / "cap.log")))
         for i, fault in enumerate(("loss", "duplicate", "reorder", "bitflip", "nan", "outage")):

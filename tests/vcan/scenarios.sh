@@ -1,7 +1,7 @@
 #!/bin/sh
 # The live part of the vcan end-to-end tests: run with vcan0 up (tools/vcan-run), as root.
 # Usage: scenarios.sh DATA_DIR OUT_DIR [RUNS]   (DATA_DIR made by tests/vcan/prepare.py;
-#        RUNS: which of "r1 r2 r3 r4 r5 r6 r7 r8 r9 r10", all by default)
+#        RUNS: which of "r1 r2 r3 r4 r5 r6 r7 r8 r9", all by default)
 # Each run leaves in OUT_DIR the bus recording (<run>.rec.log), the daemon's log
 # (<run>.daemon.log) and timing notes (<run>.notes); tests/python/test_vcan.py judges them.
 # Full-rate traffic is replayed with can-utils (canplayer) and recorded with candump: under
@@ -14,7 +14,7 @@ flock -n 9 || { echo "scenarios.sh: already running for $2" >&2; exit 1; }
 OUT=$2
 ROOT=${TA_ROOT:-$(cd "$(dirname "$0")/../.." && pwd)}
 D=$ROOT/build/twinalignd
-RUNS=" ${3:-r1 r2 r3 r4 r5 r6 r7 r8 r9 r10} "
+RUNS=" ${3:-r1 r2 r3 r4 r5 r6 r7 r8 r9} "
 want() { case "$RUNS" in *" $1 "*) return 0 ;; *) return 1 ;; esac; }
 mkdir -p "$OUT"
 # recordings and state files on a local tmpfs where there is one: the VM's shared folders are
@@ -55,16 +55,28 @@ stop_record() {
     [ "$STATE" = "$OUT" ] || mv "$STATE/$REC" "$OUT/$REC"
 }
 
-# r1: 300 s of the paper drive at 3x, no faults: accuracy, equal to offline, nothing lost
+# r1: 300 s of the paper drive at 3x, no faults: accuracy, equal to offline, nothing lost; and
+# twinalign-monitor watching it as a person would, in a terminal (tmux): its screen at the end,
+# then q and what it leaves
 if want r1; then
 rm -f "$OUT"/r1.*
 note r1 "in_vm ${TA_VCAN_IN_VM:-0}"
+TM="tmux -S $STATE/tmux.sock"
 record r1 r1.rec.log
 start_daemon r1
+TERM=xterm $TM new-session -d -s mon -x 140 -y 50 \
+    "$ROOT/.venv/bin/twinalign-monitor -i socketcan -c vcan0 2> $STATE/r1.monitor.err; sleep 600"
+note r1 "tmux_exit $?"
 sleep 1
 canplayer -I "$DATA/cap300_x3.log" vcan0=can0
 note r1 "player_exit $?"
-sleep 1
+sleep 2
+$TM capture-pane -p -t mon > "$OUT/r1.screen"
+$TM send-keys -t mon q
+sleep 3
+$TM capture-pane -p -S - -t mon > "$OUT/r1.after"
+$TM kill-server
+cp "$STATE/r1.monitor.err" "$OUT/" 2>/dev/null
 stop_daemon r1
 stop_record
 fi
@@ -238,27 +250,4 @@ r9_leg cap150_x3.log player2_exit
 stop_record
 fi
 
-# r10: twinalign-monitor watching the daemon live, as a person would: in a terminal (tmux),
-# 120 s of the drive at 3x; its screen at the end, then q and what it leaves
-if want r10; then
-rm -f "$OUT"/r10.*
-TM="tmux -S $STATE/tmux.sock"
-record r10 r10.rec.log
-start_daemon r10
-TERM=xterm $TM new-session -d -s mon -x 140 -y 50 \
-    "$ROOT/.venv/bin/twinalign-monitor -i socketcan -c vcan0 2> $STATE/r10.monitor.err; sleep 600"
-note r10 "tmux_exit $?"
-sleep 2
-canplayer -I "$DATA/cap120_x3.log" vcan0=can0
-note r10 "player_exit $?"
-sleep 2
-$TM capture-pane -p -t mon > "$OUT/r10.screen"
-$TM send-keys -t mon q
-sleep 3
-$TM capture-pane -p -S - -t mon > "$OUT/r10.after"
-$TM kill-server
-cp "$STATE/r10.monitor.err" "$OUT/" 2>/dev/null
-stop_daemon r10
-stop_record
-fi
 echo "scenarios done"

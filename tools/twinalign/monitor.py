@@ -150,17 +150,16 @@ def summary(units, fmt):
         if not res.rows:
             out.append("  no estimate received")
             continue
-        cols = {}
-        for r in res.rows:
-            for k in r:
-                cols.setdefault(k, [])
-        est = {k: np.array([r.get(k, np.nan) for r in res.rows],
-                           dtype=str if k == "next_manoeuvre" else float) for k in cols}
-        i = len(res.rows) - 1
-        why = export.problems(est, i)
+        # the last group with every message (a live bus may end inside one)
+        width = max(len(r) for r in res.rows)
+        rows = [r for r in res.rows if len(r) == width]
+        est = {k: np.array([r[k] for r in rows], dtype=str if k == "next_manoeuvre" else float)
+               for k in rows[-1]}
+        i = len(rows) - 1
         try:
+            why = export.problems(est, i)
             text, notes = export.render(export.calibration(est, i), fmt)
-        except export.ExportError as e:
+        except (export.ExportError, ValueError, KeyError) as e:
             out.append(f"  {e}")
             continue
         if why:

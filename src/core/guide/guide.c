@@ -57,6 +57,9 @@ static void no_guidance(ta_guidance *o)
         o->eta_asked_s[q] = -1;
         o->best[q] = TA_MAN_DRIVE;
     }
+    for (q = 0; q < TA_GUIDE_BIASES; ++q) {
+        o->best_bias[q] = TA_MAN_DRIVE;
+    }
 }
 
 ta_status ta_guide_init(ta_guide *g, const ta_guide_config *cfg)
@@ -250,6 +253,18 @@ static void choose(ta_guide *g)
         g->out.next = best >= 0 && score[best] > CLEARLY_MORE * score[drive] + CLEARLY_FLOOR
                           ? (uint32_t)(best + 1) : TA_MAN_DRIVE;
     }
+    for (q = 0; q < TA_GUIDE_BIASES; ++q) {
+        int bq = -1;
+        for (m = 0; m < TA_GUIDE_MANOEUVRES; ++m) {
+            g->out.bias_gain[m][q] = g->bias_gain[m][q];
+            if (m != drive && enabled(g, m) && (bq < 0 || g->bias_gain[m][q] > g->bias_gain[bq][q])) {
+                bq = m;
+            }
+        }
+        g->out.best_bias[q] = bq >= 0 && g->bias_gain[bq][q] >
+                                             CLEARLY_MORE * g->bias_gain[drive][q] + CLEARLY_FLOOR
+                                  ? (uint32_t)(bq + 1) : TA_MAN_DRIVE;
+    }
     m = g->out.next == TA_MAN_NONE ? drive : (int)g->out.next - 1;
     for (q = 0; q < TA_GUIDE_QUANTITIES; ++q) {
         g->out.eta_asked_s[q] = (g->pending & (1u << q)) == 0 ? 0
@@ -275,6 +290,9 @@ static void start_manoeuvre(ta_guide *g, const ta_filter *f, const ta_epoch *e)
     for (q = 0; q < TA_GUIDE_QUANTITIES; ++q) {
         const ta_real v = g->p[state_of(q)][state_of(q)];
         g->sig0[q] = v > 0 ? ta_sqrt(v) : 0;
+    }
+    for (q = 0; q < TA_GUIDE_BIASES; ++q) {
+        g->bias0[q] = g->p[TA_X_EPS_X + q][TA_X_EPS_X + q];
     }
 }
 
@@ -309,6 +327,11 @@ static void end_manoeuvre(ta_guide *g, const ta_filter *f)
         }
         g->gain[g->man][q] = gain;
         g->arrived_at[g->man][q] = g->arrived[q];
+    }
+    for (q = 0; q < TA_GUIDE_BIASES; ++q) {     /* eps x, y, z and nab x, y, z are contiguous */
+        const ta_real v = g->p[TA_X_EPS_X + q][TA_X_EPS_X + q];
+        ta_real gain = g->bias0[q] > 0 ? 1 - v / g->bias0[q] : 0;
+        g->bias_gain[g->man][q] = gain < 0 ? 0 : (gain > 1 ? 1 : gain);
     }
 }
 
@@ -356,6 +379,7 @@ ta_status ta_guide_step(ta_guide *g, const ta_filter *f, const ta_epoch *e)
     }
     while (g->man < TA_GUIDE_MANOEUVRES && !enabled(g, g->man)) {
         memset(g->gain[g->man], 0, sizeof g->gain[g->man]);
+        memset(g->bias_gain[g->man], 0, sizeof g->bias_gain[g->man]);
         memset(g->arrived_at[g->man], 0, sizeof g->arrived_at[g->man]);
         g->man++;
     }
