@@ -66,7 +66,8 @@ void daemon_check_state_dir(void);
 void daemon_on_step(void *user, const ta_filter *f, const ta_epoch *e, ta_status st);
 void daemon_log_status(const char *head);
 void daemon_log_changes(void);
-/* The guide's next manoeuvre, told when it changes. */
-void daemon_log_guidance(void);
+/* The guide's next manoeuvre, told when it changes (looked at once a second of now [us]: the
+ * estimate it reads is O(n^2), the tick runs at 200 Hz). */
+void daemon_log_guidance(int64_t now);
 
 #endif

@@ -81,7 +81,7 @@ static void daemon_tick(uint64_t expirations, int64_t period_us, int64_t *next_s
     const int64_t now = ta_mono_us();
     const int64_t epoch_us = (int64_t)(1e6 / (double)D.s.filter.rate_hz);
     daemon_log_changes();
-    daemon_log_guidance();
+    daemon_log_guidance(now);
     if (expirations > 1) {
         D.overruns += (unsigned long)(expirations - 1);
         ta_bus_report(&D.bus, TA_BUS_HOST_OVERRUN, 0);

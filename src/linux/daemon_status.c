@@ -63,19 +63,21 @@ void daemon_log_changes(void)
 }
 
 /* The guide's words for an operator: the manoeuvre asked, what each angle lacks. */
-void daemon_log_guidance(void)
+void daemon_log_guidance(int64_t now)
 {
     static const char *const axis[3] = {"dtheta", "dgamma", "dpsi"};
     static uint32_t last_next = TA_MAN_NONE;
     static int told;
+    static int64_t next_look;
     char what[256];
     size_t n = 0;
     ta_guidance g;
     ta_estimate e;
     int i;
-    if (D.bus.guide == NULL) {
+    if (D.bus.guide == NULL || now < next_look) {
         return;
     }
+    next_look = now + 1000000;
     ta_get_estimate(&D.bus.filter, &e);
     if (ta_guide_get(&D.guide, e.flags, &g) != TA_OK || g.cycles == 0 ||
         (told && g.next == last_next)) {

@@ -28,7 +28,9 @@ from . import bus
 NAMES = ("TA_Estimate", "TA_EstimatePsi", "TA_Sigma", "TA_Status", "TA_CompAttitude", "TA_CompRoll",
          "TA_Timing", "TA_Lever", "TA_LeverSigma", "TA_Guidance")
 GUIDE_COLUMNS = ("next_manoeuvre", "eta_dtheta_s", "eta_dgamma_s", "eta_dpsi_s")
-MANOEUVRES = ("none", "turn", "accelerate", "climb", "roll", "drive")
+# Next_Manoeuvre's words, by value, from the DBC's VAL_ table
+MANOEUVRES = tuple(str(c) for _, c in sorted(
+    bus.load().get_message_by_name("TA_Guidance").get_signal_by_name("Next_Manoeuvre").choices.items()))
 BASE = ("TA_Estimate", "TA_EstimatePsi", "TA_Sigma")
 TIMING = ("TA_Timing", "TA_Lever", "TA_LeverSigma")
 HEADER = ("t,dtheta_arcsec,dgamma_arcsec,dpsi_arcsec,sigma_dtheta_arcsec,sigma_dgamma_arcsec,"

@@ -61,16 +61,11 @@ def _run(runner, d, extra=()):
     subprocess.run(cmd, check=True, capture_output=True, text=True, timeout=600)
 
 
-def _last_cycle(path):
+def _last_row(path):
+    """The last row of a CSV (an estimate or a guidance trace), or None."""
     with open(path, newline="") as f:
         rows = list(csv.DictReader(f))
     return rows[-1] if rows else None
-
-
-def _final_row(path):
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
-    return rows[-1]
 
 
 def converged_all(row):
@@ -94,9 +89,9 @@ def guided_drive(runner, work, seed, base="paper", max_s=300.0, drive_on_s=60.0,
         sim.write_outputs(res, d)
         _run(runner, d, extra)
         t_end = drive_length(segments)
-        last = _last_cycle(d / "guide.csv")
+        last = _last_row(d / "guide.csv")
         asked = last["next_manoeuvre"] if last is not None else "drive"
-        if asked == "none" and converged_all(_final_row(d / "est.csv")):
+        if asked == "none" and converged_all(_last_row(d / "est.csv")):
             done = t_end
             break
         if t_end >= max_s:

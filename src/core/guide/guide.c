@@ -370,7 +370,6 @@ ta_status ta_guide_step(ta_guide *g, const ta_filter *f, const ta_epoch *e)
         g->next_cycle_us = e->t_us + ta_span_us(g->cfg.period_s * TA_R(1e6));
         g->pending = 0;
         for (q = 0; q < TA_GUIDE_QUANTITIES; ++q) {
-            g->sigma_estimated[q] = (uint8_t)(estimated(f, q) ? 1 : 0);
             if (g->sigma_estimated[q] && !flagged(g->flags, q) &&
                 g->sigma[q] >= converged_sigma(f, q)) {
                 g->pending |= 1u << q;
