@@ -233,3 +233,22 @@ def test_monitor_plain_on_a_capture_cut_mid_group(capture, tmp_path):
     assert r.returncode == 0, r.stderr
     assert "twinalign unit at 0x180" in r.stdout and '"t_s"' in r.stdout
     assert "END OF CAPTURE" in r.stdout
+
+
+@pytest.mark.parametrize("key,value,says", [
+    ("guide.manoeuvres", "turn,bogus", "expected a list of turn, accelerate, climb, roll"),
+    ("guide.step_s", "15", "out of range"),
+    ("guide.turn_rate_dps", "fast", "expected a number"),
+    ("guide.nonsense", "1", "unknown key"),
+])
+def test_guide_keys_refused_clearly(tmp_path, key, value, says):
+    r = subprocess.run([str(RUNNER), "--ins1", "a.csv", "--ins2", "b.csv", "--out",
+                        str(tmp_path / "e.csv"), "--set", f"{key}={value}"],
+                       capture_output=True, text=True)
+    assert r.returncode == 2 and says in r.stderr, r.stderr
+
+
+def test_guide_step_longer_than_half_the_horizon_refused(tmp_path):
+    r = subprocess.run([str(RUNNER), "--print-config", "--set", "guide.horizon_s=4",
+                        "--set", "guide.step_s=3"], capture_output=True, text=True)
+    assert r.returncode == 2 and "guide.step_s" in r.stderr, r.stderr
